@@ -1,0 +1,10 @@
+# The DEM engine: particles, contact law, walls, neighbour search, integration. Reads no files.
+add_library(repose_engine
+  contact_model.cpp
+  definitions.cpp
+  neighbor_list.cpp
+  particles.cpp
+  time_step.cpp
+  world.cpp)
+target_include_directories(repose_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(repose_engine PUBLIC Eigen3::Eigen PRIVATE repose_warnings)

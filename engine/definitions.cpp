@@ -1,0 +1,119 @@
+// Validation of the definition structs: every check names the field it refuses.
+#include "engine/definitions.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace repose::engine {
+
+const char* to_string(MassModel model) { return model == MassModel::disk ? "disk" : "sphere"; }
+
+namespace {
+
+std::string format(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+void require_finite(const std::string& field, double value) {
+  if (!std::isfinite(value)) throw DefinitionError(field, "must be a finite number");
+}
+
+void require_positive(const std::string& field, double value, const char* unit) {
+  require_finite(field, value);
+  if (value <= 0) {
+    throw DefinitionError(field, "must be positive (" + std::string(unit) + "), got " +
+                                     format(value));
+  }
+}
+
+void require_non_negative(const std::string& field, double value) {
+  require_finite(field, value);
+  if (value < 0) throw DefinitionError(field, "must not be negative, got " + format(value));
+}
+
+void require_below_one(const std::string& field, double value) {
+  require_non_negative(field, value);
+  if (value >= 1) throw DefinitionError(field, "must be below 1, got " + format(value));
+}
+
+void require_finite(const std::string& field, const Vec& value) {
+  if (!value.allFinite()) throw DefinitionError(field, "must be finite");
+}
+
+}  // namespace
+
+void ContactModelDef::validate() const {
+  if (stiffness_input == StiffnessInput::modulus) {
+    require_positive("contact.effective_modulus_pa", effective_modulus_pa, "Pa");
+    require_positive("contact.stiffness_ratio", stiffness_ratio, "kn/ks");
+  } else {
+    require_positive("contact.normal_stiffness_n_per_m", normal_stiffness_n_per_m, "N/m");
+    require_positive("contact.shear_stiffness_n_per_m", shear_stiffness_n_per_m, "N/m");
+  }
+  // The linear dashpot is meaningful for 0 <= beta < 1 (under-critical), the analytic
+  // restitution exp(-pi beta / sqrt(1 - beta^2)) holds there.
+  require_below_one("contact.normal_damping_ratio", normal_damping_ratio);
+  require_below_one("contact.shear_damping_ratio", shear_damping_ratio);
+  require_non_negative("contact.rolling_damping_ratio", rolling_damping_ratio);
+  require_non_negative("contact.friction", friction);
+  require_non_negative("contact.wall_friction", wall_friction);
+  require_non_negative("contact.rolling_resistance", rolling_resistance);
+  require_non_negative("contact.wall_rolling_resistance", wall_rolling_resistance);
+  require_non_negative("contact.hamaker_j", hamaker_j);
+  if (hamaker_j > 0) {
+    require_positive("contact.min_separation_m", min_separation_m, "m");
+    require_positive("contact.vdw_cutoff_m", vdw_cutoff_m, "m");
+    if (vdw_cutoff_m <= min_separation_m) {
+      throw DefinitionError("contact.vdw_cutoff_m", "must exceed min_separation_m (" +
+                                                        format(min_separation_m) + " m)");
+    }
+  }
+}
+
+void WorldDef::validate() const {
+  if (!mass_model) {
+    throw DefinitionError("mass_model",
+                          "must be chosen explicitly: disk (cylinder of thickness t, as PFC2D) or "
+                          "sphere; the choice changes the Bond number by orders of magnitude");
+  }
+  require_positive("thickness_m", thickness_m, "m");
+  require_finite("gravity", gravity);
+  contact.validate();
+  require_below_one("damping.local", damping.local);
+  require_non_negative("damping.global_rate_per_s", damping.global_rate_per_s);
+  require_non_negative("time_step_s", time_step_s);
+  if (time_step_s == 0) {
+    require_positive("time_step_safety", time_step_safety, "fraction of the stability limit");
+    if (time_step_safety > 1) {
+      throw DefinitionError("time_step_safety",
+                            "must not exceed 1 (it multiplies the stability limit), got " +
+                                format(time_step_safety));
+    }
+  }
+  require_non_negative("neighbor_skin_m", neighbor_skin_m);
+  if (deletion_height_m) require_finite("deletion_height_m", *deletion_height_m);
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const std::string field = "walls[" + std::to_string(w) + "]";
+    require_finite(field + ".a", walls[w].a);
+    require_finite(field + ".b", walls[w].b);
+    require_finite(field + ".velocity", walls[w].velocity);
+    if ((walls[w].b - walls[w].a).norm() <= 0) {
+      throw DefinitionError(field, "has zero length (a == b)");
+    }
+  }
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const std::string field = "particles[" + std::to_string(i) + "]";
+    const ParticleDef& p = particles[i];
+    require_positive(field + ".radius_m", p.radius_m, "m");
+    require_positive(field + ".density_kg_m3", p.density_kg_m3, "kg/m^3");
+    require_finite(field + ".position", p.position);
+    require_finite(field + ".velocity", p.velocity);
+    require_finite(field + ".angle", p.angle);
+    require_finite(field + ".angular_velocity", p.angular_velocity);
+  }
+}
+
+}  // namespace repose::engine

@@ -1,0 +1,123 @@
+// Plain definition structs the engine is built from, with SI units in every name or comment.
+//
+// The engine never reads files: the study layer maps a test configuration to these structs and
+// World validates them on creation. Every invalid value throws DefinitionError naming the field,
+// so that a caller can point at the key of the file it came from.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/space.hpp"
+
+namespace repose::engine {
+
+class DefinitionError : public std::invalid_argument {
+ public:
+  DefinitionError(std::string field, const std::string& message)
+      : std::invalid_argument(field + ": " + message), field_(std::move(field)) {}
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string field_;
+};
+
+// How a disk's radius becomes a mass and a moment of inertia. The choice changes the ratio of
+// van der Waals attraction to weight (the Bond number) by orders of magnitude, so it has no
+// default: a WorldDef without one is refused.
+enum class MassModel {
+  disk,    // cylinder of thickness t (PFC2D, t = 1 m): m = rho pi R^2 t, I = m R^2 / 2
+  sphere,  // a sphere moving in the plane: m = 4/3 pi R^3 rho, I = 2/5 m R^2
+};
+
+const char* to_string(MassModel model);
+
+// How the linear normal and shear spring stiffnesses are obtained.
+enum class StiffnessInput {
+  modulus,  // PFC deformability: kn = A E* / L, ks = kn / kappa (see contact_model.hpp)
+  direct,   // kn and ks given in N/m, the same for every contact (LIGGGHTS hooke/stiffness)
+};
+
+// The contact law shared by every particle-particle and particle-wall contact: linear spring and
+// dashpot, Coulomb friction, rolling resistance (paper eqs. 9-16) and van der Waals attraction
+// (paper eqs. 5-8). Defaults are the paper's Table 5 where it gives a value.
+struct ContactModelDef {
+  StiffnessInput stiffness_input = StiffnessInput::modulus;
+  double effective_modulus_pa = 1.0e7;  // E*, Table 5
+  double stiffness_ratio = 1.5;         // kappa = kn / ks, Table 5
+  double normal_stiffness_n_per_m = 0;  // kn, StiffnessInput::direct only
+  double shear_stiffness_n_per_m = 0;   // ks, StiffnessInput::direct only
+
+  double normal_damping_ratio = 0.2;   // beta_n, fraction of critical damping
+  double shear_damping_ratio = 0.0;    // beta_s
+  double rolling_damping_ratio = 0.0;  // eta_r (eq. 14)
+
+  double friction = 0.5;                 // mu, particle-particle (Table 5)
+  double wall_friction = 0.5;            // mu, particle-wall (Table 5)
+  double rolling_resistance = 0.5;       // mu_r, particle-particle (Table 5)
+  double wall_rolling_resistance = 0.5;  // mu_r, particle-wall
+
+  // van der Waals. The paper gives no value for Q, Z0 or the cutoff; these are assumptions:
+  // Q of a polymer (1e-20 .. 1e-19 J), Z0 = 0.4 nm the usual minimum separation, and a cutoff at
+  // 250 Z0 = 100 nm, where the force has fallen to 1.6e-5 of its contact value.
+  double hamaker_j = 6.5e-20;      // Q
+  double min_separation_m = 4e-10;  // Z0
+  double vdw_cutoff_m = 1e-7;       // gap beyond which the attraction is zero
+
+  void validate() const;  // throws DefinitionError("contact.<field>", ...)
+};
+
+// A straight wall segment from a to b. Particles on either side are repelled; the contact law is
+// the particle-wall variant of ContactModelDef. The velocity can be changed during a run.
+struct WallDef {
+  std::string name;
+  Vec a{0, 0};         // m
+  Vec b{0, 0};         // m
+  Vec velocity{0, 0};  // m/s
+};
+
+struct ParticleDef {
+  Vec position{0, 0};          // m
+  Vec velocity{0, 0};          // m/s
+  Rotation angle = 0;          // rad
+  Rotation angular_velocity = 0;  // rad/s
+  double radius_m = 0;         // m
+  double density_kg_m3 = 1000;  // kg/m^3
+};
+
+// Damping of the equations of motion (paper eq. 3 and PFC's local damping); both off by default.
+struct MotionDampingDef {
+  // Cundall's local non-viscous damping: F_d = -alpha |F| sign(v), per component (0 <= alpha < 1).
+  double local = 0;
+  // Global viscous damping of eq. 3 written as a rate: beta_g = rate * m for forces and
+  // rate * I for torques (1/s), so that it damps every size class alike.
+  double global_rate_per_s = 0;
+};
+
+struct WorldDef {
+  std::optional<MassModel> mass_model;  // required: see MassModel
+  double thickness_m = 1.0;             // t of the disk mass model and of A = 2 r t
+  Vec gravity{0, -9.81};                // m/s^2
+  ContactModelDef contact;
+  MotionDampingDef damping;
+  std::vector<WallDef> walls;
+  std::vector<ParticleDef> particles;
+
+  // Time step: if time_step_s > 0 it is used as given (refused above the stability limit);
+  // otherwise it is time_step_safety * the stability limit (see time_step.hpp).
+  double time_step_s = 0;
+  double time_step_safety = 0.2;
+
+  // Verlet skin (m): pairs closer than the interaction range plus the skin are listed; the list is
+  // rebuilt once something has moved half the skin. 0 picks 0.2 * the smallest radius.
+  double neighbor_skin_m = 0;
+
+  // Particles whose centre falls below this height (m) are deleted (no deletion if unset).
+  std::optional<double> deletion_height_m;
+
+  void validate() const;  // throws DefinitionError naming the field
+};
+
+}  // namespace repose::engine

@@ -1,0 +1,74 @@
+// Neighbour search: a hashed cell grid that builds Verlet lists with a skin.
+//
+// Pairs closer than R_i + R_j + reach + skin are listed ("reach" is the van der Waals cutoff, since
+// the attraction acts across small gaps); the list stays valid until the particles (or walls) have
+// moved far enough to close the skin, and only then is it rebuilt. The grid is a hash table of
+// cells of side 2 R_max + reach + skin, so its cost is linear in the particle count for any
+// polydispersity and a few stray particles far away cost nothing. Each list entry carries the
+// contact's history (shear spring, rolling moment), merged across rebuilds so that a contact keeps
+// its springs when the list is rebuilt.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/contact_model.hpp"
+#include "engine/space.hpp"
+#include "engine/wall.hpp"
+
+namespace repose::engine {
+
+// A list in compressed rows: entries offsets[i] .. offsets[i+1] belong to particle i, sorted by
+// partner (a particle j > i, or a wall index).
+struct NeighborList {
+  std::vector<std::uint32_t> offsets{0};
+  std::vector<std::uint32_t> partner;
+  std::vector<ContactHistory> history;
+
+  std::size_t rows() const { return offsets.size() - 1; }
+  void clear(std::size_t row_count);
+  // Re-indexes after a deletion: new_index[old] is the new index or -1. If partners_are_particles,
+  // entries whose partner was deleted are dropped and partners are re-indexed too.
+  void remap(const std::vector<std::int64_t>& new_index, std::size_t new_count,
+             bool partners_are_particles);
+};
+
+class NeighborSearch {
+ public:
+  // reach_m: the extra range beyond touching where forces act (van der Waals cutoff, or 0).
+  NeighborSearch(double reach_m, double skin_m) : reach_m_(reach_m), skin_m_(skin_m) {}
+
+  double skin_m() const { return skin_m_; }
+
+  // Rebuilds both lists for the current positions, keeping the history of entries present before.
+  void rebuild(const std::vector<Vec>& position, const std::vector<double>& radius,
+               const std::vector<Wall>& walls, NeighborList& pairs, NeighborList& wall_pairs);
+
+  // Whether anything moved far enough since the last rebuild that a listed-out pair could now
+  // interact: 2 max|dx_particle| > skin, or max|dx_particle| + max|dx_wall| > skin.
+  bool needs_rebuild(const std::vector<Vec>& position, const std::vector<Wall>& walls) const;
+
+  // Called after particles were deleted, so that the reference positions follow.
+  void remap(const std::vector<std::int64_t>& new_index, std::size_t new_count);
+
+  std::int64_t rebuild_count() const { return rebuilds_; }
+
+ private:
+  void build_pairs(const std::vector<Vec>& position, const std::vector<double>& radius,
+                   NeighborList& pairs);
+  void build_wall_pairs(const std::vector<Vec>& position, const std::vector<double>& radius,
+                        const std::vector<Wall>& walls, NeighborList& wall_pairs);
+
+  double reach_m_;
+  double skin_m_;
+  std::int64_t rebuilds_ = 0;
+  std::vector<Vec> reference_position_;  // positions at the last rebuild
+  std::vector<Vec> reference_wall_a_;    // wall end points at the last rebuild
+  // Scratch, kept to avoid reallocations.
+  std::vector<std::int64_t> cell_x_, cell_y_;
+  std::vector<std::uint32_t> bucket_start_, bucket_particles_;
+  std::vector<std::uint32_t> candidates_;
+  NeighborList previous_;
+};
+
+}  // namespace repose::engine
