@@ -1,6 +1,7 @@
 // World: creation, the time step and the observables (see world.hpp for the step's stages).
 #include "engine/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -124,15 +125,10 @@ void World::step() {
 void World::delete_fallen_particles() {
   if (!deletion_height_m_) return;
   const double floor_y = *deletion_height_m_;
-  std::vector<char> keep(p_.size(), 1);
-  bool any = false;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    if (p_.position[i].y() < floor_y) {
-      keep[i] = 0;
-      any = true;
-    }
-  }
-  if (!any) return;
+  const auto below = [floor_y](const Vec& x) { return x.y() < floor_y; };
+  if (std::none_of(p_.position.begin(), p_.position.end(), below)) return;
+  std::vector<char> keep(p_.size());
+  for (std::size_t i = 0; i < p_.size(); ++i) keep[i] = below(p_.position[i]) ? 0 : 1;
   const std::vector<std::int64_t> new_index = p_.compact(keep);
   pairs_.remap(new_index, p_.size(), true);
   wall_pairs_.remap(new_index, p_.size(), false);

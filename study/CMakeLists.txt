@@ -1,1 +1,16 @@
-# placeholder, filled below
+# The study layer: test configurations, size distributions, the virtual AOR test, outputs and the
+# repose command line.
+add_library(repose_study
+  aor_measure.cpp
+  aor_output.cpp
+  aor_test.cpp
+  atomic_file.cpp
+  packing.cpp
+  psd.cpp
+  test_config.cpp)
+target_include_directories(repose_study PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(repose_study PUBLIC repose_engine GSL::gsl tomlplusplus::tomlplusplus
+                      PRIVATE repose_warnings)
+
+add_executable(repose main.cpp)
+target_link_libraries(repose PRIVATE repose_study CLI11::CLI11 repose_warnings)

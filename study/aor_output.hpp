@@ -1,0 +1,31 @@
+// Per-run outputs of the AOR test: result.csv, profile.csv, pile.svg and the VTK time series.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/world.hpp"
+#include "study/aor_test.hpp"
+
+namespace repose::study {
+
+// The columns of result.csv, in order.
+std::vector<std::string> result_columns();
+// The header and data row of result.csv for a finished run.
+std::string result_csv(const AorResult& result, const TestConfig& config);
+std::string profile_csv(const HeapMeasurement& heap);
+std::string pile_svg(const AorResult& result, const TestConfig& config);
+
+// A VTK time series ParaView opens: DIR/vtk/frame_NNNNNN.vtp (positions, radius, velocity, id)
+// and DIR/vtk/series.pvd listing them with their times.
+class VtkSeries {
+ public:
+  explicit VtkSeries(std::string directory);
+  void write_frame(const engine::World& world);
+
+ private:
+  std::string directory_;
+  std::vector<std::pair<double, std::string>> frames_;
+};
+
+}  // namespace repose::study

@@ -1,0 +1,233 @@
+#include "study/aor_test.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "engine/mass_model.hpp"
+#include "study/packing.hpp"
+
+namespace repose::study {
+
+const char* to_string(AorPhase phase) {
+  switch (phase) {
+    case AorPhase::fill: return "fill";
+    case AorPhase::settle: return "settle";
+    case AorPhase::lift: return "lift";
+    case AorPhase::rest: return "rest";
+    case AorPhase::measure: return "measure";
+  }
+  return "?";
+}
+
+double bond_number(const MaterialConfig& material, double gravity_m_s2, double diameter_m) {
+  const engine::ContactModelDef& c = material.contact;
+  // eq. 8: two equal particles at contact, F = Q d / (24 Z0^2).
+  const double vdw = c.hamaker_j * diameter_m / (24 * c.min_separation_m * c.min_separation_m);
+  const double mass = engine::mass_properties(material.mass_model, 0.5 * diameter_m,
+                                              material.density_kg_m3, material.thickness_m)
+                          .mass_kg;
+  return vdw / (mass * gravity_m_s2);
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Deposits disks into the cylinder up to the fill height. Deterministic for a seed: the sample is
+// redrawn from the start with a larger count if the first estimate falls short.
+std::vector<DepositedDisk> fill_cylinder(const TestConfig& config, unsigned long seed) {
+  const double d_mean = target_summary(config.psd).number_mean_m;
+  const double width = config.test.cylinder_diameter_m;
+  const double fill = config.test.fill_height();
+  double estimate = 1.3 * width * fill / (0.25 * std::numbers::pi * d_mean * d_mean);
+  for (int attempt = 0; attempt < 8; ++attempt, estimate *= 1.5) {
+    PsdSampler sampler(config.psd, seed);
+    std::vector<double> radii(static_cast<std::size_t>(estimate) + 16);
+    for (double& r : radii) r = 0.5 * sampler.next_diameter_m();
+    std::vector<DepositedDisk> deposit = ballistic_deposition(
+        radii, -0.5 * width, 0.5 * width, 0.0, [&sampler] { return sampler.uniform01(); });
+    double top = 0;
+    for (const DepositedDisk& d : deposit) top = std::max(top, d.position.y() + d.radius_m);
+    if (top < fill) continue;
+    std::erase_if(deposit,
+                  [fill](const DepositedDisk& d) { return d.position.y() + d.radius_m > fill; });
+    return deposit;
+  }
+  throw ConfigError(config.where("test.fill_height") + " could not be reached by deposition");
+}
+
+engine::WorldDef world_definition(const TestConfig& config,
+                                  const std::vector<DepositedDisk>& deposit, double d_max) {
+  engine::WorldDef def;
+  def.mass_model = config.material.mass_model;
+  def.thickness_m = config.material.thickness_m;
+  def.gravity = engine::Vec(0, -config.solver.gravity_m_s2);
+  def.contact = config.material.contact;
+  def.damping = config.material.damping;
+  def.time_step_s = config.solver.time_step_s;
+  def.time_step_safety = config.solver.time_step_safety;
+  def.deletion_height_m = -d_max;
+  const double half_l = 0.5 * config.test.plate_width_m;
+  const double half_d = 0.5 * config.test.cylinder_diameter_m;
+  const double h = config.test.cylinder_height_m;
+  def.walls = {{"plate", engine::Vec(-half_l, 0), engine::Vec(half_l, 0), engine::Vec(0, 0)},
+               {"cylinder_left", engine::Vec(-half_d, 0), engine::Vec(-half_d, h), engine::Vec(0, 0)},
+               {"cylinder_right", engine::Vec(half_d, 0), engine::Vec(half_d, h), engine::Vec(0, 0)}};
+  for (const DepositedDisk& d : deposit) {
+    engine::ParticleDef p;
+    p.position = d.position;
+    p.radius_m = d.radius_m;
+    p.density_kg_m3 = config.material.density_kg_m3;
+    def.particles.push_back(p);
+  }
+  return def;
+}
+
+std::string engine_key(const std::string& field) {
+  if (field == "time_step_s") return "solver.time_step";
+  if (field == "time_step_safety") return "solver.time_step_safety";
+  return field;
+}
+
+class PhaseRunner {
+ public:
+  PhaseRunner(engine::World& world, const TestConfig& config, const AorOptions& options)
+      : world_(world), config_(config), options_(options) {}
+
+  // Steps until done() holds at a check, or the phase has lasted limit_s of simulated time.
+  // Returns whether done() held.
+  template <class Done, class Eta>
+  bool run(AorPhase phase, double limit_s, Done done, Eta eta_sim_s) {
+    const double start = world_.time_s();
+    const auto steps_per_check = std::max<std::int64_t>(
+        1, static_cast<std::int64_t>(config_.solver.check_interval_s / world_.time_step_s()));
+    for (;;) {
+      const auto wall_start = Clock::now();
+      for (std::int64_t s = 0; s < steps_per_check; ++s) {
+        world_.step();
+        if (options_.frame && options_.frame_every > 0 &&
+            world_.step_count() % options_.frame_every == 0) {
+          options_.frame(world_);
+        }
+      }
+      const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
+      const double steps_per_second = static_cast<double>(steps_per_check) / std::max(wall, 1e-9);
+      const double elapsed = world_.time_s() - start;
+      if (options_.progress) {
+        const double sim_left = std::min(limit_s - elapsed, eta_sim_s());
+        const double sim_per_wall = steps_per_second * world_.time_step_s();
+        options_.progress({phase, world_.time_s(), world_.particle_count(), steps_per_second,
+                           std::max(0.0, sim_left) / sim_per_wall});
+      }
+      if (done()) return true;
+      if (elapsed >= limit_s) return false;
+    }
+  }
+
+ private:
+  engine::World& world_;
+  const TestConfig& config_;
+  const AorOptions& options_;
+};
+
+}  // namespace
+
+AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
+  const auto wall_start = Clock::now();
+  AorResult result;
+  result.seed = config.solver.seed;
+  if (options.progress) options.progress({AorPhase::fill, 0, 0, 0, 0});
+
+  const std::vector<DepositedDisk> deposit = fill_cylinder(config, result.seed);
+  std::vector<double> diameters;
+  double d_max = 0;
+  for (const DepositedDisk& d : deposit) {
+    diameters.push_back(2 * d.radius_m);
+    d_max = std::max(d_max, 2 * d.radius_m);
+  }
+  result.sampled = summarize(diameters);
+  result.target = target_summary(config.psd);
+  result.particles_generated = deposit.size();
+  for (double d : {config.psd.min_m, result.sampled.d50_m, config.psd.max_m}) {
+    result.bond_numbers.push_back({d, bond_number(config.material, config.solver.gravity_m_s2, d)});
+  }
+
+  std::optional<engine::World> maybe_world;
+  try {
+    maybe_world.emplace(world_definition(config, deposit, d_max));
+  } catch (const engine::DefinitionError& e) {
+    std::string message = e.what();
+    message = message.substr(message.find(": ") + 2);
+    throw ConfigError(config.where(engine_key(e.field())) + " " + message);
+  }
+  engine::World& world = *maybe_world;
+  result.time_step_s = world.time_step_s();
+
+  if (options.log) {
+    std::ostream& log = *options.log;
+    log << "mass model: " << engine::to_string(config.material.mass_model);
+    if (config.material.mass_model == engine::MassModel::disk) {
+      log << " (cylinders of thickness " << config.material.thickness_m << " m)";
+    }
+    log << "\nBond number (van der Waals at contact / weight):";
+    for (const BondNumber& b : result.bond_numbers) {
+      log << "  d = " << b.diameter_m * 1e6 << " um: " << b.bond << ";";
+    }
+    log << "\nPSD " << to_string(config.psd.kind) << " (" << to_string(config.psd.effective_basis())
+        << " basis) " << config.psd.min_m * 1e6 << "-" << config.psd.max_m * 1e6
+        << " um: sampled " << result.sampled.count << ", number mean "
+        << result.sampled.number_mean_m * 1e6 << " um (target " << result.target.number_mean_m * 1e6
+        << "), D10/D50/D90 by volume " << result.sampled.d10_m * 1e6 << "/"
+        << result.sampled.d50_m * 1e6 << "/" << result.sampled.d90_m * 1e6 << " um (target "
+        << result.target.d10_m * 1e6 << "/" << result.target.d50_m * 1e6 << "/"
+        << result.target.d90_m * 1e6 << ")\ntime step " << world.time_step_s()
+        << " s (stability limit " << world.stability_limit_s() << " s)\n";
+  }
+
+  PhaseRunner runner(world, config, options);
+  const double rest_speed = config.solver.rest_speed_m_s;
+  auto at_rest = [&world, rest_speed] { return world.observe().max_speed_m_s < rest_speed; };
+  auto unknown = [] { return std::numeric_limits<double>::infinity(); };
+
+  result.settled = runner.run(AorPhase::settle, config.solver.settle_time_limit_s, at_rest, unknown);
+
+  // Lift both cylinder walls (walls 1 and 2).
+  const double speed = config.test.lift_speed_m_s;
+  world.set_wall_velocity(1, engine::Vec(0, speed));
+  world.set_wall_velocity(2, engine::Vec(0, speed));
+  auto powder_top = [&world] {
+    double top = 0;
+    const auto& p = world.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].y() + p.radius[i]);
+    return top;
+  };
+  auto clearance_left = [&] { return powder_top() + d_max - world.walls()[1].a.y(); };
+  const double lift_limit = config.solver.lift_time_limit_s > 0
+                                ? config.solver.lift_time_limit_s
+                                : 2 * config.test.cylinder_height_m / speed;
+  result.lifted = runner.run(
+      AorPhase::lift, lift_limit, [&] { return clearance_left() < 0; },
+      [&] { return std::max(0.0, clearance_left()) / speed; });
+  world.set_wall_velocity(1, engine::Vec(0, 0));
+  world.set_wall_velocity(2, engine::Vec(0, 0));
+
+  result.at_rest = runner.run(AorPhase::rest, config.solver.rest_time_limit_s, at_rest, unknown);
+
+  if (options.progress) {
+    options.progress({AorPhase::measure, world.time_s(), world.particle_count(), 0, 0});
+  }
+  const auto& p = world.particles();
+  result.position = p.position;
+  result.radius = p.radius;
+  result.heap = measure_heap(p.position, p.radius,
+                             {config.test.plate_width_m, config.measure.column_width_m,
+                              config.measure.fit_low, config.measure.fit_high});
+  result.particles_retained = p.size();
+  result.steps = world.step_count();
+  result.simulated_time_s = world.time_s();
+  result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace repose::study

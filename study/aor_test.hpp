@@ -1,0 +1,77 @@
+// The virtual angle-of-repose test: the paper's cylinder-lift procedure (section 4.1, Figure 9).
+//
+// Geometry (2D, an axial section): a plate of width L on y = 0 centred on x = 0, the cylinder's two
+// walls at x = +-D/2 from the plate up to H. The procedure:
+//   fill   - disks sampled from the PSD are deposited ballistically into the cylinder up to the
+//            fill height (no overlaps, no simulated pour: see packing.hpp);
+//   settle - the deposit settles under gravity until the fastest particle is slower than
+//            solver.rest_speed, or solver.settle_time_limit;
+//   lift   - the walls rise at V until their lower ends are a d_max above the highest particle
+//            (the powder has left them), or solver.lift_time_limit (default 2 H / V);
+//   rest   - the heap runs out until the rest criterion holds again, or solver.rest_time_limit;
+//   measure- particles that fell off the plate are deleted on the way (below y = -d_max); the
+//            contour method of aor_measure.hpp measures the heap that is left.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "engine/world.hpp"
+#include "study/aor_measure.hpp"
+#include "study/psd.hpp"
+#include "study/test_config.hpp"
+
+namespace repose::study {
+
+enum class AorPhase { fill, settle, lift, rest, measure };
+const char* to_string(AorPhase phase);
+
+struct AorProgress {
+  AorPhase phase;
+  double simulated_time_s;
+  std::size_t particles;
+  double steps_per_second;
+  double phase_eta_s;  // wall seconds left in this phase (an upper bound for settle and rest)
+};
+
+struct AorOptions {
+  std::function<void(const AorProgress&)> progress;        // called every check interval
+  std::function<void(const engine::World&)> frame;         // called every frame_every steps
+  std::int64_t frame_every = 0;
+  std::ostream* log = nullptr;  // the run's header: mass model, Bond numbers, PSD, time step
+};
+
+struct BondNumber {
+  double diameter_m;
+  double bond;  // van der Waals at contact between two equal particles / weight
+};
+
+struct AorResult {
+  HeapMeasurement heap;
+  PsdSummary sampled, target;
+  std::vector<BondNumber> bond_numbers;
+  std::size_t particles_generated = 0;
+  std::size_t particles_retained = 0;
+  std::int64_t steps = 0;
+  double simulated_time_s = 0;
+  double wall_time_s = 0;
+  double time_step_s = 0;
+  unsigned long seed = 0;
+  bool settled = false;   // rest criterion met before the lift
+  bool lifted = false;    // the walls cleared the powder within the lift time limit
+  bool at_rest = false;   // rest criterion met at the end
+  // The final heap, for outputs.
+  std::vector<engine::Vec> position;
+  std::vector<double> radius;
+};
+
+// The Bond number (eq. 8 at contact over the weight, under the mass model) for a diameter.
+double bond_number(const MaterialConfig& material, double gravity_m_s2, double diameter_m);
+
+// Runs the whole test. Throws ConfigError for a configuration the engine refuses (for example a
+// time step above the stability limit).
+AorResult run_aor_test(const TestConfig& config, const AorOptions& options = {});
+
+}  // namespace repose::study

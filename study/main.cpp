@@ -1,0 +1,151 @@
+// The repose command line.
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "study/aor_output.hpp"
+#include "study/aor_test.hpp"
+#include "study/atomic_file.hpp"
+#include "study/progress.hpp"
+#include "study/test_config.hpp"
+
+namespace {
+
+using namespace repose::study;
+
+// Exit codes (documented in --help and README.md).
+constexpr int kExitOk = 0;
+constexpr int kExitRunFailed = 1;
+constexpr int kExitBadInput = 2;
+
+int run_aor(const std::string& config_path, const std::vector<std::string>& sets,
+            std::optional<unsigned long> seed, std::string out_dir, std::int64_t vtk_every,
+            bool quiet) {
+  std::vector<Override> overrides;
+  for (const std::string& s : sets) overrides.push_back(parse_override(s));
+  if (seed) overrides.push_back({"solver.seed", std::to_string(*seed)});
+  const TestConfig config = load_test_config(config_path, overrides);
+  if (out_dir.empty()) {
+    out_dir = "results/" + std::filesystem::path(config_path).stem().string();
+  }
+  std::filesystem::create_directories(out_dir);
+  // A result.csv left from an earlier run would be mistaken for this one's.
+  std::filesystem::remove(out_dir + "/result.csv");
+
+  // The run's header (mass model, Bond numbers, PSD, time step) goes to stderr as soon as the
+  // world is built, and into DIR/log.txt.
+  struct Tee : std::streambuf {
+    std::ostringstream copy;
+    int overflow(int c) override {
+      if (c != EOF) {
+        std::cerr.put(static_cast<char>(c));
+        copy.put(static_cast<char>(c));
+      }
+      return c;
+    }
+  } tee;
+  std::ostream log(&tee);
+  AorOptions options;
+  options.log = &log;
+  ProgressPrinter printer;
+  if (!quiet) options.progress = [&printer](const AorProgress& p) { printer(p); };
+  std::optional<VtkSeries> vtk;
+  if (vtk_every > 0) {
+    vtk.emplace(out_dir + "/vtk");
+    options.frame_every = vtk_every;
+    options.frame = [&vtk](const repose::engine::World& w) { vtk->write_frame(w); };
+  }
+  std::cerr << "repose aor " << config_path << " (seed " << config.solver.seed << ") -> "
+            << out_dir << "\n";
+
+  const AorResult result = run_aor_test(config, options);
+
+  write_file_atomically(out_dir + "/config.toml",
+                        to_toml(config, "# Effective configuration of this run (" +
+                                            config_path + " with overrides)\n"));
+  write_file_atomically(out_dir + "/log.txt", tee.copy.str());
+  if (!result.heap.ok) {
+    std::cerr << "error: the heap could not be measured: " << result.heap.problem << "\n"
+              << "no result.csv was written.\n";
+    write_file_atomically(out_dir + "/profile.csv", profile_csv(result.heap));
+    return kExitRunFailed;
+  }
+  write_file_atomically(out_dir + "/profile.csv", profile_csv(result.heap));
+  write_file_atomically(out_dir + "/pile.svg", pile_svg(result, config));
+  write_file_atomically(out_dir + "/result.csv", result_csv(result, config));
+
+  std::printf(
+      "AOR %.2f deg (left %.2f, right %.2f; fit r2 %.3f / %.3f); heap height %.3f mm; "
+      "fixed-base atan(2h/L) %.2f deg\n%zu particles generated, %zu retained; %lld steps, "
+      "%.4f s simulated, %.1f s wall\n",
+      result.heap.aor_mean_deg, result.heap.left.angle_deg, result.heap.right.angle_deg,
+      result.heap.left.r2, result.heap.right.r2, result.heap.heap_height_m * 1e3,
+      result.heap.fixed_base_angle_deg, result.particles_generated, result.particles_retained,
+      static_cast<long long>(result.steps), result.simulated_time_s, result.wall_time_s);
+  if (!result.settled || !result.lifted || !result.at_rest) {
+    std::cerr << "warning:" << (result.settled ? "" : " the fill did not settle within "
+                                                      "solver.settle_time_limit;")
+              << (result.lifted ? "" : " the walls did not clear the powder within "
+                                       "solver.lift_time_limit;")
+              << (result.at_rest ? "" : " the heap was not at rest at solver.rest_time_limit;")
+              << " see the settled/lifted/at_rest columns of result.csv\n";
+  }
+  std::printf("wrote %s/result.csv, profile.csv, pile.svg\n", out_dir.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Repose: virtual angle-of-repose tests on a 2D DEM engine"};
+  app.footer(
+      "Exit codes: 0 success, 1 a run failed (nothing that looks like a result is written), "
+      "2 bad input (file, key or option).");
+  app.require_subcommand(1);
+
+  CLI::App* aor = app.add_subcommand("aor", "Run one cylinder-lift angle-of-repose test");
+  std::string config_path;
+  std::vector<std::string> sets;
+  std::optional<unsigned long> seed;
+  std::string out_dir;
+  std::int64_t vtk_every = 0;
+  bool quiet = false, defaults = false;
+  aor->add_option("config", config_path, "test configuration (TOML), e.g. designs/quick.toml");
+  aor->add_option("--set", sets, "override a key: --set material.friction=0.4 (repeatable)");
+  aor->add_option("--seed", seed, "random seed (overrides solver.seed)");
+  aor->add_option("--out", out_dir, "output directory (default results/<config name>)");
+  aor->add_option("--vtk-every", vtk_every, "write a VTK frame every N steps (ParaView: "
+                                            "DIR/vtk/series.pvd)")
+      ->check(CLI::NonNegativeNumber);
+  aor->add_flag("--quiet", quiet, "no progress lines");
+  aor->add_flag("--defaults", defaults, "print every configuration key with its default and exit");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+  try {
+    if (aor->parsed()) {
+      if (defaults) {
+        std::cout << documented_defaults();
+        return kExitOk;
+      }
+      if (config_path.empty()) {
+        std::cerr << "error: give a test configuration, e.g. repose aor designs/quick.toml\n";
+        return kExitBadInput;
+      }
+      return run_aor(config_path, sets, seed, out_dir, vtk_every, quiet);
+    }
+  } catch (const ConfigError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitRunFailed;
+  }
+  return kExitOk;
+}
