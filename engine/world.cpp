@@ -129,6 +129,24 @@ void World::delete_fallen_particles() {
   if (std::none_of(p_.position.begin(), p_.position.end(), below)) return;
   std::vector<char> keep(p_.size());
   for (std::size_t i = 0; i < p_.size(); ++i) keep[i] = below(p_.position[i]) ? 0 : 1;
+  compact(keep);
+}
+
+std::size_t World::remove_particles(const std::function<bool(std::size_t)>& remove) {
+  std::vector<char> keep(p_.size());
+  std::size_t removed = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    keep[i] = remove(i) ? 0 : 1;
+    removed += keep[i] ? 0 : 1;
+  }
+  if (removed == 0) return 0;
+  compact(keep);
+  // Forces of the remaining particles without the removed ones' contacts (no spring increment).
+  compute_forces(0.0);
+  return removed;
+}
+
+void World::compact(const std::vector<char>& keep) {
   const std::vector<std::int64_t> new_index = p_.compact(keep);
   pairs_.remap(new_index, p_.size(), true);
   wall_pairs_.remap(new_index, p_.size(), false);

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "engine/definitions.hpp"
@@ -65,6 +66,10 @@ class World {
   // Walls.
   const std::vector<Wall>& walls() const { return walls_; }
   void set_wall_velocity(std::size_t wall, const Vec& velocity_m_s);
+
+  // Removes the particles for which remove(i) is true (their contacts go with them); returns how
+  // many were removed. For procedures such as trimming a settled fill to its height.
+  std::size_t remove_particles(const std::function<bool(std::size_t)>& remove);
   const std::vector<Vec>& wall_forces() const { return wall_force_; }  // N, on each wall
 
   Observables observe() const;
@@ -78,6 +83,7 @@ class World {
  private:
   void compute_forces(double dt_s);
   void delete_fallen_particles();
+  void compact(const std::vector<char>& keep);
 
   ContactModelDef contact_;
   MassModel mass_model_;

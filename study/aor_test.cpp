@@ -34,31 +34,32 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Deposits disks into the cylinder up to the fill height. Deterministic for a seed: the sample is
+// The deposit is dense and shrinks little when it settles; the cylinder is filled this much
+// higher, settled, and trimmed to the fill height so that the fill ends level at that height.
+constexpr double kDepositOverfill = 1.1;
+
+// Deposits disks into the cylinder up to `fill` (m). Deterministic for a seed: the sample is
 // redrawn from the start with a larger count if the first estimate falls short.
-std::vector<DepositedDisk> fill_cylinder(const TestConfig& config, unsigned long seed) {
+std::vector<DepositedDisk> fill_cylinder(const TestConfig& config, unsigned long seed,
+                                         double fill) {
   const double d_mean = target_summary(config.psd).number_mean_m;
   const double width = config.test.cylinder_diameter_m;
-  const double fill = config.test.fill_height();
   double estimate = 1.3 * width * fill / (0.25 * std::numbers::pi * d_mean * d_mean);
   for (int attempt = 0; attempt < 8; ++attempt, estimate *= 1.5) {
     PsdSampler sampler(config.psd, seed);
     std::vector<double> radii(static_cast<std::size_t>(estimate) + 16);
     for (double& r : radii) r = 0.5 * sampler.next_diameter_m();
-    std::vector<DepositedDisk> deposit = ballistic_deposition(
-        radii, -0.5 * width, 0.5 * width, 0.0, [&sampler] { return sampler.uniform01(); });
-    double top = 0;
-    for (const DepositedDisk& d : deposit) top = std::max(top, d.position.y() + d.radius_m);
-    if (top < fill) continue;
-    std::erase_if(deposit,
-                  [fill](const DepositedDisk& d) { return d.position.y() + d.radius_m > fill; });
-    return deposit;
+    std::vector<DepositedDisk> deposit = drop_and_roll_deposition(
+        radii, -0.5 * width, 0.5 * width, 0.0, fill, [&sampler] { return sampler.uniform01(); });
+    // Full when the last tenth of the sample no longer fitted below the top.
+    if (10 * deposit.size() < 9 * radii.size()) return deposit;
   }
   throw ConfigError(config.where("test.fill_height") + " could not be reached by deposition");
 }
 
 engine::WorldDef world_definition(const TestConfig& config,
-                                  const std::vector<DepositedDisk>& deposit, double d_max) {
+                                  const std::vector<DepositedDisk>& deposit, double d_max,
+                                  double wall_height_m) {
   engine::WorldDef def;
   def.mass_model = config.material.mass_model;
   def.thickness_m = config.material.thickness_m;
@@ -70,7 +71,7 @@ engine::WorldDef world_definition(const TestConfig& config,
   def.deletion_height_m = -d_max;
   const double half_l = 0.5 * config.test.plate_width_m;
   const double half_d = 0.5 * config.test.cylinder_diameter_m;
-  const double h = config.test.cylinder_height_m;
+  const double h = wall_height_m;
   def.walls = {{"plate", engine::Vec(-half_l, 0), engine::Vec(half_l, 0), engine::Vec(0, 0)},
                {"cylinder_left", engine::Vec(-half_d, 0), engine::Vec(-half_d, h), engine::Vec(0, 0)},
                {"cylinder_right", engine::Vec(half_d, 0), engine::Vec(half_d, h), engine::Vec(0, 0)}};
@@ -139,23 +140,19 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   result.seed = config.solver.seed;
   if (options.progress) options.progress({AorPhase::fill, 0, 0, 0, 0});
 
-  const std::vector<DepositedDisk> deposit = fill_cylinder(config, result.seed);
-  std::vector<double> diameters;
+  const double fill = config.test.fill_height();
+  const std::vector<DepositedDisk> deposit =
+      fill_cylinder(config, result.seed, kDepositOverfill * fill);
   double d_max = 0;
-  for (const DepositedDisk& d : deposit) {
-    diameters.push_back(2 * d.radius_m);
-    d_max = std::max(d_max, 2 * d.radius_m);
-  }
-  result.sampled = summarize(diameters);
+  for (const DepositedDisk& d : deposit) d_max = std::max(d_max, 2 * d.radius_m);
   result.target = target_summary(config.psd);
-  result.particles_generated = deposit.size();
-  for (double d : {config.psd.min_m, result.sampled.d50_m, config.psd.max_m}) {
-    result.bond_numbers.push_back({d, bond_number(config.material, config.solver.gravity_m_s2, d)});
-  }
 
+  // The walls reach over the deposit while it settles (the cylinder's height plays no other part:
+  // the lift ends when the walls' lower ends clear the powder).
+  const double wall_height = std::max(config.test.cylinder_height_m, kDepositOverfill * fill);
   std::optional<engine::World> maybe_world;
   try {
-    maybe_world.emplace(world_definition(config, deposit, d_max));
+    maybe_world.emplace(world_definition(config, deposit, d_max, wall_height));
   } catch (const engine::DefinitionError& e) {
     std::string message = e.what();
     message = message.substr(message.find(": ") + 2);
@@ -164,6 +161,10 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   engine::World& world = *maybe_world;
   result.time_step_s = world.time_step_s();
 
+  // The run's header: mass model and Bond numbers (at the PSD's ends and its target D50).
+  for (double d : {config.psd.min_m, result.target.d50_m, config.psd.max_m}) {
+    result.bond_numbers.push_back({d, bond_number(config.material, config.solver.gravity_m_s2, d)});
+  }
   if (options.log) {
     std::ostream& log = *options.log;
     log << "mass model: " << engine::to_string(config.material.mass_model);
@@ -174,23 +175,44 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
     for (const BondNumber& b : result.bond_numbers) {
       log << "  d = " << b.diameter_m * 1e6 << " um: " << b.bond << ";";
     }
-    log << "\nPSD " << to_string(config.psd.kind) << " (" << to_string(config.psd.effective_basis())
-        << " basis) " << config.psd.min_m * 1e6 << "-" << config.psd.max_m * 1e6
-        << " um: sampled " << result.sampled.count << ", number mean "
-        << result.sampled.number_mean_m * 1e6 << " um (target " << result.target.number_mean_m * 1e6
-        << "), D10/D50/D90 by volume " << result.sampled.d10_m * 1e6 << "/"
-        << result.sampled.d50_m * 1e6 << "/" << result.sampled.d90_m * 1e6 << " um (target "
-        << result.target.d10_m * 1e6 << "/" << result.target.d50_m * 1e6 << "/"
-        << result.target.d90_m * 1e6 << ")\ntime step " << world.time_step_s()
-        << " s (stability limit " << world.stability_limit_s() << " s)\n";
+    log << "\ntime step " << world.time_step_s() << " s (stability limit "
+        << world.stability_limit_s() << " s); " << deposit.size() << " disks deposited\n";
   }
 
   PhaseRunner runner(world, config, options);
   const double rest_speed = config.solver.rest_speed_m_s;
   auto at_rest = [&world, rest_speed] { return world.observe().max_speed_m_s < rest_speed; };
   auto unknown = [] { return std::numeric_limits<double>::infinity(); };
-
   result.settled = runner.run(AorPhase::settle, config.solver.settle_time_limit_s, at_rest, unknown);
+  // Trim the settled fill to its height.
+  {
+    const engine::Particles& p = world.particles();
+    double top = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].y() + p.radius[i]);
+    if (top < fill) {
+      throw std::runtime_error("the settled deposit reaches only " + std::to_string(top * 1e3) +
+                               " mm, below the fill height of " + std::to_string(fill * 1e3) +
+                               " mm");
+    }
+    world.remove_particles(
+        [&p, fill](std::size_t i) { return p.position[i].y() + p.radius[i] > fill; });
+  }
+  std::vector<double> diameters;
+  for (double r : world.particles().radius) diameters.push_back(2 * r);
+  result.sampled = summarize(diameters);
+  result.particles_generated = diameters.size();
+  if (options.log) {
+    *options.log << "PSD " << to_string(config.psd.kind) << " ("
+                 << to_string(config.psd.effective_basis()) << " basis) "
+                 << config.psd.min_m * 1e6 << "-" << config.psd.max_m * 1e6 << " um, filled to "
+                 << fill * 1e3 << " mm: " << result.sampled.count << " particles, number mean "
+                 << result.sampled.number_mean_m * 1e6 << " um (target "
+                 << result.target.number_mean_m * 1e6 << "), D10/D50/D90 by volume "
+                 << result.sampled.d10_m * 1e6 << "/" << result.sampled.d50_m * 1e6 << "/"
+                 << result.sampled.d90_m * 1e6 << " um (target " << result.target.d10_m * 1e6
+                 << "/" << result.target.d50_m * 1e6 << "/" << result.target.d90_m * 1e6
+                 << ")\n";
+  }
 
   // Lift both cylinder walls (walls 1 and 2).
   const double speed = config.test.lift_speed_m_s;

@@ -2,10 +2,12 @@
 //
 // Geometry (2D, an axial section): a plate of width L on y = 0 centred on x = 0, the cylinder's two
 // walls at x = +-D/2 from the plate up to H. The procedure:
-//   fill   - disks sampled from the PSD are deposited ballistically into the cylinder up to the
-//            fill height (no overlaps, no simulated pour: see packing.hpp);
+//   fill   - disks sampled from the PSD are deposited into the cylinder by drop and roll (no
+//            overlaps, no simulated pour: see packing.hpp) up to 1.1 times the fill height (the
+//            walls reach that high while it settles);
 //   settle - the deposit settles under gravity until the fastest particle is slower than
-//            solver.rest_speed, or solver.settle_time_limit;
+//            solver.rest_speed, or solver.settle_time_limit; then particles reaching above the
+//            fill height are removed;
 //   lift   - the walls rise at V until their lower ends are a d_max above the highest particle
 //            (the powder has left them), or solver.lift_time_limit (default 2 H / V);
 //   rest   - the heap runs out until the rest criterion holds again, or solver.rest_time_limit;
