@@ -9,6 +9,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Link-time optimisation lets the contact law inline into the force loop.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT repose_ipo_supported OUTPUT repose_ipo_output)
+if(repose_ipo_supported)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+endif()
+
 option(REPOSE_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(REPOSE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(REPOSE_BUILD_BENCH "Build the Google Benchmark targets" ON)
