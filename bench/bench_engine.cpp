@@ -70,9 +70,9 @@ void BM_SettlingPacking(benchmark::State& state) {
       benchmark::Counter(particle_steps, benchmark::Counter::kIsRate);
   state.counters["contacts_per_particle"] =
       contacts / static_cast<double>(iterations) / static_cast<double>(count);
-  state.counters["ns_per_contact"] = benchmark::Counter(
-      contacts * steps_per_iteration / 1e9,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_contact"] =
+      benchmark::Counter(contacts * steps_per_iteration / 1e9,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_SettlingPacking)->Arg(3000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 

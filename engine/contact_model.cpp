@@ -10,7 +10,7 @@ namespace repose::engine {
 double normal_stiffness_from_modulus(const ContactModelDef& def, MassModel mass_model,
                                      double thickness_m, double radius_1_m, double radius_2_m) {
   const double r = std::min(radius_1_m, radius_2_m);
-  const double area = mass_model == MassModel::disk ? 2.0 * r * thickness_m  // A = 2 r t (2D)
+  const double area = mass_model == MassModel::disk ? 2.0 * r * thickness_m      // A = 2 r t (2D)
                                                     : std::numbers::pi * r * r;  // A = pi r^2
   const double length = std::isinf(radius_2_m) ? radius_1_m : radius_1_m + radius_2_m;
   return area * def.effective_modulus_pa / length;  // kn = A E* / L
@@ -27,10 +27,9 @@ bool cap_magnitude(double& value, double limit) {
 
 }  // namespace
 
-ContactResult evaluate_contact(const ContactGeometry& geometry,
-                               const ContactCoefficients& k, const ContactBody& body_1,
-                               const ContactBody& body_2, double vdw_force_n, double dt_s,
-                               ContactHistory& history) {
+ContactResult evaluate_contact(const ContactGeometry& geometry, const ContactCoefficients& k,
+                               const ContactBody& body_1, const ContactBody& body_2,
+                               double vdw_force_n, double dt_s, ContactHistory& history) {
   ContactResult result;
   const Vec& n = geometry.normal;
   const Vec t = perpendicular(n);
@@ -50,13 +49,15 @@ ContactResult evaluate_contact(const ContactGeometry& geometry,
     result.normal_spring_force_n = normal_spring;
 
     // 2. Shear: incremental spring F_s <- F_s - ks du_s plus the dashpot; Coulomb limit
-    //    |F_s| <= mu F_n. A sliding contact carries exactly mu F_n (spring at the limit, no dashpot).
+    //    |F_s| <= mu F_n. A sliding contact carries exactly mu F_n (spring at the limit, no
+    //    dashpot).
     double shear_spring = history.shear_force_n - k.ks * slip_velocity * dt_s;
     double shear_total = shear_spring - k.shear_dashpot * slip_velocity;
     if (cap_magnitude(shear_total, k.friction * normal_spring)) shear_spring = shear_total;
     history.shear_force_n = shear_spring;
 
-    // 3. Rolling resistance, eqs. 9-13: M_r^k <- M_r^k - k_r dtheta_r, dtheta_r = (w1 - w2) dt, plus
+    // 3. Rolling resistance, eqs. 9-13: M_r^k <- M_r^k - k_r dtheta_r, dtheta_r = (w1 - w2) dt,
+    // plus
     //    the viscous part of eq. 14, M_r^d = -C_r (w1 - w2); the total is limited by eq. 13,
     //    |M_r| <= mu_r Rbar F_n, and a contact rolling at the limit carries exactly that.
     const double relative_omega = body_1.omega - body_2.omega;

@@ -34,27 +34,27 @@ struct ContactHistory {
 
 // The motion of one body at the contact.
 struct ContactBody {
-  Vec velocity{0, 0};     // m/s
-  Rotation omega = 0;     // rad/s
-  double lever_m = 0;     // distance from the body's centre to the contact point
+  Vec velocity{0, 0};  // m/s
+  Rotation omega = 0;  // rad/s
+  double lever_m = 0;  // distance from the body's centre to the contact point
 };
 
 // Shared geometry, computed once per contact.
 struct ContactGeometry {
-  Vec normal{1, 0};        // unit, body 1 -> body 2
-  double overlap_m = 0;    // delta = R1 + R2 - distance (> 0 in contact); negative: the gap
+  Vec normal{1, 0};               // unit, body 1 -> body 2
+  double overlap_m = 0;           // delta = R1 + R2 - distance (> 0 in contact); negative: the gap
   double effective_radius_m = 0;  // Rbar, eq. 11: 1/Rbar = 1/R1 + 1/R2; R for a wall
 };
 
 // Per-contact coefficients, from the radii and masses of the two bodies.
 struct ContactCoefficients {
-  double kn = 0;           // N/m
-  double ks = 0;           // N/m
-  double kr = 0;           // N m/rad, eq. 10: k_r = ks Rbar^2
-  double normal_dashpot = 0;   // N s/m, 2 beta_n sqrt(m_eff kn)
-  double shear_dashpot = 0;    // N s/m, 2 beta_s sqrt(m_eff ks)
-  double rolling_dashpot = 0;  // N m s/rad, eqs. 14-15: eta_r sqrt(I_r k_r)
-  double friction = 0;     // mu
+  double kn = 0;                  // N/m
+  double ks = 0;                  // N/m
+  double kr = 0;                  // N m/rad, eq. 10: k_r = ks Rbar^2
+  double normal_dashpot = 0;      // N s/m, 2 beta_n sqrt(m_eff kn)
+  double shear_dashpot = 0;       // N s/m, 2 beta_s sqrt(m_eff ks)
+  double rolling_dashpot = 0;     // N m s/rad, eqs. 14-15: eta_r sqrt(I_r k_r)
+  double friction = 0;            // mu
   double rolling_resistance = 0;  // mu_r
 };
 
@@ -87,9 +87,8 @@ inline double van_der_waals_force(const ContactModelDef& def, double diameter_1_
 
 // Evaluates one contact over one time step dt (s), updating its history. Geometry and coefficients
 // come from the caller (World), which knows whether body 1 is a particle or a wall.
-ContactResult evaluate_contact(const ContactGeometry& geometry,
-                               const ContactCoefficients& k, const ContactBody& body_1,
-                               const ContactBody& body_2, double vdw_force_n, double dt_s,
-                               ContactHistory& history);
+ContactResult evaluate_contact(const ContactGeometry& geometry, const ContactCoefficients& k,
+                               const ContactBody& body_1, const ContactBody& body_2,
+                               double vdw_force_n, double dt_s, ContactHistory& history);
 
 }  // namespace repose::engine

@@ -6,7 +6,9 @@
 
 namespace repose::engine {
 
-const char* to_string(MassModel model) { return model == MassModel::disk ? "disk" : "sphere"; }
+const char* to_string(MassModel model) {
+  return model == MassModel::disk ? "disk" : "sphere";
+}
 
 namespace {
 
@@ -24,8 +26,8 @@ void require_finite(const std::string& field, double value) {
 void require_positive(const std::string& field, double value, const char* unit) {
   require_finite(field, value);
   if (value <= 0) {
-    throw DefinitionError(field, "must be positive (" + std::string(unit) + "), got " +
-                                     format(value));
+    throw DefinitionError(field,
+                          "must be positive (" + std::string(unit) + "), got " + format(value));
   }
 }
 
@@ -67,8 +69,8 @@ void ContactModelDef::validate() const {
     require_positive("contact.min_separation_m", min_separation_m, "m");
     require_positive("contact.vdw_cutoff_m", vdw_cutoff_m, "m");
     if (vdw_cutoff_m <= min_separation_m) {
-      throw DefinitionError("contact.vdw_cutoff_m", "must exceed min_separation_m (" +
-                                                        format(min_separation_m) + " m)");
+      throw DefinitionError("contact.vdw_cutoff_m",
+                            "must exceed min_separation_m (" + format(min_separation_m) + " m)");
     }
   }
 }
@@ -88,9 +90,9 @@ void WorldDef::validate() const {
   if (time_step_s == 0) {
     require_positive("time_step_safety", time_step_safety, "fraction of the stability limit");
     if (time_step_safety > 1) {
-      throw DefinitionError("time_step_safety",
-                            "must not exceed 1 (it multiplies the stability limit), got " +
-                                format(time_step_safety));
+      throw DefinitionError(
+          "time_step_safety",
+          "must not exceed 1 (it multiplies the stability limit), got " + format(time_step_safety));
     }
   }
   require_non_negative("neighbor_skin_m", neighbor_skin_m);

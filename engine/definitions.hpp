@@ -62,7 +62,7 @@ struct ContactModelDef {
   // van der Waals. The paper gives no value for Q, Z0 or the cutoff; these are assumptions:
   // Q of a polymer (1e-20 .. 1e-19 J), Z0 = 0.4 nm the usual minimum separation, and a cutoff at
   // 250 Z0 = 100 nm, where the force has fallen to 1.6e-5 of its contact value.
-  double hamaker_j = 6.5e-20;      // Q
+  double hamaker_j = 6.5e-20;       // Q
   double min_separation_m = 4e-10;  // Z0
   double vdw_cutoff_m = 1e-7;       // gap beyond which the attraction is zero
 
@@ -79,12 +79,12 @@ struct WallDef {
 };
 
 struct ParticleDef {
-  Vec position{0, 0};          // m
-  Vec velocity{0, 0};          // m/s
-  Rotation angle = 0;          // rad
+  Vec position{0, 0};             // m
+  Vec velocity{0, 0};             // m/s
+  Rotation angle = 0;             // rad
   Rotation angular_velocity = 0;  // rad/s
-  double radius_m = 0;         // m
-  double density_kg_m3 = 1000;  // kg/m^3
+  double radius_m = 0;            // m
+  double density_kg_m3 = 1000;    // kg/m^3
 };
 
 // Damping of the equations of motion (paper eq. 3 and PFC's local damping); both off by default.

@@ -45,8 +45,8 @@ std::size_t bucket_of(std::int64_t cx, std::int64_t cy, std::size_t mask) {
 
 // Appends row i's new entries (sorted partners in `found`) to `list`, taking the history of
 // entries that row i of `previous` already had.
-void append_row(std::size_t i, const std::vector<std::uint32_t>& found, const NeighborList& previous,
-                NeighborList& list) {
+void append_row(std::size_t i, const std::vector<std::uint32_t>& found,
+                const NeighborList& previous, NeighborList& list) {
   std::uint32_t old = 0, old_end = 0;
   if (i < previous.rows()) {
     old = previous.offsets[i];
@@ -155,7 +155,8 @@ bool NeighborSearch::needs_rebuild(const std::vector<Vec>& position,
   if (reference_position_.size() != position.size()) return true;
   double max_particle_sq = 0;
   for (std::size_t i = 0; i < position.size(); ++i) {
-    max_particle_sq = std::max(max_particle_sq, (position[i] - reference_position_[i]).squaredNorm());
+    max_particle_sq =
+        std::max(max_particle_sq, (position[i] - reference_position_[i]).squaredNorm());
   }
   const double max_particle = std::sqrt(max_particle_sq);
   double max_wall = 0;

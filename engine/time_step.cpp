@@ -12,12 +12,13 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 }
 
-SpringStiffness spring_stiffness(const ContactModelDef& c, MassModel mass_model,
-                                 double thickness_m, double radius_1_m, double radius_2_m) {
+SpringStiffness spring_stiffness(const ContactModelDef& c, MassModel mass_model, double thickness_m,
+                                 double radius_1_m, double radius_2_m) {
   if (c.stiffness_input == StiffnessInput::direct) {
     return {c.normal_stiffness_n_per_m, c.shear_stiffness_n_per_m};
   }
-  const double kn = normal_stiffness_from_modulus(c, mass_model, thickness_m, radius_1_m, radius_2_m);
+  const double kn =
+      normal_stiffness_from_modulus(c, mass_model, thickness_m, radius_1_m, radius_2_m);
   return {kn, kn / c.stiffness_ratio};
 }
 
@@ -31,13 +32,13 @@ StabilityLimit stability_limit(const WorldDef& def) {
     SpringStiffness k =
         spring_stiffness(def.contact, *def.mass_model, def.thickness_m, p.radius_m, p.radius_m);
     if (!def.walls.empty()) {
-      const SpringStiffness kw = spring_stiffness(def.contact, *def.mass_model, def.thickness_m,
-                                                  p.radius_m, kInfinity);
+      const SpringStiffness kw =
+          spring_stiffness(def.contact, *def.mass_model, def.thickness_m, p.radius_m, kInfinity);
       k = {std::max(k.kn, kw.kn), std::max(k.ks, kw.ks)};
     }
     const double r2 = p.radius_m * p.radius_m;
-    const double omega_sq = std::max(k.kn / mp.mass_kg,
-                                     k.ks * (1.0 / mp.mass_kg + r2 / mp.inertia_kg_m2));
+    const double omega_sq =
+        std::max(k.kn / mp.mass_kg, k.ks * (1.0 / mp.mass_kg + r2 / mp.inertia_kg_m2));
     const double dt = 1.0 / std::sqrt(omega_sq);
     if (dt < limit.time_step_s) limit = {dt, p.radius_m};
   }

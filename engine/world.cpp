@@ -41,12 +41,12 @@ World::World(const WorldDef& def)
   stability_limit_ = limit.time_step_s;
   if (def.time_step_s > 0) {
     if (def.time_step_s > stability_limit_) {
-      throw DefinitionError(
-          "time_step_s",
-          seconds(def.time_step_s) + " is above the stability limit " + seconds(stability_limit_) +
-              " (sqrt(m/k) of the lightest, stiffest contact, particle radius " +
-              std::to_string(limit.critical_radius_m) + " m); use at most that, or leave it 0 for " +
-              "the automatic step");
+      throw DefinitionError("time_step_s",
+                            seconds(def.time_step_s) + " is above the stability limit " +
+                                seconds(stability_limit_) +
+                                " (sqrt(m/k) of the lightest, stiffest contact, particle radius " +
+                                std::to_string(limit.critical_radius_m) +
+                                " m); use at most that, or leave it 0 for " + "the automatic step");
     }
     dt_ = def.time_step_s;
   } else {
@@ -59,14 +59,14 @@ World::World(const WorldDef& def)
 
   double r_min = kInfinity;
   for (const ParticleDef& pd : def.particles) r_min = std::min(r_min, pd.radius_m);
-  const double skin = def.neighbor_skin_m > 0 ? def.neighbor_skin_m
-                                              : (std::isinf(r_min) ? 0.0 : 0.2 * r_min);
+  const double skin =
+      def.neighbor_skin_m > 0 ? def.neighbor_skin_m : (std::isinf(r_min) ? 0.0 : 0.2 * r_min);
   search_ = NeighborSearch(reach_m_, skin);
 
   for (std::size_t i = 0; i < def.particles.size(); ++i) {
     const ParticleDef& pd = def.particles[i];
-    const MassProperties mp = mass_properties(mass_model_, pd.radius_m, pd.density_kg_m3,
-                                              thickness_m_);
+    const MassProperties mp =
+        mass_properties(mass_model_, pd.radius_m, pd.density_kg_m3, thickness_m_);
     p_.position.push_back(pd.position);
     p_.velocity.push_back(pd.velocity);
     p_.angle.push_back(pd.angle);
@@ -204,9 +204,8 @@ void World::compute_forces(double dt_s) {
         b2.lever_m = rj - 0.5 * g.overlap_m;
         if (c.rolling_damping_ratio > 0) {
           // eq. 16: I_r = 1 / (1/(I1 + m1 r1^2) + 1/(I2 + m2 r2^2)); eq. 15: C = sqrt(I_r k_r)
-          const double inertia_r =
-              1.0 / (1.0 / (p_.inertia[i] + p_.mass[i] * ri * ri) +
-                     1.0 / (p_.inertia[j] + p_.mass[j] * rj * rj));
+          const double inertia_r = 1.0 / (1.0 / (p_.inertia[i] + p_.mass[i] * ri * ri) +
+                                          1.0 / (p_.inertia[j] + p_.mass[j] * rj * rj));
           k.rolling_dashpot = c.rolling_damping_ratio * std::sqrt(inertia_r * k.kr);  // eq. 14
         }
         k.friction = c.friction;
@@ -258,8 +257,8 @@ void World::compute_forces(double dt_s) {
         k.normal_dashpot = 2.0 * c.normal_damping_ratio * std::sqrt(m_eff * s.kn);
         k.shear_dashpot = 2.0 * c.shear_damping_ratio * std::sqrt(m_eff * s.ks);
         // eq. 16 with a wall of infinite inertia: I_r = I + m r^2.
-        k.rolling_dashpot = c.rolling_damping_ratio *
-                            std::sqrt((p_.inertia[i] + p_.mass[i] * ri * ri) * k.kr);
+        k.rolling_dashpot =
+            c.rolling_damping_ratio * std::sqrt((p_.inertia[i] + p_.mass[i] * ri * ri) * k.kr);
         k.friction = c.wall_friction;
         k.rolling_resistance = c.wall_rolling_resistance;
         b2.lever_m = dist;
@@ -305,8 +304,7 @@ Observables World::observe() const {
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const double v2 = p_.velocity[i].squaredNorm();
     o.kinetic_translational_j += 0.5 * p_.mass[i] * v2;
-    o.kinetic_rotational_j +=
-        0.5 * p_.inertia[i] * p_.angular_velocity[i] * p_.angular_velocity[i];
+    o.kinetic_rotational_j += 0.5 * p_.inertia[i] * p_.angular_velocity[i] * p_.angular_velocity[i];
     o.gravitational_potential_j -= p_.mass[i] * gravity_.dot(p_.position[i]);
     const double speed = std::sqrt(v2);
     o.max_speed_m_s = std::max(o.max_speed_m_s, speed);
@@ -322,8 +320,7 @@ std::vector<ContactRecord> World::contacts() const {
   for (std::size_t i = 0; i < p_.size(); ++i) {
     for (std::uint32_t e = pairs_.offsets[i]; e < pairs_.offsets[i + 1]; ++e) {
       const std::uint32_t j = pairs_.partner[e];
-      const double overlap =
-          p_.radius[i] + p_.radius[j] - (p_.position[j] - p_.position[i]).norm();
+      const double overlap = p_.radius[i] + p_.radius[j] - (p_.position[j] - p_.position[i]).norm();
       if (overlap > 0) out.push_back({j, static_cast<std::int64_t>(i), overlap});
     }
     for (std::uint32_t e = wall_pairs_.offsets[i]; e < wall_pairs_.offsets[i + 1]; ++e) {

@@ -24,13 +24,13 @@
 namespace repose::engine {
 
 struct Observables {
-  double kinetic_translational_j = 0;  // sum 1/2 m v^2
-  double kinetic_rotational_j = 0;     // sum 1/2 I omega^2
+  double kinetic_translational_j = 0;    // sum 1/2 m v^2
+  double kinetic_rotational_j = 0;       // sum 1/2 I omega^2
   double gravitational_potential_j = 0;  // sum -m g.x (zero at the origin)
-  double elastic_energy_j = 0;         // normal, shear and rolling springs, at the last force pass
+  double elastic_energy_j = 0;  // normal, shear and rolling springs, at the last force pass
   double max_speed_m_s = 0;
   double mean_speed_m_s = 0;
-  std::size_t contact_count = 0;       // touching particle-particle and particle-wall contacts
+  std::size_t contact_count = 0;  // touching particle-particle and particle-wall contacts
   std::size_t particle_count = 0;
 
   double kinetic_j() const { return kinetic_translational_j + kinetic_rotational_j; }

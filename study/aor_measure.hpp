@@ -40,8 +40,8 @@ struct HeapMeasurement {
 };
 
 struct MeasureSettings {
-  double plate_width_m;    // L, the plate spans [-L/2, L/2] at y = 0
-  double column_width_m;   // 0: 2 d_max of the particles given
+  double plate_width_m;   // L, the plate spans [-L/2, L/2] at y = 0
+  double column_width_m;  // 0: 2 d_max of the particles given
   double fit_low = 0.15;
   double fit_high = 0.85;
 };

@@ -20,43 +20,58 @@ std::string g(double v) {
 }  // namespace
 
 std::vector<std::string> result_columns() {
-  return {"aor_mean_deg",      "aor_left_deg",        "aor_right_deg",
-          "fit_r2",            "fit_r2_left",         "fit_r2_right",
-          "heap_height_m",     "fixed_base_angle_deg", "particles_generated",
-          "particles_retained", "steps",              "simulated_time_s",
-          "wall_time_s",       "seed",                "time_step_s",
-          "mass_model",        "psd_kind",            "psd_number_mean_m",
-          "psd_d10_m",         "psd_d50_m",           "psd_d90_m",
-          "settled",           "lifted",              "at_rest"};
+  return {"aor_mean_deg",
+          "aor_left_deg",
+          "aor_right_deg",
+          "fit_r2",
+          "fit_r2_left",
+          "fit_r2_right",
+          "heap_height_m",
+          "fixed_base_angle_deg",
+          "particles_generated",
+          "particles_retained",
+          "steps",
+          "simulated_time_s",
+          "wall_time_s",
+          "seed",
+          "time_step_s",
+          "mass_model",
+          "psd_kind",
+          "psd_number_mean_m",
+          "psd_d10_m",
+          "psd_d50_m",
+          "psd_d90_m",
+          "settled",
+          "lifted",
+          "at_rest"};
 }
 
 std::string result_csv(const AorResult& r, const TestConfig& config) {
   const HeapMeasurement& h = r.heap;
-  const std::vector<std::string> values = {
-      g(h.aor_mean_deg),
-      g(h.left.angle_deg),
-      g(h.right.angle_deg),
-      g(std::min(h.left.r2, h.right.r2)),
-      g(h.left.r2),
-      g(h.right.r2),
-      g(h.heap_height_m),
-      g(h.fixed_base_angle_deg),
-      std::to_string(r.particles_generated),
-      std::to_string(r.particles_retained),
-      std::to_string(r.steps),
-      g(r.simulated_time_s),
-      g(r.wall_time_s),
-      std::to_string(r.seed),
-      g(r.time_step_s),
-      engine::to_string(config.material.mass_model),
-      to_string(config.psd.kind),
-      g(r.sampled.number_mean_m),
-      g(r.sampled.d10_m),
-      g(r.sampled.d50_m),
-      g(r.sampled.d90_m),
-      r.settled ? "1" : "0",
-      r.lifted ? "1" : "0",
-      r.at_rest ? "1" : "0"};
+  const std::vector<std::string> values = {g(h.aor_mean_deg),
+                                           g(h.left.angle_deg),
+                                           g(h.right.angle_deg),
+                                           g(std::min(h.left.r2, h.right.r2)),
+                                           g(h.left.r2),
+                                           g(h.right.r2),
+                                           g(h.heap_height_m),
+                                           g(h.fixed_base_angle_deg),
+                                           std::to_string(r.particles_generated),
+                                           std::to_string(r.particles_retained),
+                                           std::to_string(r.steps),
+                                           g(r.simulated_time_s),
+                                           g(r.wall_time_s),
+                                           std::to_string(r.seed),
+                                           g(r.time_step_s),
+                                           engine::to_string(config.material.mass_model),
+                                           to_string(config.psd.kind),
+                                           g(r.sampled.number_mean_m),
+                                           g(r.sampled.d10_m),
+                                           g(r.sampled.d50_m),
+                                           g(r.sampled.d90_m),
+                                           r.settled ? "1" : "0",
+                                           r.lifted ? "1" : "0",
+                                           r.at_rest ? "1" : "0"};
   std::string header, row;
   const std::vector<std::string> columns = result_columns();
   for (std::size_t k = 0; k < columns.size(); ++k) {
@@ -91,8 +106,8 @@ std::string pile_svg(const AorResult& r, const TestConfig& config) {
     << "stroke-width='0.3'>\n";
   for (std::size_t i = 0; i < r.position.size(); ++i) {
     if (r.position[i].y() > top) continue;
-    s << "<circle cx='" << g(X(r.position[i].x())) << "' cy='" << g(Y(r.position[i].y()))
-      << "' r='" << g(r.radius[i] * px_per_m) << "'/>\n";
+    s << "<circle cx='" << g(X(r.position[i].x())) << "' cy='" << g(Y(r.position[i].y())) << "' r='"
+      << g(r.radius[i] * px_per_m) << "'/>\n";
   }
   s << "</g>\n<polyline fill='none' stroke='#1f4fa8' stroke-width='1.5' points='";
   for (const ContourColumn& c : r.heap.contour) s << g(X(c.x_m)) << "," << g(Y(c.height_m)) << " ";

@@ -11,11 +11,16 @@ namespace repose::study {
 
 const char* to_string(AorPhase phase) {
   switch (phase) {
-    case AorPhase::fill: return "fill";
-    case AorPhase::settle: return "settle";
-    case AorPhase::lift: return "lift";
-    case AorPhase::rest: return "rest";
-    case AorPhase::measure: return "measure";
+    case AorPhase::fill:
+      return "fill";
+    case AorPhase::settle:
+      return "settle";
+    case AorPhase::lift:
+      return "lift";
+    case AorPhase::rest:
+      return "rest";
+    case AorPhase::measure:
+      return "measure";
   }
   return "?";
 }
@@ -72,9 +77,10 @@ engine::WorldDef world_definition(const TestConfig& config,
   const double half_l = 0.5 * config.test.plate_width_m;
   const double half_d = 0.5 * config.test.cylinder_diameter_m;
   const double h = wall_height_m;
-  def.walls = {{"plate", engine::Vec(-half_l, 0), engine::Vec(half_l, 0), engine::Vec(0, 0)},
-               {"cylinder_left", engine::Vec(-half_d, 0), engine::Vec(-half_d, h), engine::Vec(0, 0)},
-               {"cylinder_right", engine::Vec(half_d, 0), engine::Vec(half_d, h), engine::Vec(0, 0)}};
+  def.walls = {
+      {"plate", engine::Vec(-half_l, 0), engine::Vec(half_l, 0), engine::Vec(0, 0)},
+      {"cylinder_left", engine::Vec(-half_d, 0), engine::Vec(-half_d, h), engine::Vec(0, 0)},
+      {"cylinder_right", engine::Vec(half_d, 0), engine::Vec(half_d, h), engine::Vec(0, 0)}};
   for (const DepositedDisk& d : deposit) {
     engine::ParticleDef p;
     p.position = d.position;
@@ -183,7 +189,8 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   const double rest_speed = config.solver.rest_speed_m_s;
   auto at_rest = [&world, rest_speed] { return world.observe().max_speed_m_s < rest_speed; };
   auto unknown = [] { return std::numeric_limits<double>::infinity(); };
-  result.settled = runner.run(AorPhase::settle, config.solver.settle_time_limit_s, at_rest, unknown);
+  result.settled =
+      runner.run(AorPhase::settle, config.solver.settle_time_limit_s, at_rest, unknown);
   // Trim the settled fill to its height.
   {
     const engine::Particles& p = world.particles();
@@ -203,15 +210,14 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   result.particles_generated = diameters.size();
   if (options.log) {
     *options.log << "PSD " << to_string(config.psd.kind) << " ("
-                 << to_string(config.psd.effective_basis()) << " basis) "
-                 << config.psd.min_m * 1e6 << "-" << config.psd.max_m * 1e6 << " um, filled to "
-                 << fill * 1e3 << " mm: " << result.sampled.count << " particles, number mean "
+                 << to_string(config.psd.effective_basis()) << " basis) " << config.psd.min_m * 1e6
+                 << "-" << config.psd.max_m * 1e6 << " um, filled to " << fill * 1e3
+                 << " mm: " << result.sampled.count << " particles, number mean "
                  << result.sampled.number_mean_m * 1e6 << " um (target "
                  << result.target.number_mean_m * 1e6 << "), D10/D50/D90 by volume "
                  << result.sampled.d10_m * 1e6 << "/" << result.sampled.d50_m * 1e6 << "/"
-                 << result.sampled.d90_m * 1e6 << " um (target " << result.target.d10_m * 1e6
-                 << "/" << result.target.d50_m * 1e6 << "/" << result.target.d90_m * 1e6
-                 << ")\n";
+                 << result.sampled.d90_m * 1e6 << " um (target " << result.target.d10_m * 1e6 << "/"
+                 << result.target.d50_m * 1e6 << "/" << result.target.d90_m * 1e6 << ")\n";
   }
 
   // Lift both cylinder walls (walls 1 and 2).

@@ -39,8 +39,8 @@ struct AorProgress {
 };
 
 struct AorOptions {
-  std::function<void(const AorProgress&)> progress;        // called every check interval
-  std::function<void(const engine::World&)> frame;         // called every frame_every steps
+  std::function<void(const AorProgress&)> progress;  // called every check interval
+  std::function<void(const engine::World&)> frame;   // called every frame_every steps
   std::int64_t frame_every = 0;
   std::ostream* log = nullptr;  // the run's header: mass model, Bond numbers, PSD, time step
 };
@@ -61,9 +61,9 @@ struct AorResult {
   double wall_time_s = 0;
   double time_step_s = 0;
   unsigned long seed = 0;
-  bool settled = false;   // rest criterion met before the lift
-  bool lifted = false;    // the walls cleared the powder within the lift time limit
-  bool at_rest = false;   // rest criterion met at the end
+  bool settled = false;  // rest criterion met before the lift
+  bool lifted = false;   // the walls cleared the powder within the lift time limit
+  bool at_rest = false;  // rest criterion met at the end
   // The final heap, for outputs.
   std::vector<engine::Vec> position;
   std::vector<double> radius;

@@ -1,6 +1,5 @@
 // The repose command line.
 #include <CLI/CLI.hpp>
-
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -57,14 +56,14 @@ int run_aor(const std::string& config_path, const std::vector<std::string>& sets
     options.frame_every = vtk_every;
     options.frame = [&vtk](const repose::engine::World& w) { vtk->write_frame(w); };
   }
-  std::cerr << "repose aor " << config_path << " (seed " << config.solver.seed << ") -> "
-            << out_dir << "\n";
+  std::cerr << "repose aor " << config_path << " (seed " << config.solver.seed << ") -> " << out_dir
+            << "\n";
 
   const AorResult result = run_aor_test(config, options);
 
   write_file_atomically(out_dir + "/config.toml",
-                        to_toml(config, "# Effective configuration of this run (" +
-                                            config_path + " with overrides)\n"));
+                        to_toml(config, "# Effective configuration of this run (" + config_path +
+                                            " with overrides)\n"));
   write_file_atomically(out_dir + "/log.txt", tee.copy.str());
   if (!result.heap.ok) {
     std::cerr << "error: the heap could not be measured: " << result.heap.problem << "\n"
@@ -85,10 +84,13 @@ int run_aor(const std::string& config_path, const std::vector<std::string>& sets
       result.heap.fixed_base_angle_deg, result.particles_generated, result.particles_retained,
       static_cast<long long>(result.steps), result.simulated_time_s, result.wall_time_s);
   if (!result.settled || !result.lifted || !result.at_rest) {
-    std::cerr << "warning:" << (result.settled ? "" : " the fill did not settle within "
-                                                      "solver.settle_time_limit;")
-              << (result.lifted ? "" : " the walls did not clear the powder within "
-                                       "solver.lift_time_limit;")
+    std::cerr << "warning:"
+              << (result.settled ? ""
+                                 : " the fill did not settle within "
+                                   "solver.settle_time_limit;")
+              << (result.lifted ? ""
+                                : " the walls did not clear the powder within "
+                                  "solver.lift_time_limit;")
               << (result.at_rest ? "" : " the heap was not at rest at solver.rest_time_limit;")
               << " see the settled/lifted/at_rest columns of result.csv\n";
   }
@@ -113,11 +115,13 @@ int main(int argc, char** argv) {
   std::int64_t vtk_every = 0;
   bool quiet = false, defaults = false;
   aor->add_option("config", config_path, "test configuration (TOML), e.g. designs/quick.toml");
-  aor->add_option("--set", sets, "override a key: --set material.friction=0.4 (repeatable)");
+  aor->add_option("--set", sets, "override a key: --set material.friction=0.4 (repeatable)")
+      ->allow_extra_args(false);
   aor->add_option("--seed", seed, "random seed (overrides solver.seed)");
   aor->add_option("--out", out_dir, "output directory (default results/<config name>)");
-  aor->add_option("--vtk-every", vtk_every, "write a VTK frame every N steps (ParaView: "
-                                            "DIR/vtk/series.pvd)")
+  aor->add_option("--vtk-every", vtk_every,
+                  "write a VTK frame every N steps (ParaView: "
+                  "DIR/vtk/series.pvd)")
       ->check(CLI::NonNegativeNumber);
   aor->add_flag("--quiet", quiet, "no progress lines");
   aor->add_flag("--defaults", defaults, "print every configuration key with its default and exit");

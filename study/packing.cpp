@@ -18,7 +18,8 @@ constexpr double kPi = std::numbers::pi;
 class ColumnIndex {
  public:
   ColumnIndex(double x_min, double x_max, double r_max)
-      : x_min_(x_min), width_(2 * r_max),
+      : x_min_(x_min),
+        width_(2 * r_max),
         columns_(static_cast<std::size_t>(std::max(1.0, std::ceil((x_max - x_min) / width_)))) {}
   void add(double x, std::size_t index) { columns_[column(x)].push_back(index); }
   template <class F>
@@ -48,9 +49,8 @@ double sweep(double from, double to, double sign) {
 
 }  // namespace
 
-std::vector<DepositedDisk> drop_and_roll_deposition(const std::vector<double>& radii,
-                                                    double x_min, double x_max, double floor_y,
-                                                    double top_y,
+std::vector<DepositedDisk> drop_and_roll_deposition(const std::vector<double>& radii, double x_min,
+                                                    double x_max, double floor_y, double top_y,
                                                     const std::function<double()>& uniform01) {
   std::vector<DepositedDisk> out;
   if (radii.empty()) return out;
@@ -95,7 +95,7 @@ std::vector<DepositedDisk> drop_and_roll_deposition(const std::vector<double>& r
       const double arm = r + out[*support].radius_m;
       const double start = std::atan2(c.y() - centre.y(), c.x() - centre.x());
       const double sign = c.x() < centre.x() ? +1.0 : -1.0;  // left: counter-clockwise
-      const double end = sign > 0 ? kPi : 0.0;                // the support's equator
+      const double end = sign > 0 ? kPi : 0.0;               // the support's equator
       const double path = sweep(start, end, sign);
       double best = path;
       enum { fall_off, on_disk, on_wall, on_floor } event = fall_off;
@@ -108,19 +108,18 @@ std::vector<DepositedDisk> drop_and_roll_deposition(const std::vector<double>& r
           other = k;
         }
       };
-      index.for_each_near(centre.x() - arm - r - r_max, centre.x() + arm + r + r_max,
-                          [&](std::size_t j) {
-                            if (j == *support) return;
-                            const Vec to = out[j].position - centre;
-                            const double d = to.norm(), reach = r + out[j].radius_m;
-                            if (d >= arm + reach || d <= std::abs(arm - reach)) return;
-                            const double phi = std::atan2(to.y(), to.x());
-                            const double alpha = std::acos(
-                                std::clamp((arm * arm + d * d - reach * reach) / (2 * arm * d),
-                                           -1.0, 1.0));
-                            consider(phi + alpha, on_disk, j);
-                            consider(phi - alpha, on_disk, j);
-                          });
+      index.for_each_near(
+          centre.x() - arm - r - r_max, centre.x() + arm + r + r_max, [&](std::size_t j) {
+            if (j == *support) return;
+            const Vec to = out[j].position - centre;
+            const double d = to.norm(), reach = r + out[j].radius_m;
+            if (d >= arm + reach || d <= std::abs(arm - reach)) return;
+            const double phi = std::atan2(to.y(), to.x());
+            const double alpha = std::acos(
+                std::clamp((arm * arm + d * d - reach * reach) / (2 * arm * d), -1.0, 1.0));
+            consider(phi + alpha, on_disk, j);
+            consider(phi - alpha, on_disk, j);
+          });
       const double wall_x = sign > 0 ? x_min + r : x_max - r;
       const double cos_wall = (wall_x - centre.x()) / arm;
       if (std::abs(cos_wall) <= 1) consider(std::acos(cos_wall), on_wall, 0);

@@ -2,11 +2,11 @@
 // lines otherwise (logs, CI).
 #pragma once
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <string>
-
-#include <unistd.h>
 
 #include "study/aor_test.hpp"
 

@@ -11,16 +11,23 @@ namespace repose::study {
 
 const char* to_string(PsdKind kind) {
   switch (kind) {
-    case PsdKind::uniform: return "uniform";
-    case PsdKind::gaussian: return "gaussian";
-    case PsdKind::lognormal: return "lognormal";
-    case PsdKind::rosin_rammler: return "rosin_rammler";
-    case PsdKind::table: return "table";
+    case PsdKind::uniform:
+      return "uniform";
+    case PsdKind::gaussian:
+      return "gaussian";
+    case PsdKind::lognormal:
+      return "lognormal";
+    case PsdKind::rosin_rammler:
+      return "rosin_rammler";
+    case PsdKind::table:
+      return "table";
   }
   return "?";
 }
 
-const char* to_string(PsdBasis basis) { return basis == PsdBasis::number ? "number" : "volume"; }
+const char* to_string(PsdBasis basis) {
+  return basis == PsdBasis::number ? "number" : "volume";
+}
 
 PsdBasis PsdDef::effective_basis() const {
   if (basis_given) return basis;
@@ -35,7 +42,9 @@ void fail(const std::string& key, const std::string& message) {
   throw std::invalid_argument(key + " " + message);
 }
 
-double or_default(double value, double fallback) { return value > 0 ? value : fallback; }
+double or_default(double value, double fallback) {
+  return value > 0 ? value : fallback;
+}
 
 // Resolved parameters of each kind (defaults filled in).
 struct Resolved {
@@ -89,9 +98,13 @@ PsdSampler::PsdSampler(const PsdDef& def, unsigned long seed)
   gsl_rng_set(rng_, seed);
 }
 
-PsdSampler::~PsdSampler() { gsl_rng_free(rng_); }
+PsdSampler::~PsdSampler() {
+  gsl_rng_free(rng_);
+}
 
-double PsdSampler::uniform01() { return gsl_rng_uniform(rng_); }
+double PsdSampler::uniform01() {
+  return gsl_rng_uniform(rng_);
+}
 
 // Cumulative fraction of the table at diameter d (linear between rows, 0 below, 1 above).
 static double table_cdf(const PsdDef& def, double d) {
@@ -108,10 +121,14 @@ static double table_cdf(const PsdDef& def, double d) {
 double PsdSampler::density_on_own_basis(double d) const {
   const Resolved r = resolve(def_);
   switch (def_.kind) {
-    case PsdKind::uniform: return 1.0;
-    case PsdKind::gaussian: return gsl_ran_gaussian_pdf(d - r.mean, r.sigma);
-    case PsdKind::lognormal: return gsl_ran_lognormal_pdf(d, std::log(r.median), std::log(r.gsd));
-    case PsdKind::rosin_rammler: return gsl_ran_weibull_pdf(d, r.d63, r.spread);
+    case PsdKind::uniform:
+      return 1.0;
+    case PsdKind::gaussian:
+      return gsl_ran_gaussian_pdf(d - r.mean, r.sigma);
+    case PsdKind::lognormal:
+      return gsl_ran_lognormal_pdf(d, std::log(r.median), std::log(r.gsd));
+    case PsdKind::rosin_rammler:
+      return gsl_ran_weibull_pdf(d, r.d63, r.spread);
     case PsdKind::table: {
       const double h = 1e-3 * (def_.max_m - def_.min_m);
       return std::max(0.0, (table_cdf(def_, d + h) - table_cdf(def_, d - h)) / (2 * h));
@@ -132,12 +149,18 @@ double PsdSampler::draw_on_own_basis() {
   for (;;) {
     double d = 0;
     switch (def_.kind) {
-      case PsdKind::uniform: d = gsl_ran_flat(rng_, def_.min_m, def_.max_m); break;
-      case PsdKind::gaussian: d = r.mean + gsl_ran_gaussian(rng_, r.sigma); break;
+      case PsdKind::uniform:
+        d = gsl_ran_flat(rng_, def_.min_m, def_.max_m);
+        break;
+      case PsdKind::gaussian:
+        d = r.mean + gsl_ran_gaussian(rng_, r.sigma);
+        break;
       case PsdKind::lognormal:
         d = gsl_ran_lognormal(rng_, std::log(r.median), std::log(r.gsd));
         break;
-      case PsdKind::rosin_rammler: d = gsl_ran_weibull(rng_, r.d63, r.spread); break;
+      case PsdKind::rosin_rammler:
+        d = gsl_ran_weibull(rng_, r.d63, r.spread);
+        break;
       case PsdKind::table: {
         // Inverse of the cumulative curve restricted to [min, max], by bisection.
         const double lo_q = table_cdf(def_, def_.min_m), hi_q = table_cdf(def_, def_.max_m);

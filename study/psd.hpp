@@ -7,11 +7,11 @@
 // distributions, so the same seed gives the same particles with any compiler and standard library.
 #pragma once
 
+#include <gsl/gsl_rng.h>
+
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <gsl/gsl_rng.h>
 
 namespace repose::study {
 

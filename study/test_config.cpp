@@ -59,7 +59,8 @@ KeySpec number(std::string key, std::string unit, std::string doc,
 
 template <class Enum>
 KeySpec choice(std::string key, std::string doc, std::vector<std::pair<std::string, Enum>> options,
-               std::function<Enum&(TestConfig&)> field, std::function<void(TestConfig&)> also = {}) {
+               std::function<Enum&(TestConfig&)> field,
+               std::function<void(TestConfig&)> also = {}) {
   return {std::move(key), "-", std::move(doc),
           [options, field, also](TestConfig& c, const toml::node& n) {
             const std::string s = as_string(n);
@@ -131,13 +132,15 @@ const std::vector<KeySpec>& key_table() {
                        {"rosin_rammler", PsdKind::rosin_rammler},
                        {"table", PsdKind::table}},
                       [](TestConfig& c) -> PsdKind& { return c.psd.kind; }),
-      choice<PsdBasis>("psd.basis",
-                       "\"number\" or \"volume\" (default: volume for table and rosin_rammler)",
-                       {{"number", PsdBasis::number}, {"volume", PsdBasis::volume}},
-                       [](TestConfig& c) -> PsdBasis& { return c.psd.basis; },
-                       [](TestConfig& c) { c.psd.basis_given = true; }),
-      number("psd.min", "m", "smallest diameter", [](TestConfig& c) -> double& { return c.psd.min_m; }),
-      number("psd.max", "m", "largest diameter", [](TestConfig& c) -> double& { return c.psd.max_m; }),
+      choice<PsdBasis>(
+          "psd.basis", "\"number\" or \"volume\" (default: volume for table and rosin_rammler)",
+          {{"number", PsdBasis::number}, {"volume", PsdBasis::volume}},
+          [](TestConfig& c) -> PsdBasis& { return c.psd.basis; },
+          [](TestConfig& c) { c.psd.basis_given = true; }),
+      number("psd.min", "m", "smallest diameter",
+             [](TestConfig& c) -> double& { return c.psd.min_m; }),
+      number("psd.max", "m", "largest diameter",
+             [](TestConfig& c) -> double& { return c.psd.max_m; }),
       number("psd.mean", "m", "gaussian mean (0: centre of [min, max])",
              [](TestConfig& c) -> double& { return c.psd.mean_m; }),
       number("psd.sigma", "m", "gaussian sigma (0: (max - min) / 6)",
@@ -181,7 +184,8 @@ const std::vector<KeySpec>& key_table() {
              [](TestConfig& c) -> double& { return c.test.cylinder_height_m; }),
       number("test.plate_width", "m", "L, width of the base plate",
              [](TestConfig& c) -> double& { return c.test.plate_width_m; }),
-      number("test.lift_speed", "m/s", "V", [](TestConfig& c) -> double& { return c.test.lift_speed_m_s; }),
+      number("test.lift_speed", "m/s", "V",
+             [](TestConfig& c) -> double& { return c.test.lift_speed_m_s; }),
       number("test.fill_height", "m", "height the cylinder is filled to (0: H)",
              [](TestConfig& c) -> double& { return c.test.fill_height_m; }),
       // [solver]

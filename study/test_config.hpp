@@ -22,7 +22,7 @@ class ConfigError : public std::runtime_error {
 };
 
 struct MaterialConfig {
-  double density_kg_m3 = 1000.0;  // Table 5
+  double density_kg_m3 = 1000.0;    // Table 5
   engine::ContactModelDef contact;  // modulus, ratio, friction, rolling, damping, Hamaker
   engine::MassModel mass_model = engine::MassModel::disk;
   double thickness_m = 1.0;  // disk mass model (PFC2D's unit thickness)
@@ -39,10 +39,10 @@ struct TestGeometry {
 };
 
 struct SolverConfig {
-  double time_step_s = 0;          // 0: time_step_safety * stability limit
+  double time_step_s = 0;  // 0: time_step_safety * stability limit
   double time_step_safety = 0.2;
   double gravity_m_s2 = 9.81;
-  double rest_speed_m_s = 5e-4;     // at rest when the fastest particle is slower than this
+  double rest_speed_m_s = 5e-4;       // at rest when the fastest particle is slower than this
   double settle_time_limit_s = 0.05;  // before the lift
   double rest_time_limit_s = 0.5;     // after the lift
   double lift_time_limit_s = 0;       // 0: 2 H / V

@@ -1,4 +1,5 @@
-# GoogleTest suite, run by ctest. Tests labelled "slow" are full-procedure scenarios.
+# GoogleTest suite, run by ctest. The AOR scenarios run the whole procedure (seconds each) and are
+# labelled "scenario".
 include(GoogleTest)
 
 add_executable(engine_tests
@@ -8,4 +9,24 @@ add_executable(engine_tests
   test_van_der_waals.cpp
   test_world.cpp)
 target_link_libraries(engine_tests PRIVATE repose_engine GTest::gtest_main repose_warnings)
-gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS engine)
+
+add_executable(study_tests
+  test_aor_measure.cpp
+  test_config.cpp
+  test_packing.cpp
+  test_psd.cpp)
+target_link_libraries(study_tests PRIVATE repose_study GTest::gtest_main repose_warnings)
+target_compile_definitions(study_tests PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(study_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS study)
+
+add_executable(scenario_tests test_aor_scenario.cpp)
+target_link_libraries(scenario_tests PRIVATE repose_study GTest::gtest_main repose_warnings)
+gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT 300)
+
+# The command line end to end: help, a bad configuration refused with exit code 2.
+add_test(NAME cli.help COMMAND repose aor --help)
+add_test(NAME cli.bad_config_exits_2
+         COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_config.cmake)
+set_tests_properties(cli.help cli.bad_config_exits_2 PROPERTIES LABELS cli)

@@ -94,10 +94,10 @@ TEST(RollingResistance, SphereMassModelDeceleratesAtFiveSevenths) {
   def.contact.wall_rolling_resistance = mu_r;
   // Re-seat the sphere at its own equilibrium overlap.
   engine::World probe(def);
-  const double kn = engine::spring_stiffness(def.contact, engine::MassModel::sphere,
-                                             def.thickness_m, kRadius,
-                                             std::numeric_limits<double>::infinity())
-                        .kn;
+  const double kn =
+      engine::spring_stiffness(def.contact, engine::MassModel::sphere, def.thickness_m, kRadius,
+                               std::numeric_limits<double>::infinity())
+          .kn;
   def.particles[0].position.y() = kRadius - probe.particles().mass[0] * kG / kn;
   engine::World world(def);
   const double expected = v0 * v0 / (2 * (5.0 / 7.0) * mu_r * kG);  // I = 2/5 m R^2

@@ -38,8 +38,8 @@ TEST(VanDerWaals, RangeIsBoundedBelowByZ0AndCutOff) {
   const double d = 60e-6;
   const double at_z0 = c.hamaker_j * d / (12 * c.min_separation_m * c.min_separation_m);
   EXPECT_DOUBLE_EQ(engine::van_der_waals_force(c, d, kInf, c.min_separation_m), at_z0);
-  EXPECT_DOUBLE_EQ(engine::van_der_waals_force(c, d, kInf, 0.0), at_z0);      // touching
-  EXPECT_DOUBLE_EQ(engine::van_der_waals_force(c, d, kInf, -2e-6), at_z0);    // overlapping
+  EXPECT_DOUBLE_EQ(engine::van_der_waals_force(c, d, kInf, 0.0), at_z0);    // touching
+  EXPECT_DOUBLE_EQ(engine::van_der_waals_force(c, d, kInf, -2e-6), at_z0);  // overlapping
   const double inside = 0.999 * c.vdw_cutoff_m;
   EXPECT_DOUBLE_EQ(engine::van_der_waals_force(c, d, kInf, inside),
                    c.hamaker_j * d / (12 * inside * inside));

@@ -156,7 +156,8 @@ TEST(TimeStep, LimitIsSqrtMassOverStiffnessOfTheStiffestMode) {
   def.walls.push_back({"plate", Vec(-1, 0), Vec(1, 0), Vec(0, 0)});
   def.particles = {particle(Vec(0, 1), 1e-3)};
   const double m = engine::World(def).particles().mass[0];
-  const double kn = 2 * def.thickness_m * def.contact.effective_modulus_pa;  // A E / L = 2 R t E / R
+  const double kn =
+      2 * def.thickness_m * def.contact.effective_modulus_pa;  // A E / L = 2 R t E / R
   const double ks = kn / def.contact.stiffness_ratio;
   const double expected = std::sqrt(1.0 / std::max(kn / m, 3 * ks / m));
   EXPECT_NEAR(engine::stability_limit(def).time_step_s, expected, 1e-12 * expected);

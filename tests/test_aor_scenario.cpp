@@ -1,0 +1,109 @@
+// The whole AOR procedure on a fast scaled scenario: about 540 disks of 0.3-0.6 mm in an 8 mm
+// cylinder filled to 14 mm, lifted at 50 mm/s onto a 16 mm plate, with the modulus softened to
+// 1e5 Pa (about 5 s per run on one core).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "study/aor_test.hpp"
+
+namespace repose::test {
+namespace {
+
+study::TestConfig scaled(std::vector<std::pair<std::string, std::string>> keys) {
+  study::TestConfig c;
+  const std::vector<std::pair<std::string, std::string>> base = {
+      {"material.effective_modulus", "1e5"},
+      {"psd.min", "0.3e-3"},
+      {"psd.max", "0.6e-3"},
+      {"test.cylinder_diameter", "8e-3"},
+      {"test.cylinder_height", "14e-3"},
+      {"test.plate_width", "16e-3"},
+      {"test.lift_speed", "0.05"},
+      {"solver.rest_speed", "2e-3"},
+      {"solver.settle_time_limit", "0.1"},
+      {"solver.rest_time_limit", "0.6"},
+      {"solver.check_interval", "2e-3"}};
+  for (const auto& [k, v] : base) study::apply_key(c, k, v, "test");
+  for (const auto& [k, v] : keys) study::apply_key(c, k, v, "test");
+  study::validate(c);
+  return c;
+}
+
+TEST(AorScenario, FrictionlessDisksMakeALowHeap) {
+  const study::AorResult r = study::run_aor_test(scaled({{"material.friction", "0"},
+                                                         {"material.wall_friction", "0"},
+                                                         {"material.rolling_resistance", "0"},
+                                                         {"material.wall_rolling_resistance", "0"},
+                                                         {"solver.seed", "1"}}));
+  EXPECT_GT(r.particles_generated, 400u);
+  EXPECT_LT(r.particles_generated, 700u);
+  // Either the measured angle is low, or there is no heap left to measure at all.
+  if (r.heap.ok) {
+    EXPECT_LT(r.heap.aor_mean_deg, 12.0);
+  } else {
+    EXPECT_NE(r.heap.problem.find("flank"), std::string::npos) << r.heap.problem;
+  }
+  EXPECT_LT(r.particles_retained, r.particles_generated) << "powder must have left the plate";
+}
+
+TEST(AorScenario, RollingResistanceRaisesTheAngleAndBothFlanksAgree) {
+  // A heap of a few hundred disks is rounded and irregular, so single flanks differ by up to
+  // ~20 deg from run to run (measured: 33 vs 53 deg once at mu_r = 0.6); the procedure is
+  // symmetric, so the flanks must agree on average over the seeds.
+  double low_sum = 0, high_sum = 0, left_sum = 0, right_sum = 0;
+  int runs = 0;
+  for (const char* seed : {"1", "2", "3"}) {
+    const study::AorResult low = study::run_aor_test(
+        scaled({{"material.rolling_resistance", "0.1"}, {"solver.seed", seed}}));
+    const study::AorResult high = study::run_aor_test(
+        scaled({{"material.rolling_resistance", "0.6"}, {"solver.seed", seed}}));
+    ASSERT_TRUE(low.heap.ok) << low.heap.problem;
+    ASSERT_TRUE(high.heap.ok) << high.heap.problem;
+    std::printf("seed %s: mu_r 0.1 -> %.2f deg (%.2f / %.2f), mu_r 0.6 -> %.2f deg (%.2f / %.2f)\n",
+                seed, low.heap.aor_mean_deg, low.heap.left.angle_deg, low.heap.right.angle_deg,
+                high.heap.aor_mean_deg, high.heap.left.angle_deg, high.heap.right.angle_deg);
+    low_sum += low.heap.aor_mean_deg;
+    high_sum += high.heap.aor_mean_deg;
+    for (const study::AorResult* r : {&low, &high}) {
+      left_sum += r->heap.left.angle_deg;
+      right_sum += r->heap.right.angle_deg;
+      ++runs;
+      EXPECT_TRUE(r->lifted);
+      EXPECT_LT(std::abs(r->heap.left.angle_deg - r->heap.right.angle_deg), 25.0);
+    }
+  }
+  EXPECT_GT(high_sum / 3, low_sum / 3 + 3.0) << "mean over three seeds";
+  EXPECT_NEAR(left_sum / runs, right_sum / runs, 5.0) << "mean left and right flank angles";
+}
+
+TEST(AorScenario, SameSeedSameResultBitForBit) {
+  const study::TestConfig c = scaled({{"solver.seed", "5"}, {"solver.rest_time_limit", "0.2"}});
+  const study::AorResult a = study::run_aor_test(c);
+  const study::AorResult b = study::run_aor_test(c);
+  ASSERT_EQ(a.position.size(), b.position.size());
+  for (std::size_t i = 0; i < a.position.size(); ++i) {
+    ASSERT_EQ(a.position[i].x(), b.position[i].x());
+    ASSERT_EQ(a.position[i].y(), b.position[i].y());
+  }
+  EXPECT_EQ(a.heap.aor_mean_deg, b.heap.aor_mean_deg);
+  EXPECT_EQ(a.steps, b.steps);
+  const study::AorResult other =
+      study::run_aor_test(scaled({{"solver.seed", "6"}, {"solver.rest_time_limit", "0.2"}}));
+  EXPECT_NE(other.heap.aor_mean_deg, a.heap.aor_mean_deg);
+}
+
+TEST(AorScenario, ATimeStepAboveTheLimitIsRefusedBeforeTheRun) {
+  const study::TestConfig c = scaled({{"solver.time_step", "1e-3"}});
+  try {
+    study::run_aor_test(c);
+    FAIL() << "accepted";
+  } catch (const study::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("solver.time_step"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("stability limit"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace repose::test

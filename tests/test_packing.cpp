@@ -1,0 +1,54 @@
+// The drop-and-roll fill: no overlaps, inside the walls, dense, and every disk supported.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "study/packing.hpp"
+#include "study/psd.hpp"
+
+namespace repose::test {
+namespace {
+
+TEST(Packing, DropAndRollGivesADenseDepositWithoutOverlaps) {
+  study::PsdDef psd;  // 20-100 um: size ratio 5
+  study::PsdSampler sampler(psd, 4);
+  std::vector<double> radii(4000);
+  for (double& r : radii) r = 0.5 * sampler.next_diameter_m();
+  const double x_min = -1e-3, x_max = 1e-3, top = 3e-3;
+  const std::vector<study::DepositedDisk> d = study::drop_and_roll_deposition(
+      radii, x_min, x_max, 0.0, top, [&sampler] { return sampler.uniform01(); });
+  ASSERT_GT(d.size(), 1000u);
+  double area = 0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const double r = d[i].radius_m;
+    ASSERT_GE(d[i].position.x() - r, x_min - 1e-12);
+    ASSERT_LE(d[i].position.x() + r, x_max + 1e-12);
+    ASSERT_GE(d[i].position.y() - r, -1e-12);
+    ASSERT_LE(d[i].position.y() + r, top);
+    area += std::numbers::pi * r * r;
+    for (std::size_t j = i + 1; j < d.size(); ++j) {
+      const double gap = (d[j].position - d[i].position).norm() - r - d[j].radius_m;
+      ASSERT_GT(gap, -1e-12) << "disks " << i << " and " << j << " overlap";
+    }
+  }
+  // Dense: the lower 80 % of the column (clear of the uneven top) is more than 75 % full.
+  double lower = 0;
+  for (const auto& disk : d) {
+    if (disk.position.y() < 0.8 * top) lower += std::numbers::pi * disk.radius_m * disk.radius_m;
+  }
+  EXPECT_GT(lower / ((x_max - x_min) * 0.8 * top), 0.75);
+  // Every disk rests on the floor or touches at least one disk below its centre.
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    bool supported = std::abs(d[i].position.y() - d[i].radius_m) < 1e-9;
+    for (std::size_t j = 0; j < d.size() && !supported; ++j) {
+      if (j == i || d[j].position.y() >= d[i].position.y()) continue;
+      const double gap = (d[j].position - d[i].position).norm() - d[i].radius_m - d[j].radius_m;
+      supported = gap < 1e-9;
+    }
+    EXPECT_TRUE(supported) << "disk " << i << " floats";
+  }
+}
+
+}  // namespace
+}  // namespace repose::test
