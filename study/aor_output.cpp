@@ -139,16 +139,25 @@ VtkSeries::VtkSeries(std::string directory) : directory_(std::move(directory)) {
 }
 
 void VtkSeries::write_frame(const engine::World& world) {
+  if (last_step_ == world.step_count()) return;  // already written
+  last_step_ = world.step_count();
   const engine::Particles& p = world.particles();
   std::ostringstream s;
   s << "<?xml version='1.0'?>\n<VTKFile type='PolyData' version='0.1' byte_order='LittleEndian'>\n"
-    << "<PolyData><Piece NumberOfPoints='" << p.size() << "' NumberOfVerts='0' NumberOfLines='0'"
+    << "<PolyData><Piece NumberOfPoints='" << p.size() << "' NumberOfVerts='" << p.size()
+    << "' NumberOfLines='0'"
     << " NumberOfStrips='0' NumberOfPolys='0'>\n<Points><DataArray type='Float64' "
     << "NumberOfComponents='3' format='ascii'>\n";
   for (std::size_t i = 0; i < p.size(); ++i) {
     s << g(p.position[i].x()) << " " << g(p.position[i].y()) << " 0\n";
   }
-  s << "</DataArray></Points>\n<PointData Scalars='radius'>\n"
+  // One vertex cell per particle, so that ParaView draws them without a filter.
+  s << "</DataArray></Points>\n<Verts><DataArray type='Int64' Name='connectivity' "
+    << "format='ascii'>\n";
+  for (std::size_t i = 0; i < p.size(); ++i) s << i << "\n";
+  s << "</DataArray>\n<DataArray type='Int64' Name='offsets' format='ascii'>\n";
+  for (std::size_t i = 0; i < p.size(); ++i) s << i + 1 << "\n";
+  s << "</DataArray></Verts>\n<PointData Scalars='radius'>\n"
     << "<DataArray type='Float64' Name='radius' format='ascii'>\n";
   for (std::size_t i = 0; i < p.size(); ++i) s << g(p.radius[i]) << "\n";
   s << "</DataArray>\n<DataArray type='Float64' Name='velocity' NumberOfComponents='3' "

@@ -1,6 +1,7 @@
 // Per-run outputs of the AOR test: result.csv, profile.csv, pile.svg and the VTK time series.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ class VtkSeries {
  private:
   std::string directory_;
   std::vector<std::pair<double, std::string>> frames_;
+  std::int64_t last_step_ = -1;
 };
 
 }  // namespace repose::study

@@ -166,6 +166,7 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   }
   engine::World& world = *maybe_world;
   result.time_step_s = world.time_step_s();
+  if (options.frame) options.frame(world);  // the filled cylinder, step 0
 
   // The run's header: mass model and Bond numbers (at the PSD's ends and its target D50).
   for (double d : {config.psd.min_m, result.target.d50_m, config.psd.max_m}) {
@@ -245,6 +246,7 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   if (options.progress) {
     options.progress({AorPhase::measure, world.time_s(), world.particle_count(), 0, 0});
   }
+  if (options.frame) options.frame(world);  // the final heap
   const auto& p = world.particles();
   result.position = p.position;
   result.radius = p.radius;

@@ -24,9 +24,12 @@ add_executable(scenario_tests test_aor_scenario.cpp)
 target_link_libraries(scenario_tests PRIVATE repose_study GTest::gtest_main repose_warnings)
 gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT 300)
 
-# The command line end to end: help, a bad configuration refused with exit code 2.
+# The command line end to end: help, a bad configuration refused with exit code 2, the quick test.
 add_test(NAME cli.help COMMAND repose aor --help)
 add_test(NAME cli.bad_config_exits_2
          COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_config.cmake)
-set_tests_properties(cli.help cli.bad_config_exits_2 PROPERTIES LABELS cli)
+add_test(NAME cli.quick_run
+         COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_quick_run.cmake)
+set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run PROPERTIES LABELS cli)
