@@ -58,6 +58,26 @@ struct ContactCoefficients {
   double rolling_resistance = 0;  // mu_r
 };
 
+// Coefficients of a touching contact from its springs (N/m), effective mass m_eff (kg), effective
+// radius Rbar (m) and the rolling inertia I_r of eq. 16 (kg m^2).
+inline ContactCoefficients touching_coefficients(const ContactModelDef& def, double kn, double ks,
+                                                 double m_eff, double rbar, double inertia_r,
+                                                 double friction, double rolling_resistance) {
+  ContactCoefficients k;
+  k.kn = kn;
+  k.ks = ks;
+  k.kr = ks * rbar * rbar;  // eq. 10: k_r = ks Rbar^2
+  k.normal_dashpot = 2.0 * def.normal_damping_ratio * std::sqrt(m_eff * kn);
+  k.shear_dashpot =
+      def.shear_damping_ratio > 0 ? 2.0 * def.shear_damping_ratio * std::sqrt(m_eff * ks) : 0.0;
+  // eqs. 14-15: C_r = eta_r C_crit, C_crit = sqrt(I_r k_r)
+  k.rolling_dashpot =
+      def.rolling_damping_ratio > 0 ? def.rolling_damping_ratio * std::sqrt(inertia_r * k.kr) : 0.0;
+  k.friction = friction;
+  k.rolling_resistance = rolling_resistance;
+  return k;
+}
+
 struct ContactResult {
   Vec force_on_2{0, 0};  // N; body 1 receives -force_on_2
   double torque_1 = 0;   // N m

@@ -194,22 +194,14 @@ void World::compute_forces(double dt_s) {
       if (g.overlap_m > 0) {
         const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, rj);
         const double m_eff = 1.0 / (p_.inverse_mass[i] + p_.inverse_mass[j]);
-        k.kn = s.kn;
-        k.ks = s.ks;
-        k.kr = s.ks * g.effective_radius_m * g.effective_radius_m;  // eq. 10
-        k.normal_dashpot = 2.0 * c.normal_damping_ratio * std::sqrt(m_eff * s.kn);
-        k.shear_dashpot = 2.0 * c.shear_damping_ratio * std::sqrt(m_eff * s.ks);
+        // eq. 16: I_r = 1 / (1/(I1 + m1 r1^2) + 1/(I2 + m2 r2^2))
+        const double inertia_r = 1.0 / (1.0 / (p_.inertia[i] + p_.mass[i] * ri * ri) +
+                                        1.0 / (p_.inertia[j] + p_.mass[j] * rj * rj));
+        k = touching_coefficients(c, s.kn, s.ks, m_eff, g.effective_radius_m, inertia_r, c.friction,
+                                  c.rolling_resistance);
         // The contact point lies midway through the overlap.
         b1.lever_m = ri - 0.5 * g.overlap_m;
         b2.lever_m = rj - 0.5 * g.overlap_m;
-        if (c.rolling_damping_ratio > 0) {
-          // eq. 16: I_r = 1 / (1/(I1 + m1 r1^2) + 1/(I2 + m2 r2^2)); eq. 15: C = sqrt(I_r k_r)
-          const double inertia_r = 1.0 / (1.0 / (p_.inertia[i] + p_.mass[i] * ri * ri) +
-                                          1.0 / (p_.inertia[j] + p_.mass[j] * rj * rj));
-          k.rolling_dashpot = c.rolling_damping_ratio * std::sqrt(inertia_r * k.kr);  // eq. 14
-        }
-        k.friction = c.friction;
-        k.rolling_resistance = c.rolling_resistance;
       }
       const double vdw = van_der_waals_force(c, 2 * ri, 2 * rj, -g.overlap_m);
       const ContactResult r = evaluate_contact(g, k, b1, b2, vdw, dt_s, history);
@@ -250,18 +242,11 @@ void World::compute_forces(double dt_s) {
       b2.omega = p_.angular_velocity[i];
       if (g.overlap_m > 0) {
         const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, kInfinity);
-        const double m_eff = p_.mass[i];
-        k.kn = s.kn;
-        k.ks = s.ks;
-        k.kr = s.ks * ri * ri;  // eq. 10 with Rbar = R
-        k.normal_dashpot = 2.0 * c.normal_damping_ratio * std::sqrt(m_eff * s.kn);
-        k.shear_dashpot = 2.0 * c.shear_damping_ratio * std::sqrt(m_eff * s.ks);
         // eq. 16 with a wall of infinite inertia: I_r = I + m r^2.
-        k.rolling_dashpot =
-            c.rolling_damping_ratio * std::sqrt((p_.inertia[i] + p_.mass[i] * ri * ri) * k.kr);
-        k.friction = c.wall_friction;
-        k.rolling_resistance = c.wall_rolling_resistance;
-        b2.lever_m = dist;
+        k = touching_coefficients(c, s.kn, s.ks, p_.mass[i], ri,
+                                  p_.inertia[i] + p_.mass[i] * ri * ri, c.wall_friction,
+                                  c.wall_rolling_resistance);
+        b2.lever_m = dist;  // the contact point is on the wall
       }
       const double vdw = van_der_waals_force(c, 2 * ri, kInfinity, -g.overlap_m);
       const ContactResult r = evaluate_contact(g, k, b1, b2, vdw, dt_s, history);
