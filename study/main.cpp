@@ -29,9 +29,8 @@ int run_aor(const std::string& config_path, const std::vector<std::string>& sets
   if (out_dir.empty()) {
     out_dir = "results/" + std::filesystem::path(config_path).stem().string();
   }
-  std::filesystem::create_directories(out_dir);
-  // A result.csv left from an earlier run would be mistaken for this one's.
-  std::filesystem::remove(out_dir + "/result.csv");
+  // Nothing in DIR is touched before the run has finished (a refused configuration leaves an
+  // earlier result as it was), except the VTK frames, which are written as the run goes.
 
   // The run's header (mass model, Bond numbers, PSD, time step) goes to stderr as soon as the
   // world is built, and into DIR/log.txt.
@@ -60,12 +59,16 @@ int run_aor(const std::string& config_path, const std::vector<std::string>& sets
             << "\n";
 
   const AorResult result = run_aor_test(config, options);
+  std::filesystem::create_directories(out_dir);
 
   write_file_atomically(out_dir + "/config.toml",
                         to_toml(config, "# Effective configuration of this run (" + config_path +
                                             " with overrides)\n"));
   write_file_atomically(out_dir + "/log.txt", tee.copy.str());
   if (!result.heap.ok) {
+    // An earlier run's result in DIR would now be mistaken for this one's.
+    std::filesystem::remove(out_dir + "/result.csv");
+    std::filesystem::remove(out_dir + "/pile.svg");
     std::cerr << "error: the heap could not be measured: " << result.heap.problem << "\n"
               << "no result.csv was written.\n";
     write_file_atomically(out_dir + "/profile.csv", profile_csv(result.heap));
