@@ -19,64 +19,54 @@ std::string g(double v) {
 
 }  // namespace
 
+namespace {
+
+// The columns of result.csv with their values, in order: one list, so names and values agree.
+std::vector<std::pair<std::string, std::string>> result_fields(const AorResult& r,
+                                                               const TestConfig& config) {
+  const HeapMeasurement& h = r.heap;
+  return {{"aor_mean_deg", g(h.aor_mean_deg)},
+          {"aor_left_deg", g(h.left.angle_deg)},
+          {"aor_right_deg", g(h.right.angle_deg)},
+          {"fit_r2", g(std::min(h.left.r2, h.right.r2))},
+          {"fit_r2_left", g(h.left.r2)},
+          {"fit_r2_right", g(h.right.r2)},
+          {"heap_height_m", g(h.heap_height_m)},
+          {"fixed_base_angle_deg", g(h.fixed_base_angle_deg)},
+          {"particles_generated", std::to_string(r.particles_generated)},
+          {"particles_retained", std::to_string(r.particles_retained)},
+          {"steps", std::to_string(r.steps)},
+          {"simulated_time_s", g(r.simulated_time_s)},
+          {"wall_time_s", g(r.wall_time_s)},
+          {"seed", std::to_string(r.seed)},
+          {"time_step_s", g(r.time_step_s)},
+          {"mass_model", engine::to_string(config.material.mass_model)},
+          {"psd_kind", to_string(config.psd.kind)},
+          {"psd_number_mean_m", g(r.sampled.number_mean_m)},
+          {"psd_d10_m", g(r.sampled.d10_m)},
+          {"psd_d50_m", g(r.sampled.d50_m)},
+          {"psd_d90_m", g(r.sampled.d90_m)},
+          {"settled", r.settled ? "1" : "0"},
+          {"lifted", r.lifted ? "1" : "0"},
+          {"at_rest", r.at_rest ? "1" : "0"},
+          {"settle_time_s", g(r.settle_time_s)},
+          {"lift_time_s", g(r.lift_time_s)},
+          {"rest_time_s", g(r.rest_time_s)}};
+}
+
+}  // namespace
+
 std::vector<std::string> result_columns() {
-  return {"aor_mean_deg",
-          "aor_left_deg",
-          "aor_right_deg",
-          "fit_r2",
-          "fit_r2_left",
-          "fit_r2_right",
-          "heap_height_m",
-          "fixed_base_angle_deg",
-          "particles_generated",
-          "particles_retained",
-          "steps",
-          "simulated_time_s",
-          "wall_time_s",
-          "seed",
-          "time_step_s",
-          "mass_model",
-          "psd_kind",
-          "psd_number_mean_m",
-          "psd_d10_m",
-          "psd_d50_m",
-          "psd_d90_m",
-          "settled",
-          "lifted",
-          "at_rest"};
+  std::vector<std::string> names;
+  for (const auto& field : result_fields(AorResult{}, TestConfig{})) names.push_back(field.first);
+  return names;
 }
 
 std::string result_csv(const AorResult& r, const TestConfig& config) {
-  const HeapMeasurement& h = r.heap;
-  const std::vector<std::string> values = {g(h.aor_mean_deg),
-                                           g(h.left.angle_deg),
-                                           g(h.right.angle_deg),
-                                           g(std::min(h.left.r2, h.right.r2)),
-                                           g(h.left.r2),
-                                           g(h.right.r2),
-                                           g(h.heap_height_m),
-                                           g(h.fixed_base_angle_deg),
-                                           std::to_string(r.particles_generated),
-                                           std::to_string(r.particles_retained),
-                                           std::to_string(r.steps),
-                                           g(r.simulated_time_s),
-                                           g(r.wall_time_s),
-                                           std::to_string(r.seed),
-                                           g(r.time_step_s),
-                                           engine::to_string(config.material.mass_model),
-                                           to_string(config.psd.kind),
-                                           g(r.sampled.number_mean_m),
-                                           g(r.sampled.d10_m),
-                                           g(r.sampled.d50_m),
-                                           g(r.sampled.d90_m),
-                                           r.settled ? "1" : "0",
-                                           r.lifted ? "1" : "0",
-                                           r.at_rest ? "1" : "0"};
   std::string header, row;
-  const std::vector<std::string> columns = result_columns();
-  for (std::size_t k = 0; k < columns.size(); ++k) {
-    header += (k ? "," : "") + columns[k];
-    row += (k ? "," : "") + values[k];
+  for (const auto& [name, value] : result_fields(r, config)) {
+    header += (header.empty() ? "" : ",") + name;
+    row += (row.empty() ? "" : ",") + value;
   }
   return header + "\n" + row + "\n";
 }

@@ -192,6 +192,7 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   auto unknown = [] { return std::numeric_limits<double>::infinity(); };
   result.settled =
       runner.run(AorPhase::settle, config.solver.settle_time_limit_s, at_rest, unknown);
+  result.settle_time_s = world.time_s();
   // Trim the settled fill to its height.
   {
     const engine::Particles& p = world.particles();
@@ -240,8 +241,10 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
       [&] { return std::max(0.0, clearance_left()) / speed; });
   world.set_wall_velocity(1, engine::Vec(0, 0));
   world.set_wall_velocity(2, engine::Vec(0, 0));
+  result.lift_time_s = world.time_s() - result.settle_time_s;
 
   result.at_rest = runner.run(AorPhase::rest, config.solver.rest_time_limit_s, at_rest, unknown);
+  result.rest_time_s = world.time_s() - result.settle_time_s - result.lift_time_s;
 
   if (options.progress) {
     options.progress({AorPhase::measure, world.time_s(), world.particle_count(), 0, 0});

@@ -60,6 +60,7 @@ struct AorResult {
   double simulated_time_s = 0;
   double wall_time_s = 0;
   double time_step_s = 0;
+  double settle_time_s = 0, lift_time_s = 0, rest_time_s = 0;  // simulated time of each phase
   unsigned long seed = 0;
   bool settled = false;  // rest criterion met before the lift
   bool lifted = false;   // the walls cleared the powder within the lift time limit
