@@ -2,6 +2,7 @@
 # repose command line.
 add_library(repose_study
   aor_measure.cpp
+  orthogonal_array.cpp
   aor_output.cpp
   aor_test.cpp
   atomic_file.cpp
