@@ -6,12 +6,15 @@ add_library(repose_study
   aor_output.cpp
   aor_test.cpp
   atomic_file.cpp
+  design.cpp
   packing.cpp
   psd.cpp
+  study_runner.cpp
   test_config.cpp)
 target_include_directories(repose_study PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(Threads REQUIRED)
 target_link_libraries(repose_study PUBLIC repose_engine GSL::gsl tomlplusplus::tomlplusplus
-                      PRIVATE repose_warnings)
+                      Threads::Threads PRIVATE repose_warnings)
 
 add_executable(repose main.cpp)
 target_link_libraries(repose PRIVATE repose_study CLI11::CLI11 repose_warnings)

@@ -19,9 +19,6 @@ std::string g(double v) {
 
 }  // namespace
 
-namespace {
-
-// The columns of result.csv with their values, in order: one list, so names and values agree.
 std::vector<std::pair<std::string, std::string>> result_fields(const AorResult& r,
                                                                const TestConfig& config) {
   const HeapMeasurement& h = r.heap;
@@ -53,8 +50,6 @@ std::vector<std::pair<std::string, std::string>> result_fields(const AorResult& 
           {"lift_time_s", g(r.lift_time_s)},
           {"rest_time_s", g(r.rest_time_s)}};
 }
-
-}  // namespace
 
 std::vector<std::string> result_columns() {
   std::vector<std::string> names;

@@ -10,6 +10,9 @@
 
 namespace repose::study {
 
+// The columns of result.csv with their values, in order (one list, so names and values agree).
+std::vector<std::pair<std::string, std::string>> result_fields(const AorResult& result,
+                                                               const TestConfig& config);
 // The columns of result.csv, in order.
 std::vector<std::string> result_columns();
 // The header and data row of result.csv for a finished run.

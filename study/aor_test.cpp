@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "engine/mass_model.hpp"
+#include "engine/time_step.hpp"
 #include "study/packing.hpp"
 
 namespace repose::study {
@@ -127,6 +128,7 @@ class PhaseRunner {
         options_.progress({phase, world_.time_s(), world_.particle_count(), steps_per_second,
                            std::max(0.0, sim_left) / sim_per_wall});
       }
+      if (options_.cancelled && options_.cancelled()) throw RunCancelled();
       if (done()) return true;
       if (elapsed >= limit_s) return false;
     }
@@ -139,6 +141,38 @@ class PhaseRunner {
 };
 
 }  // namespace
+
+AorCostEstimate estimate_cost(const TestConfig& config) {
+  AorCostEstimate e{};
+  PsdSampler sampler(config.psd, 1);
+  double count = 0, square = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double d = config.psd.min_m + (config.psd.max_m - config.psd.min_m) * (k + 0.5) / 2000;
+    const double w = sampler.number_density(d);
+    count += w;
+    square += w * d * d;
+  }
+  const double mean_area = 0.25 * std::numbers::pi * square / count;
+  e.particles = 0.8 * config.test.cylinder_diameter_m * config.test.fill_height() / mean_area;
+  engine::WorldDef def;
+  def.mass_model = config.material.mass_model;
+  def.thickness_m = config.material.thickness_m;
+  def.contact = config.material.contact;
+  def.walls = {{"plate", engine::Vec(-1, 0), engine::Vec(1, 0), engine::Vec(0, 0)}};
+  engine::ParticleDef smallest;
+  smallest.radius_m = 0.5 * config.psd.min_m;
+  smallest.density_kg_m3 = config.material.density_kg_m3;
+  def.particles = {smallest};
+  const double limit = engine::stability_limit(def).time_step_s;
+  e.time_step_s = config.solver.time_step_s > 0 ? config.solver.time_step_s
+                                                : config.solver.time_step_safety * limit;
+  const double h_over_v = config.test.fill_height() / config.test.lift_speed_m_s;
+  e.simulated_time_s =
+      0.01 + 0.6 * h_over_v + std::min(config.solver.rest_time_limit_s, 0.8 * h_over_v);
+  e.steps = e.simulated_time_s / e.time_step_s;
+  e.wall_time_s = e.particles * e.steps / 1.3e7;
+  return e;
+}
 
 AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   const auto wall_start = Clock::now();

@@ -18,6 +18,7 @@
 #include <functional>
 #include <optional>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 
 #include "engine/world.hpp"
@@ -43,6 +44,12 @@ struct AorOptions {
   std::function<void(const engine::World&)> frame;   // called every frame_every steps
   std::int64_t frame_every = 0;
   std::ostream* log = nullptr;  // the run's header: mass model, Bond numbers, PSD, time step
+  // Polled every check interval; when it returns true the run stops by throwing RunCancelled.
+  std::function<bool()> cancelled;
+};
+
+struct RunCancelled : std::runtime_error {
+  RunCancelled() : std::runtime_error("the run was cancelled") {}
 };
 
 struct BondNumber {
@@ -72,6 +79,19 @@ struct AorResult {
 
 // The Bond number (eq. 8 at contact over the weight, under the mass model) for a diameter.
 double bond_number(const MaterialConfig& material, double gravity_m_s2, double diameter_m);
+
+// A rough cost of a run before it starts: the particle count of the fill (packing fraction 0.8),
+// the time step, and the simulated time scaled from the quick test's phases (settle 0.01 s, lift
+// 0.6 H/V, rest up to its limit or 0.8 H/V); wall time at 1.3e7 particle-steps per second, the
+// measured rate of one core (README, "Cost").
+struct AorCostEstimate {
+  double particles;
+  double time_step_s;
+  double simulated_time_s;
+  double steps;
+  double wall_time_s;
+};
+AorCostEstimate estimate_cost(const TestConfig& config);
 
 // Runs the whole test. Throws ConfigError for a configuration the engine refuses (for example a
 // time step above the stability limit).

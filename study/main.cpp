@@ -1,5 +1,7 @@
 // The repose command line.
 #include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -7,7 +9,10 @@
 #include "study/aor_output.hpp"
 #include "study/aor_test.hpp"
 #include "study/atomic_file.hpp"
+#include "study/design.hpp"
+#include "study/orthogonal_array.hpp"
 #include "study/progress.hpp"
+#include "study/study_runner.hpp"
 #include "study/test_config.hpp"
 
 namespace {
@@ -18,6 +23,54 @@ using namespace repose::study;
 constexpr int kExitOk = 0;
 constexpr int kExitRunFailed = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;
+
+std::atomic<bool> g_interrupt{false};
+extern "C" void on_interrupt(int) {
+  g_interrupt.store(true);
+}
+
+int run_design(const std::string& path, unsigned jobs, std::optional<std::size_t> replicates,
+               const std::string& out_dir, bool dry_run, bool quiet) {
+  StudyDesign design = load_design(path);
+  if (replicates) design.replicates = *replicates;
+  if (dry_run) {
+    std::cout << describe_plan(design) << "\n" << dry_run_table(design);
+    return kExitOk;
+  }
+  if (!quiet) std::cerr << describe_plan(design);
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  StudyRunOptions options;
+  options.out_dir = out_dir;
+  options.jobs = jobs;
+  options.quiet = quiet;
+  options.interrupt = &g_interrupt;
+  const StudyRunSummary s = run_study(design, options);
+  std::printf(
+      "%s: %zu of %zu jobs finished (%zu failed), %zu run now in %.1f s; results in "
+      "%s/runs.csv\n",
+      design.name.c_str(), s.finished, s.total, s.failed, s.ran_now, s.wall_time_s,
+      s.out_dir.c_str());
+  if (s.interrupted) {
+    std::fprintf(stderr,
+                 "interrupted: every finished job is kept; run the same command again "
+                 "to resume\n");
+    return kExitInterrupted;
+  }
+  return s.failed > 0 ? kExitRunFailed : kExitOk;
+}
+
+void print_array(const OrthogonalArray& a) {
+  std::printf("%s: %zu runs, %zu columns\nrun", a.name.c_str(), a.runs(), a.columns());
+  for (std::size_t c = 0; c < a.columns(); ++c) std::printf(" %3zu", c + 1);
+  std::printf("\n");
+  for (std::size_t r = 0; r < a.runs(); ++r) {
+    std::printf("%3zu", r + 1);
+    for (int v : a.rows[r]) std::printf(" %3d", v);
+    std::printf("\n");
+  }
+}
 
 int run_aor(const std::string& config_path, const std::vector<std::string>& sets,
             std::optional<unsigned long> seed, std::string out_dir, std::int64_t vtk_every,
@@ -107,7 +160,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Repose: virtual angle-of-repose tests on a 2D DEM engine"};
   app.footer(
       "Exit codes: 0 success, 1 a run failed (nothing that looks like a result is written), "
-      "2 bad input (file, key or option).");
+      "2 bad input (file, key or option), 130 interrupted (finished jobs are kept).");
   app.require_subcommand(1);
 
   CLI::App* aor = app.add_subcommand("aor", "Run one cylinder-lift angle-of-repose test");
@@ -129,6 +182,29 @@ int main(int argc, char** argv) {
   aor->add_flag("--quiet", quiet, "no progress lines");
   aor->add_flag("--defaults", defaults, "print every configuration key with its default and exit");
 
+  CLI::App* run =
+      app.add_subcommand("run", "Run a study: every run of a design's array, replicated");
+  std::string design_path;
+  unsigned jobs = 0;
+  std::optional<std::size_t> replicates;
+  std::string study_out;
+  bool dry_run = false, study_quiet = false;
+  run->add_option("design", design_path, "study design (TOML), e.g. designs/quickstart.toml")
+      ->required();
+  run->add_option("--jobs", jobs, "parallel jobs (default: all cores)");
+  run->add_option("--replicates", replicates, "replicates per run (overrides study.replicates)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--out", study_out, "output directory (default results/<study name>)");
+  run->add_flag("--dry-run", dry_run, "print the run table and the estimated cost, run nothing");
+  run->add_flag("--quiet", study_quiet, "no progress lines");
+
+  CLI::App* design_cmd = app.add_subcommand("design", "The orthogonal-array catalogue");
+  design_cmd->require_subcommand(1);
+  design_cmd->add_subcommand("list", "List the catalogue");
+  CLI::App* show = design_cmd->add_subcommand("show", "Print an array");
+  std::string array_name;
+  show->add_option("name", array_name, "a catalogue name, e.g. \"L8(4^1 2^4)\"")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -146,6 +222,27 @@ int main(int argc, char** argv) {
         return kExitBadInput;
       }
       return run_aor(config_path, sets, seed, out_dir, vtk_every, quiet);
+    }
+    if (run->parsed())
+      return run_design(design_path, jobs, replicates, study_out, dry_run, study_quiet);
+    if (design_cmd->parsed()) {
+      if (show->parsed()) {
+        try {
+          print_array(catalogue_array(array_name));
+        } catch (const std::invalid_argument& e) {
+          std::cerr << "error: " << e.what() << "\n";
+          return kExitBadInput;
+        }
+        return kExitOk;
+      }
+      for (const std::string& name : catalogue_names()) {
+        const OrthogonalArray a = catalogue_array(name);
+        std::printf("%-16s %3zu runs, %2zu columns\n", name.c_str(), a.runs(), a.columns());
+      }
+      std::printf(
+          "also: \"full_factorial\" (any level counts), \"auto\" (the smallest array "
+          "that holds the factors), or a CSV file of levels\n");
+      return kExitOk;
     }
   } catch (const ConfigError& e) {
     std::cerr << "error: " << e.what() << "\n";

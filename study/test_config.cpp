@@ -256,7 +256,7 @@ std::string unknown_key_message(const std::string& key) {
     }
   }
   std::string message = "unknown key '" + key + "'";
-  if (best_distance <= std::max<std::size_t>(3, key.size() / 3)) {
+  if (best_distance <= std::max<std::size_t>(3, key.size() / 2)) {
     message += " (did you mean '" + best + "'?)";
   }
   return message;

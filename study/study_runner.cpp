@@ -1,0 +1,317 @@
+#include "study/study_runner.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "study/aor_output.hpp"
+#include "study/aor_test.hpp"
+#include "study/atomic_file.hpp"
+
+namespace repose::study {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string job_name(std::size_t run, std::size_t replicate) {
+  char name[64];
+  std::snprintf(name, sizeof name, "run_%04zu_rep_%02zu", run + 1, replicate + 1);
+  return name;
+}
+
+std::vector<std::string> recorded_result_columns() {
+  std::vector<std::string> columns;
+  for (const std::string& c : result_columns()) {
+    if (c != "wall_time_s") columns.push_back(c);  // scheduling-dependent: kept in timing.csv
+  }
+  return columns;
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Identifies the study: every job's effective configuration, seed and factor levels.
+std::string fingerprint(const StudyDesign& d) {
+  std::string text = "study " + d.name + "\narray " + d.array.name + "\n";
+  for (std::size_t r = 0; r < d.array.runs(); ++r) {
+    for (std::size_t q = 0; q < d.replicates; ++q) {
+      text += "job " + job_name(r, q) + "\n" + to_toml(d.run_config(r, q), "");
+    }
+  }
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char hex[32];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return std::string("# Identifies the design and configuration these results belong to.\n") +
+         "study = " + d.name + "\njobs = " + std::to_string(d.array.runs() * d.replicates) +
+         "\nfingerprint = " + hex + "\n";
+}
+
+struct JobStatus {
+  std::string phase = "queued";
+};
+
+}  // namespace
+
+std::string runs_csv_header(const StudyDesign& d) {
+  std::string header = "run,replicate,seed";
+  for (const FactorDef& f : d.factors) header += "," + csv_field(f.name);
+  header += ",status";
+  for (const std::string& c : recorded_result_columns()) header += "," + c;
+  return header + ",failure";
+}
+
+StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) {
+  const auto start = Clock::now();
+  StudyRunSummary summary;
+  summary.out_dir = options.out_dir.empty() ? "results/" + d.name : options.out_dir;
+  const fs::path dir = summary.out_dir;
+  const fs::path runs_dir = dir / "runs";
+  const std::string print = fingerprint(d);
+  if (fs::exists(dir / "fingerprint.txt") && read_file(dir / "fingerprint.txt") != print) {
+    throw ConfigError(summary.out_dir +
+                      " holds the results of a different design or "
+                      "configuration (fingerprint.txt differs); use another --out or remove it");
+  }
+  fs::create_directories(runs_dir);
+  // Temporary files of jobs interrupted while being written.
+  for (const auto& entry : fs::directory_iterator(runs_dir)) {
+    if (entry.path().filename().string().find(".tmp") != std::string::npos) fs::remove(entry);
+  }
+  write_file_atomically((dir / "fingerprint.txt").string(), print);
+  write_file_atomically((dir / "design.toml").string(), read_file(d.path));
+  write_file_atomically((dir / "base.toml").string(),
+                        to_toml(d.base, "# The base configuration of study " + d.name + " (" +
+                                            d.base_path + "), every key resolved\n"));
+  write_file_atomically((dir / "plan.txt").string(), describe_plan(d) + "\n" + dry_run_table(d));
+
+  struct Job {
+    std::size_t run, replicate;
+  };
+  std::vector<Job> pending;
+  summary.total = d.array.runs() * d.replicates;
+  for (std::size_t r = 0; r < d.array.runs(); ++r) {
+    for (std::size_t q = 0; q < d.replicates; ++q) {
+      if (!fs::exists(runs_dir / (job_name(r, q) + ".csv"))) pending.push_back({r, q});
+    }
+  }
+  // Longest first (by the cost estimate), so that the slowest runs do not start last.
+  std::vector<double> cost(d.array.runs());
+  for (std::size_t r = 0; r < d.array.runs(); ++r)
+    cost[r] = estimate_cost(d.run_config(r, 0)).wall_time_s;
+  std::stable_sort(pending.begin(), pending.end(),
+                   [&cost](const Job& a, const Job& b) { return cost[a.run] > cost[b.run]; });
+  const std::string header = runs_csv_header(d);
+  unsigned workers =
+      options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  workers = static_cast<unsigned>(
+      std::min<std::size_t>(workers, std::max<std::size_t>(1, pending.size())));
+
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> done_now{0};
+  std::mutex status_mutex;
+  std::vector<JobStatus> status(pending.size());
+  std::vector<double> job_wall;
+  std::string write_error;
+  auto interrupted = [&options] { return options.interrupt && options.interrupt->load(); };
+
+  auto worker = [&] {
+    for (;;) {
+      if (interrupted()) return;
+      const std::size_t k = next++;
+      if (k >= pending.size()) return;
+      const Job job = pending[k];
+      const TestConfig config = d.run_config(job.run, job.replicate);
+      AorOptions aor;
+      aor.cancelled = interrupted;
+      aor.progress = [&, k](const AorProgress& p) {
+        std::lock_guard<std::mutex> lock(status_mutex);
+        status[k].phase = to_string(p.phase);
+      };
+      const auto job_start = Clock::now();
+      std::string failure;
+      std::vector<std::pair<std::string, std::string>> fields;
+      try {
+        const AorResult result = run_aor_test(config, aor);
+        if (!result.heap.ok) failure = "the heap could not be measured: " + result.heap.problem;
+        fields = result_fields(result, config);
+      } catch (const RunCancelled&) {
+        std::lock_guard<std::mutex> lock(status_mutex);
+        status[k].phase = "stopped";
+        return;
+      } catch (const std::exception& e) {
+        failure = e.what();
+      }
+      const double wall = std::chrono::duration<double>(Clock::now() - job_start).count();
+      std::string row = std::to_string(job.run + 1) + "," + std::to_string(job.replicate + 1) +
+                        "," + std::to_string(config.solver.seed);
+      const std::vector<std::size_t> levels = d.run_levels(job.run);
+      for (std::size_t f = 0; f < d.factors.size(); ++f) {
+        row += "," + csv_field(d.factors[f].levels[levels[f]].label);
+      }
+      row += failure.empty() ? ",ok" : ",failed";
+      for (const std::string& c : recorded_result_columns()) {
+        std::string value;
+        if (failure.empty()) {
+          for (const auto& [name, v] : fields) {
+            if (name == c) value = v;
+          }
+        }
+        row += "," + value;
+      }
+      row += "," + csv_field(failure);
+      try {
+        const std::string base = (runs_dir / job_name(job.run, job.replicate)).string();
+        char text[64];
+        std::snprintf(text, sizeof text, "%.3f\n", wall);
+        write_file_atomically(base + ".time", text);
+        write_file_atomically(base + ".csv", header + "\n" + row + "\n");  // marks it finished
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(status_mutex);
+        write_error = e.what();
+        return;
+      }
+      std::lock_guard<std::mutex> lock(status_mutex);
+      status[k].phase = failure.empty() ? "done" : "failed";
+      job_wall.push_back(wall);
+      ++done_now;
+    }
+  };
+
+  std::vector<std::thread> threads;
+  for (unsigned w = 0; w < workers && !pending.empty(); ++w) threads.emplace_back(worker);
+  const bool terminal = ::isatty(2) != 0;
+  auto last_print = Clock::now() - std::chrono::hours(1);
+  std::size_t already = summary.total - pending.size();
+  if (!options.quiet) {
+    std::fprintf(stderr, "%s: %zu jobs, %zu finished before, %zu to run on %u worker(s)\n",
+                 d.name.c_str(), summary.total, already, pending.size(), workers);
+  }
+  while (done_now.load() < pending.size() && !pending.empty()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    bool all_stopped = true;
+    {
+      std::lock_guard<std::mutex> lock(status_mutex);
+      if (!write_error.empty()) break;
+      for (std::size_t k = 0; k < status.size(); ++k) {
+        if (status[k].phase != "done" && status[k].phase != "failed" &&
+            status[k].phase != "stopped" && !(interrupted() && status[k].phase == "queued")) {
+          all_stopped = false;
+        }
+      }
+    }
+    if (interrupted() && all_stopped) break;
+    const auto now = Clock::now();
+    if (options.quiet || now - last_print < std::chrono::seconds(terminal ? 1 : 10)) continue;
+    last_print = now;
+    std::string running;
+    double mean_wall = 0;
+    {
+      std::lock_guard<std::mutex> lock(status_mutex);
+      for (std::size_t k = 0; k < status.size(); ++k) {
+        const std::string& p = status[k].phase;
+        if (p != "queued" && p != "done" && p != "failed" && p != "stopped") {
+          running += " " + job_name(pending[k].run, pending[k].replicate) + "[" + p + "]";
+        }
+      }
+      for (double w : job_wall) mean_wall += w / static_cast<double>(job_wall.size());
+    }
+    const std::size_t left = pending.size() - done_now.load();
+    char eta[64] = "";
+    if (mean_wall > 0) {
+      std::snprintf(eta, sizeof eta, ", about %.0f s left",
+                    mean_wall * static_cast<double>(left) / workers);
+    }
+    std::fprintf(stderr, "%sjobs %zu/%zu done%s; running:%s%s", terminal ? "\r\033[K" : "",
+                 already + done_now.load(), summary.total, eta, running.c_str(),
+                 terminal ? "" : "\n");
+    std::fflush(stderr);
+  }
+  for (std::thread& t : threads) t.join();
+  if (terminal && !options.quiet) std::fputc('\n', stderr);
+  if (!write_error.empty()) throw std::runtime_error(write_error);
+
+  // Assemble runs.csv and timing.csv from the finished jobs, in order.
+  std::string runs = header + "\n", timing = "run,replicate,wall_time_s\n";
+  for (std::size_t r = 0; r < d.array.runs(); ++r) {
+    for (std::size_t q = 0; q < d.replicates; ++q) {
+      const fs::path file = runs_dir / (job_name(r, q) + ".csv");
+      if (!fs::exists(file)) continue;
+      const std::string text = read_file(file);
+      const std::string row = text.substr(text.find('\n') + 1);
+      runs += row;
+      ++summary.finished;
+      if (row.find(",failed,") != std::string::npos) ++summary.failed;
+      std::string wall = read_file(runs_dir / (job_name(r, q) + ".time"));
+      if (!wall.empty() && wall.back() == '\n') wall.pop_back();
+      timing += std::to_string(r + 1) + "," + std::to_string(q + 1) + "," + wall + "\n";
+    }
+  }
+  write_file_atomically((dir / "runs.csv").string(), runs);
+  write_file_atomically((dir / "timing.csv").string(), timing);
+  summary.ran_now = done_now.load();
+  summary.interrupted = summary.finished < summary.total;
+  summary.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return summary;
+}
+
+std::string dry_run_table(const StudyDesign& d) {
+  std::ostringstream out;
+  out << "run";
+  for (const FactorDef& f : d.factors) out << " | " << f.name;
+  out << " | values set | est. disks | est. steps | est. wall (one core)\n";
+  double total = 0;
+  for (std::size_t r = 0; r < d.array.runs(); ++r) {
+    const std::vector<std::size_t> levels = d.run_levels(r);
+    out << r + 1;
+    std::string values;
+    for (std::size_t f = 0; f < d.factors.size(); ++f) {
+      const LevelDef& level = d.factors[f].levels[levels[f]];
+      out << " | " << level.label;
+      for (const auto& [key, value] : level.set)
+        values += (values.empty() ? "" : ", ") + key + " = " + value;
+    }
+    const AorCostEstimate e = estimate_cost(d.run_config(r, 0));
+    char cost[128];
+    std::snprintf(cost, sizeof cost, " | %.0f | %.2g | %.0f s", e.particles, e.steps,
+                  e.wall_time_s);
+    out << " | " << values << cost << "\n";
+    total += e.wall_time_s * static_cast<double>(d.replicates);
+  }
+  char line[160];
+  std::snprintf(line, sizeof line,
+                "estimated total: %.0f s of one core for %zu jobs (estimates scale the quick "
+                "test's phases; see README, Cost)\n",
+                total, d.array.runs() * d.replicates);
+  out << line;
+  return out.str();
+}
+
+}  // namespace repose::study
