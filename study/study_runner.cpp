@@ -78,6 +78,62 @@ struct JobStatus {
   std::string phase = "queued";
 };
 
+// Splits one CSV line (fields may be quoted).
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+// A Markdown table of the runs and their response, from runs.csv.
+std::string runs_summary_markdown(const StudyDesign& d, const std::string& runs_csv) {
+  std::istringstream in(runs_csv);
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split_csv(line);
+  const auto column = [&header](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  std::string out = "# Study " + d.name + "\n\n" + describe_plan(d) + "\nResponse: `" + d.response +
+                    "` (objective: " + to_string(d.objective) + ")\n\n| run | replicate |";
+  for (const FactorDef& f : d.factors) out += " " + f.name + " |";
+  out += " " + d.response + " | status |\n|---|---|";
+  for (std::size_t f = 0; f < d.factors.size(); ++f) out += "---|";
+  out += "---|---|\n";
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> v = split_csv(line);
+    out += "| " + v[0] + " | " + v[1] + " |";
+    for (const FactorDef& f : d.factors) out += " " + v[column(f.name)] + " |";
+    const std::string status = v[column("status")];
+    out += " " + v[column(d.response)] + " | " +
+           (status == "ok" ? status : status + ": " + v[column("failure")]) + " |\n";
+    ++rows;
+  }
+  out += "\n" + std::to_string(rows) + " of " + std::to_string(d.array.runs() * d.replicates) +
+         " jobs finished. Range analysis and ANOVA: not yet part of Repose.\n";
+  return out;
+}
+
 }  // namespace
 
 std::string runs_csv_header(const StudyDesign& d) {
@@ -275,6 +331,7 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
     }
   }
   write_file_atomically((dir / "runs.csv").string(), runs);
+  write_file_atomically((dir / "summary.md").string(), runs_summary_markdown(d, runs));
   write_file_atomically((dir / "timing.csv").string(), timing);
   summary.ran_now = done_now.load();
   summary.interrupted = summary.finished < summary.total;

@@ -22,8 +22,9 @@ target_link_libraries(study_tests PRIVATE repose_study GTest::gtest_main repose_
 target_compile_definitions(study_tests PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(study_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS study)
 
-add_executable(scenario_tests test_aor_scenario.cpp)
+add_executable(scenario_tests test_aor_scenario.cpp test_study_runner.cpp)
 target_link_libraries(scenario_tests PRIVATE repose_study GTest::gtest_main repose_warnings)
+target_compile_definitions(scenario_tests PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT 300)
 
 # The command line end to end: help, a bad configuration refused with exit code 2, the quick test.
@@ -34,4 +35,8 @@ add_test(NAME cli.bad_config_exits_2
 add_test(NAME cli.quick_run
          COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_quick_run.cmake)
-set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run PROPERTIES LABELS cli)
+add_test(NAME cli.kill_and_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:repose>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
+set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run cli.kill_and_resume
+                     PROPERTIES LABELS cli)

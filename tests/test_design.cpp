@@ -42,7 +42,9 @@ TEST(Design, JobSeedsDependOnRunAndReplicateOnly) {
 class MalformedDesign : public ::testing::Test {
  protected:
   std::string write(const std::string& name, const std::string& text) {
-    const fs::path dir = fs::temp_directory_path() / "repose_design_tests";
+    // One directory per test: ctest runs the tests in parallel processes.
+    const fs::path dir = fs::temp_directory_path() / "repose_design_tests" /
+                         ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::create_directories(dir);
     fs::copy_file(REPOSE_SOURCE_DIR "/designs/pa3200_base.toml", dir / "base.toml",
                   fs::copy_options::overwrite_existing);

@@ -1,0 +1,103 @@
+// The study runner on a tiny study (four runs x two replicates, about a second per job):
+// results independent of the worker count, resume after a lost job, refusal of a foreign
+// directory, a clean interrupt.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "study/study_runner.hpp"
+
+namespace repose::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path fresh(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / "repose_runner_tests" / name;
+  fs::remove_all(dir);
+  return dir;
+}
+
+study::StudyDesign tiny() { return study::load_design(REPOSE_SOURCE_DIR "/tests/data/tiny_study.toml"); }
+
+study::StudyRunSummary run(const study::StudyDesign& d, const fs::path& out, unsigned jobs,
+                           const std::atomic<bool>* interrupt = nullptr) {
+  study::StudyRunOptions o;
+  o.out_dir = out.string();
+  o.jobs = jobs;
+  o.quiet = true;
+  o.interrupt = interrupt;
+  return study::run_study(d, o);
+}
+
+TEST(StudyRunner, RunsCsvIsTheSameForOneAndTwoWorkers) {
+  const study::StudyDesign d = tiny();
+  const fs::path one = fresh("jobs1"), two = fresh("jobs2");
+  const study::StudyRunSummary a = run(d, one, 1);
+  const study::StudyRunSummary b = run(d, two, 2);
+  EXPECT_EQ(a.finished, 8u);
+  EXPECT_EQ(b.finished, 8u);
+  EXPECT_EQ(a.failed, 0u);
+  const std::string csv = read(one / "runs.csv");
+  EXPECT_EQ(csv, read(two / "runs.csv"));
+  // Header plus one row per job, in (run, replicate) order.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 9);
+  EXPECT_EQ(csv.rfind(study::runs_csv_header(d), 0), 0u);
+  EXPECT_NE(csv.find("\n4,2,"), std::string::npos);
+  for (const char* f : {"design.toml", "base.toml", "plan.txt", "fingerprint.txt", "timing.csv"}) {
+    EXPECT_TRUE(fs::exists(one / f)) << f;
+  }
+}
+
+TEST(StudyRunner, ResumesAndRefusesAnotherStudysDirectory) {
+  const study::StudyDesign d = tiny();
+  const fs::path dir = fresh("resume");
+  run(d, dir, 2);
+  const std::string complete = read(dir / "runs.csv");
+  fs::remove(dir / "runs" / "run_0003_rep_02.csv");
+  const study::StudyRunSummary again = run(d, dir, 2);
+  EXPECT_EQ(again.ran_now, 1u);
+  EXPECT_EQ(read(dir / "runs.csv"), complete);
+  study::StudyDesign other = d;
+  other.seed = 12;
+  EXPECT_THROW(run(other, dir, 2), study::ConfigError);
+  study::StudyDesign modified = d;
+  study::apply_key(modified.base, "material.density", "1100.0", "test");
+  EXPECT_THROW(run(modified, dir, 2), study::ConfigError);
+  EXPECT_EQ(read(dir / "runs.csv"), complete) << "a refused run must not touch the results";
+}
+
+TEST(StudyRunner, AnInterruptKeepsFinishedJobsAndTheStudyResumes) {
+  const study::StudyDesign d = tiny();
+  const fs::path reference = fresh("reference"), dir = fresh("interrupted");
+  run(d, reference, 2);
+  std::atomic<bool> stop{false};
+  std::thread trigger([&] {
+    while (!fs::exists(dir / "runs" / "run_0001_rep_02.csv")) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    stop = true;
+  });
+  const study::StudyRunSummary cut = run(d, dir, 1, &stop);
+  trigger.join();
+  EXPECT_TRUE(cut.interrupted);
+  EXPECT_GE(cut.finished, 2u);
+  EXPECT_LT(cut.finished, 8u);
+  const study::StudyRunSummary rest = run(d, dir, 2);
+  EXPECT_FALSE(rest.interrupted);
+  EXPECT_EQ(rest.ran_now, 8u - cut.finished);
+  EXPECT_EQ(read(dir / "runs.csv"), read(reference / "runs.csv"));
+}
+
+}  // namespace
+}  // namespace repose::test
