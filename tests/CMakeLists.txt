@@ -35,8 +35,12 @@ add_test(NAME cli.bad_config_exits_2
 add_test(NAME cli.quick_run
          COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_quick_run.cmake)
+add_test(NAME cli.bad_design_exits_2
+         COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_design.cmake)
 add_test(NAME cli.kill_and_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:repose>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
-set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run cli.kill_and_resume
+set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run cli.bad_design_exits_2
+                     cli.kill_and_resume
                      PROPERTIES LABELS cli)

@@ -1,0 +1,17 @@
+# repose run on a malformed design exits 2 naming file, line and key, and creates no results.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_design)
+file(REMOVE_RECURSE ${dir})
+file(MAKE_DIRECTORY ${dir})
+file(COPY ${SOURCE}/tests/data/tiny_base.toml DESTINATION ${dir})
+file(WRITE ${dir}/bad.toml "[study]\nname = \"bad\"\nbase = \"tiny_base.toml\"\n[[factor]]\nname = \"A\"\nlevels = [\n  { label = \"a\", set = { \"material.fricton\" = 0.3 } },\n  { label = \"b\", set = { \"material.friction\" = 0.6 } },\n]\n")
+execute_process(COMMAND ${REPOSE} run ${dir}/bad.toml --out ${dir}/out
+                RESULT_VARIABLE code ERROR_VARIABLE err OUTPUT_VARIABLE out)
+if(NOT code EQUAL 2)
+  message(FATAL_ERROR "expected exit code 2, got ${code}: ${err}")
+endif()
+if(NOT err MATCHES "bad.toml:7: factor A, level a: unknown key 'material.fricton' \\(did you mean 'material.friction'\\?\\)")
+  message(FATAL_ERROR "unexpected message: ${err}")
+endif()
+if(EXISTS ${dir}/out)
+  message(FATAL_ERROR "a results directory was created for a refused design")
+endif()
