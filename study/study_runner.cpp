@@ -194,7 +194,7 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
   std::atomic<std::size_t> done_now{0};
   std::mutex status_mutex;
   std::vector<JobStatus> status(pending.size());
-  std::vector<double> job_wall;
+  std::vector<double> job_wall(pending.size(), 0.0);  // wall seconds of the jobs finished now
   std::string write_error;
   auto interrupted = [&options] { return options.interrupt && options.interrupt->load(); };
 
@@ -256,7 +256,7 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
       }
       std::lock_guard<std::mutex> lock(status_mutex);
       status[k].phase = failure.empty() ? "done" : "failed";
-      job_wall.push_back(wall);
+      job_wall[k] = wall;
       ++done_now;
     }
   };
@@ -287,24 +287,29 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
     const auto now = Clock::now();
     if (options.quiet || now - last_print < std::chrono::seconds(terminal ? 1 : 10)) continue;
     last_print = now;
+    // Time left: the cost estimates of the unfinished jobs, scaled by how the finished ones
+    // compared with their estimates.
     std::string running;
-    double mean_wall = 0;
+    double actual = 0, estimated_done = 0, estimated_left = 0;
     {
       std::lock_guard<std::mutex> lock(status_mutex);
       for (std::size_t k = 0; k < status.size(); ++k) {
         const std::string& p = status[k].phase;
+        const double estimate = cost[pending[k].run];
+        if (p == "done" || p == "failed") {
+          actual += job_wall[k];
+          estimated_done += estimate;
+        } else {
+          estimated_left += estimate;
+        }
         if (p != "queued" && p != "done" && p != "failed" && p != "stopped") {
           running += " " + job_name(pending[k].run, pending[k].replicate) + "[" + p + "]";
         }
       }
-      for (double w : job_wall) mean_wall += w / static_cast<double>(job_wall.size());
     }
-    const std::size_t left = pending.size() - done_now.load();
-    char eta[64] = "";
-    if (mean_wall > 0) {
-      std::snprintf(eta, sizeof eta, ", about %.0f s left",
-                    mean_wall * static_cast<double>(left) / workers);
-    }
+    char eta[64];
+    const double ratio = estimated_done > 0 ? actual / estimated_done : 1.0;
+    std::snprintf(eta, sizeof eta, ", about %.0f s left", ratio * estimated_left / workers);
     std::fprintf(stderr, "%sjobs %zu/%zu done%s; running:%s%s", terminal ? "\r\033[K" : "",
                  already + done_now.load(), summary.total, eta, running.c_str(),
                  terminal ? "" : "\n");
