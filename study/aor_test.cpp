@@ -164,6 +164,7 @@ AorCostEstimate estimate_cost(const TestConfig& config) {
   smallest.density_kg_m3 = config.material.density_kg_m3;
   def.particles = {smallest};
   const double limit = engine::stability_limit(def).time_step_s;
+  e.stability_limit_s = limit;
   e.time_step_s = config.solver.time_step_s > 0 ? config.solver.time_step_s
                                                 : config.solver.time_step_safety * limit;
   const double h_over_v = config.test.fill_height() / config.test.lift_speed_m_s;

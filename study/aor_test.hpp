@@ -87,6 +87,7 @@ double bond_number(const MaterialConfig& material, double gravity_m_s2, double d
 struct AorCostEstimate {
   double particles;
   double time_step_s;
+  double stability_limit_s;
   double simulated_time_s;
   double steps;
   double wall_time_s;

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "study/aor_output.hpp"
+#include "study/aor_test.hpp"
 
 namespace repose::study {
 
@@ -375,6 +376,17 @@ StudyDesign load_design(const std::string& path) {
   std::set<std::vector<std::size_t>> seen;
   for (std::size_t r = 0; r < d.array.runs(); ++r) seen.insert(d.run_levels(r));
   d.full_factorial = seen.size() == combinations && d.array.runs() == combinations;
+  // A given time step must hold for every run (the smallest disks of each run set the limit).
+  for (std::size_t r = 0; r < d.array.runs(); ++r) {
+    const TestConfig c = d.run_config(r, 0);
+    if (c.solver.time_step_s <= 0) continue;
+    const double limit = estimate_cost(c).stability_limit_s;
+    if (c.solver.time_step_s > limit) {
+      throw ConfigError(c.where("solver.time_step") + " " + std::to_string(c.solver.time_step_s) +
+                        " s is above the stability limit " + std::to_string(limit) + " s of run " +
+                        std::to_string(r + 1));
+    }
+  }
   (void)study_line;
   return d;
 }

@@ -22,4 +22,16 @@ rows=$(($(wc -l < "$work/killed/runs.csv") - 1))
 dupes=$(cut -d, -f1,2 "$work/killed/runs.csv" | sort | uniq -d | wc -l)
 [ "$dupes" -eq 0 ] || { echo "duplicated jobs in runs.csv"; exit 1; }
 if ls "$work/killed/runs" | grep -q '\.tmp'; then echo "temporary files left"; exit 1; fi
-echo "runs.csv after kills and resume equals the uninterrupted run"
+# Ctrl-C (SIGINT): exit code 130, finished jobs kept, and the run resumes to the same runs.csv.
+"$repose" run "$design" --jobs 1 --out "$work/interrupted" --quiet > /dev/null 2>&1 &
+pid=$!
+sleep 1.2
+kill -INT "$pid"
+code=0
+wait "$pid" || code=$?
+[ "$code" -eq 130 ] || { echo "SIGINT: expected exit code 130, got $code"; exit 1; }
+kept=$(($(wc -l < "$work/interrupted/runs.csv") - 1))
+[ "$kept" -ge 1 ] && [ "$kept" -lt 8 ] || { echo "SIGINT: runs.csv lists $kept jobs"; exit 1; }
+"$repose" run "$design" --jobs 2 --out "$work/interrupted" --quiet > /dev/null
+cmp "$work/reference/runs.csv" "$work/interrupted/runs.csv"
+echo "runs.csv after kills, an interrupt and resumes equals the uninterrupted run"

@@ -139,6 +139,11 @@ TEST_F(MalformedDesign, EachIsRefusedWithAClearMessage) {
            "[[factor]]\nname = \"A\"\nlevels = [\n"
            "  { label = \"lo\", value = 0.3 },\n  { label = \"hi\", value = 0.6 },\n]\n",
        "unknown key 'level.value'"},
+      {"time_step.toml",
+       std::string(kStudy) + "[[factor]]\nname = \"A\"\nlevels = [\n"
+                             "  { label = \"a\", set = { \"solver.time_step\" = 1e-9 } },\n"
+                             "  { label = \"b\", set = { \"solver.time_step\" = 1e-6 } },\n]\n",
+       "is above the stability limit"},
       {"no_fit.toml",
        std::string(kStudy) + "array = \"L4(2^3)\"\n" +
            "[[factor]]\nname = \"A\"\nlevels = [\n"

@@ -28,7 +28,9 @@ fs::path fresh(const std::string& name) {
   return dir;
 }
 
-study::StudyDesign tiny() { return study::load_design(REPOSE_SOURCE_DIR "/tests/data/tiny_study.toml"); }
+study::StudyDesign tiny() {
+  return study::load_design(REPOSE_SOURCE_DIR "/tests/data/tiny_study.toml");
+}
 
 study::StudyRunSummary run(const study::StudyDesign& d, const fs::path& out, unsigned jobs,
                            const std::atomic<bool>* interrupt = nullptr) {
@@ -97,6 +99,36 @@ TEST(StudyRunner, AnInterruptKeepsFinishedJobsAndTheStudyResumes) {
   EXPECT_FALSE(rest.interrupted);
   EXPECT_EQ(rest.ran_now, 8u - cut.finished);
   EXPECT_EQ(read(dir / "runs.csv"), read(reference / "runs.csv"));
+}
+
+}  // namespace
+}  // namespace repose::test
+
+namespace repose::test {
+namespace {
+
+TEST(StudyRunner, AFailedJobIsRecordedWithItsReasonAndTheStudyGoesOn) {
+  // Level "coarse" measures with 5 mm columns: two columns on the 14 mm plate, no heap to fit.
+  const fs::path dir = fresh("failing");
+  fs::create_directories(dir);
+  fs::copy_file(REPOSE_SOURCE_DIR "/tests/data/tiny_base.toml", dir / "tiny_base.toml");
+  std::ofstream(dir / "failing.toml")
+      << "[study]\nname = \"failing\"\nbase = \"tiny_base.toml\"\narray = \"full_factorial\"\n"
+         "[[factor]]\nname = \"columns\"\nlevels = [\n"
+         "  { label = \"auto\", set = { \"measure.column_width\" = 0.0 } },\n"
+         "  { label = \"coarse\", set = { \"measure.column_width\" = 5e-3 } },\n]\n";
+  const study::StudyDesign d = study::load_design((dir / "failing.toml").string());
+  const study::StudyRunSummary s = run(d, dir / "out", 2);
+  EXPECT_EQ(s.finished, 2u);
+  EXPECT_EQ(s.failed, 1u);
+  EXPECT_FALSE(s.interrupted);
+  const std::string csv = read(dir / "out" / "runs.csv");
+  EXPECT_NE(csv.find("\n1,1,"), std::string::npos);
+  EXPECT_NE(csv.find(",ok,"), std::string::npos);
+  EXPECT_NE(csv.find(",failed,"), std::string::npos);
+  EXPECT_NE(csv.find("the heap could not be measured: the plate holds only 2 contour columns"),
+            std::string::npos)
+      << csv;
 }
 
 }  // namespace
