@@ -58,8 +58,8 @@ void BM_SettlingPacking(benchmark::State& state) {
   state.counters["time_per_contact"] = benchmark::Counter(
       steps * contacts_per_step, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["steps_per_rebuild"] =
-      steps / static_cast<double>(std::max<std::int64_t>(1, world.neighbor_rebuilds() -
-                                                                rebuilds_before));
+      steps /
+      static_cast<double>(std::max<std::int64_t>(1, world.neighbor_rebuilds() - rebuilds_before));
 }
 BENCHMARK(BM_SettlingPacking)->Arg(3000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 

@@ -1,7 +1,5 @@
 #include "study/design.hpp"
 
-#include <toml++/toml.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +9,7 @@
 
 #include "study/aor_output.hpp"
 #include "study/aor_test.hpp"
+#include "study/toml_file.hpp"
 
 namespace repose::study {
 
@@ -121,13 +120,7 @@ std::vector<std::size_t> StudyDesign::run_levels(std::size_t run) const {
 StudyDesign load_design(const std::string& path) {
   StudyDesign d;
   d.path = path;
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw ConfigError(path + ":" + std::to_string(e.source().begin.line) + ": " +
-                      std::string(e.description()));
-  }
+  const toml::table root = parse_toml_file(path);
   for (const auto& [key, node] : root) {
     const std::string k(key.str());
     if (k != "study" && k != "factor") {

@@ -1,11 +1,11 @@
 // Parsing and validation of test configurations (see test_config.hpp).
 #include "study/test_config.hpp"
 
-#include <toml++/toml.h>
-
 #include <algorithm>
 #include <functional>
 #include <sstream>
+
+#include "study/toml_file.hpp"
 
 namespace repose::study {
 
@@ -344,17 +344,7 @@ TestConfig default_test_config(const std::vector<Override>& overrides) {
 TestConfig load_test_config(const std::string& path, const std::vector<Override>& overrides) {
   TestConfig config;
   config.source = path;
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    const auto& where = e.source();
-    std::ostringstream out;
-    out << path;
-    if (where.begin.line > 0) out << ":" << where.begin.line;
-    out << ": " << e.description();
-    throw ConfigError(out.str());
-  }
+  const toml::table root = parse_toml_file(path);
   read_table(config, root, path);
   apply_overrides(config, overrides);
   validate(config);
