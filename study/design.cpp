@@ -131,7 +131,6 @@ StudyDesign load_design(const std::string& path) {
   const toml::table* study = root["study"].as_table();
   if (!study) throw ConfigError(path + ": the design has no [study] table");
 
-  std::optional<std::size_t> study_line;
   bool have_base = false;
   for_keys(*study, path, "study.",
            {"name", "base", "array", "replicates", "seed", "response", "objective"},
@@ -171,7 +170,6 @@ StudyDesign load_design(const std::string& path) {
                  throw ConfigError(line_of(path, node) +
                                    ": study.objective must be smaller, larger or nominal");
              }
-             study_line = node.source().begin.line;
            });
   if (d.name.empty()) throw ConfigError(path + ": [study] needs a name");
   if (!have_base) throw ConfigError(path + ": [study] needs base = \"<test configuration>.toml\"");
@@ -380,7 +378,6 @@ StudyDesign load_design(const std::string& path) {
                         std::to_string(r + 1));
     }
   }
-  (void)study_line;
   return d;
 }
 
