@@ -5,6 +5,9 @@ add_library(repose_study
   orthogonal_array.cpp
   aor_output.cpp
   aor_test.cpp
+  analysis.cpp
+  analysis_report.cpp
+  f_distribution.cpp
   atomic_file.cpp
   design.cpp
   packing.cpp

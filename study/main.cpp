@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "study/analysis.hpp"
 #include "study/aor_output.hpp"
 #include "study/aor_test.hpp"
 #include "study/atomic_file.hpp"
@@ -28,6 +29,38 @@ constexpr int kExitInterrupted = 130;
 std::atomic<bool> g_interrupt{false};
 extern "C" void on_interrupt(int) {
   g_interrupt.store(true);
+}
+
+PoolRequest pool_request(const std::vector<std::string>& names, bool below_one) {
+  PoolRequest p;
+  p.factors = names;
+  p.f_below_one = below_one;
+  return p;
+}
+
+// Analyses responses and writes range.csv, anova.csv, report.md and main_effects.svg to dir.
+void analyze_and_report(const StudyDesign& design, const std::vector<std::vector<double>>& y,
+                        const std::string& response, const PoolRequest& pool,
+                        const std::string& dir) {
+  const Analysis a = analyze(design, y, response, pool);
+  write_analysis(design, y, a, dir);
+  std::cout << console_summary(design, a) << "wrote " << dir
+            << "/report.md, range.csv, anova.csv, main_effects.svg\n";
+}
+
+int run_analyze(const std::string& path, const std::string& responses,
+                const std::vector<std::string>& pool, bool pool_below_one, std::string out_dir) {
+  const StudyDesign design = load_design(path);
+  if (out_dir.empty()) out_dir = "results/" + design.name;
+  std::vector<std::vector<double>> y;
+  std::string response = design.response;
+  if (!responses.empty()) {
+    y = read_responses_csv(responses, design.array.runs(), &response);
+  } else {
+    y = responses_from_runs_csv(design, out_dir + "/runs.csv");
+  }
+  analyze_and_report(design, y, response, pool_request(pool, pool_below_one), out_dir);
+  return kExitOk;
 }
 
 int run_design(const std::string& path, unsigned jobs, std::optional<std::size_t> replicates,
@@ -57,6 +90,15 @@ int run_design(const std::string& path, unsigned jobs, std::optional<std::size_t
                  "interrupted: every finished job is kept; run the same command again "
                  "to resume\n");
     return kExitInterrupted;
+  }
+  if (s.failed == 0) {
+    analyze_and_report(design, responses_from_runs_csv(design, s.out_dir + "/runs.csv"),
+                       design.response, {}, s.out_dir);
+  } else {
+    std::fprintf(stderr,
+                 "%zu job(s) failed (see runs.csv): no analysis; fix and re-run, or "
+                 "analyse the runs you have with repose analyze --responses\n",
+                 s.failed);
   }
   return s.failed > 0 ? kExitRunFailed : kExitOk;
 }
@@ -198,6 +240,20 @@ int main(int argc, char** argv) {
   run->add_flag("--dry-run", dry_run, "print the run table and the estimated cost, run nothing");
   run->add_flag("--quiet", study_quiet, "no progress lines");
 
+  CLI::App* analyze_cmd =
+      app.add_subcommand("analyze", "Range analysis and ANOVA of a study's results");
+  std::string analyze_design, responses, analyze_out;
+  std::vector<std::string> pool;
+  bool pool_below_one = false;
+  analyze_cmd->add_option("design", analyze_design, "study design (TOML)")->required();
+  analyze_cmd->add_option("--responses", responses,
+                          "responses CSV: a header, a 'run' column (1-based, array order) and one "
+                          "column per replicate (default: DIR/runs.csv of the study)");
+  analyze_cmd->add_option("--pool", pool, "factors to pool into the error, e.g. --pool B")
+      ->delimiter(',');
+  analyze_cmd->add_flag("--pool-below-one", pool_below_one, "pool every factor whose F < 1");
+  analyze_cmd->add_option("--out", analyze_out, "directory (default results/<study name>)");
+
   CLI::App* design_cmd = app.add_subcommand("design", "The orthogonal-array catalogue");
   design_cmd->require_subcommand(1);
   design_cmd->add_subcommand("list", "List the catalogue");
@@ -223,8 +279,12 @@ int main(int argc, char** argv) {
       }
       return run_aor(config_path, sets, seed, out_dir, vtk_every, quiet);
     }
-    if (run->parsed())
+    if (run->parsed()) {
       return run_design(design_path, jobs, replicates, study_out, dry_run, study_quiet);
+    }
+    if (analyze_cmd->parsed()) {
+      return run_analyze(analyze_design, responses, pool, pool_below_one, analyze_out);
+    }
     if (design_cmd->parsed()) {
       if (show->parsed()) {
         try {

@@ -129,8 +129,10 @@ std::string runs_summary_markdown(const StudyDesign& d, const std::string& runs_
            (status == "ok" ? status : status + ": " + v[column("failure")]) + " |\n";
     ++rows;
   }
-  out += "\n" + std::to_string(rows) + " of " + std::to_string(d.array.runs() * d.replicates) +
-         " jobs finished. Range analysis and ANOVA: not yet part of Repose.\n";
+  out +=
+      "\n" + std::to_string(rows) + " of " + std::to_string(d.array.runs() * d.replicates) +
+      " jobs finished. Range analysis and ANOVA: report.md (written by repose run when every job "
+      "succeeded, or by repose analyze).\n";
   return out;
 }
 

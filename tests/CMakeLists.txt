@@ -12,6 +12,7 @@ target_link_libraries(engine_tests PRIVATE repose_engine GTest::gtest_main repos
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS engine)
 
 add_executable(study_tests
+  test_analysis.cpp
   test_aor_measure.cpp
   test_config.cpp
   test_design.cpp
@@ -38,9 +39,12 @@ add_test(NAME cli.quick_run
 add_test(NAME cli.bad_design_exits_2
          COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_design.cmake)
+add_test(NAME cli.analyze_table8
+         COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_analyze.cmake)
 add_test(NAME cli.kill_and_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:repose>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
 set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run cli.bad_design_exits_2
-                     cli.kill_and_resume
+                     cli.analyze_table8 cli.kill_and_resume
                      PROPERTIES LABELS cli)

@@ -17,6 +17,7 @@ for delay in 0.3 0.8 1.1 1.6; do
 done
 "$repose" run "$design" --jobs 2 --out "$work/killed" --quiet
 cmp "$work/reference/runs.csv" "$work/killed/runs.csv"
+[ -f "$work/killed/report.md" ] || { echo "the finished study has no report.md"; exit 1; }
 rows=$(($(wc -l < "$work/killed/runs.csv") - 1))
 [ "$rows" -eq 8 ] || { echo "expected 8 jobs, runs.csv has $rows"; exit 1; }
 dupes=$(cut -d, -f1,2 "$work/killed/runs.csv" | sort | uniq -d | wc -l)

@@ -1,0 +1,269 @@
+// Range analysis and ANOVA: the paper's Table 8 (golden, with DOMAIN.md's corrections), random
+// data on several arrays against an independent least-squares computation with Eigen, critical
+// values against tables, and malformed response files.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "study/analysis.hpp"
+#include "study/f_distribution.hpp"
+
+namespace repose::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+study::StudyDesign paper_l8() {
+  return study::load_design(REPOSE_SOURCE_DIR "/designs/pa3200_l8.toml");
+}
+
+std::vector<std::vector<double>> table8() {
+  return study::read_responses_csv(REPOSE_SOURCE_DIR "/designs/pa3200_table8.csv", 8);
+}
+
+TEST(Analysis, PapersTable8GivesTheCorrectRangesAndAnova) {
+  const study::StudyDesign d = paper_l8();
+  const study::Analysis a = study::analyze(d, table8(), "aor_deg");
+  const study::ColumnRange& A = a.ranges[0];
+  const study::ColumnRange& B = a.ranges[1];
+  const std::vector<double> kA = {33.085, 32.695, 32.290, 34.905};
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(A.k[i], kA[i], 5e-5);
+  EXPECT_NEAR(A.R, 2.615, 5e-5);
+  EXPECT_NEAR(B.k[0], 33.045, 5e-5);
+  EXPECT_NEAR(B.k[1], 33.4425, 5e-5);
+  EXPECT_NEAR(B.R, 0.3975, 5e-5);
+  EXPECT_EQ(a.rank, (std::vector<std::string>{"A", "B"}));
+  EXPECT_EQ(A.optimal_level, 2u);  // 60-80 um: the smallest AOR
+  const study::AnovaTable& t = a.unpooled;
+  EXPECT_NEAR(t.factors[0].ss, 7.9914, 5e-5);
+  EXPECT_NEAR(t.factors[1].ss, 0.3160, 5e-5);
+  EXPECT_NEAR(t.empty_error.ss, 1.5723, 5e-5);
+  EXPECT_EQ(t.empty_error.df, 3);
+  EXPECT_EQ(t.pure_error.df, 0);
+  EXPECT_NEAR(t.total.ss, 9.8798, 5e-5);
+  EXPECT_NEAR(*t.factors[0].f, 5.08, 5e-3);
+  EXPECT_NEAR(*t.factors[0].p, 0.107, 5e-4);
+  EXPECT_NEAR(*t.factors[1].f, 0.60, 5e-3);
+  // Against the correct F(3, 3), not the paper's F(3, 4): not significant at alpha = 0.10.
+  EXPECT_NEAR((*t.factors[0].critical)[2], 5.391, 5e-4);
+  EXPECT_LT(*t.factors[0].f, (*t.factors[0].critical)[2]);
+  EXPECT_TRUE(d.full_factorial);
+  // B pooled into the error (4 df): F_A = 5.64, p = 0.064.
+  const study::Analysis pooled = study::analyze(d, table8(), "aor_deg", {{"B"}, false});
+  ASSERT_TRUE(pooled.pooled);
+  EXPECT_EQ(pooled.pooled->error.df, 4);
+  EXPECT_NEAR(*pooled.pooled->factors[0].f, 5.64, 5e-3);
+  EXPECT_NEAR(*pooled.pooled->factors[0].p, 0.064, 5e-4);
+  // The rule F < 1 pools B as well.
+  const study::Analysis rule = study::analyze(d, table8(), "aor_deg", {{}, true});
+  ASSERT_TRUE(rule.pooled);
+  EXPECT_EQ(rule.pooled->pooled, (std::vector<std::string>{"B"}));
+}
+
+TEST(Analysis, ReportSaysWhatTheNumbersSay) {
+  const study::StudyDesign d = paper_l8();
+  const fs::path dir = fs::temp_directory_path() / "repose_analysis_report";
+  fs::remove_all(dir);
+  study::write_analysis(d, table8(), study::analyze(d, table8(), "aor_deg", {{"B"}, false}),
+                        dir.string());
+  std::ifstream in(dir / "report.md");
+  const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find("not at alpha = 0.1 (F_0.10(3, 3) = 5.391)"), std::string::npos) << report;
+  EXPECT_NE(report.find("error (pooled: B), p = 0.064"), std::string::npos) << report;
+  EXPECT_NE(report.find("hold their interactions"), std::string::npos);
+  EXPECT_NE(report.find("| k_4 | 34.9050 |"), std::string::npos);
+  for (const char* f : {"range.csv", "anova.csv", "main_effects.svg"})
+    EXPECT_TRUE(fs::exists(dir / f));
+}
+
+TEST(Analysis, NoErrorDegreesOfFreedomIsExplainedNotPrinted) {
+  // Three two-level factors fill L4(2^3): without replicates the error has no degrees of freedom.
+  const fs::path dir = fs::temp_directory_path() / "repose_analysis_nodf";
+  fs::create_directories(dir);
+  fs::copy_file(REPOSE_SOURCE_DIR "/designs/pa3200_base.toml", dir / "base.toml",
+                fs::copy_options::overwrite_existing);
+  std::string text = "[study]\nname = \"full\"\nbase = \"base.toml\"\narray = \"L4(2^3)\"\n";
+  for (const char* n : {"A", "B", "C"}) {
+    text += std::string("[[factor]]\nname = \"") + n +
+            "\"\nlevels = [ { label = \"1\", set = { \"material.friction\" = 0.3 } }, "
+            "{ label = \"2\", set = { \"material.friction\" = 0.4 } } ]\n";
+  }
+  std::ofstream(dir / "full.toml") << text;
+  const study::StudyDesign d = study::load_design((dir / "full.toml").string());
+  const study::Analysis a = study::analyze(d, {{1.0}, {2.0}, {4.0}, {3.5}}, "y");
+  EXPECT_FALSE(a.unpooled.factors[0].f.has_value());
+  EXPECT_NE(a.unpooled.error_note.find("no degrees of freedom"), std::string::npos);
+  EXPECT_NE(a.unpooled.error_note.find("replicates"), std::string::npos);
+  EXPECT_FALSE(a.optimum.has_value());
+}
+
+// Sums of squares by least squares: SS of a factor = RSS without it - RSS with all factors.
+double rss(const study::StudyDesign& d, const std::vector<std::vector<double>>& y,
+           const std::vector<std::size_t>& factors) {
+  std::vector<double> obs;
+  std::vector<std::size_t> run_of;
+  for (std::size_t r = 0; r < y.size(); ++r) {
+    for (double v : y[r]) {
+      obs.push_back(v);
+      run_of.push_back(r);
+    }
+  }
+  std::size_t p = 1;
+  for (std::size_t f : factors) p += d.factors[f].levels.size() - 1;
+  Eigen::MatrixXd X =
+      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(obs.size()), static_cast<Eigen::Index>(p));
+  Eigen::VectorXd Y(static_cast<Eigen::Index>(obs.size()));
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    const auto row = static_cast<Eigen::Index>(i);
+    Y(row) = obs[i];
+    X(row, 0) = 1;
+    Eigen::Index col = 1;
+    for (std::size_t f : factors) {
+      const int level = d.array.rows[run_of[i]][d.factors[f].column];
+      for (int l = 2; l <= static_cast<int>(d.factors[f].levels.size()); ++l, ++col) {
+        X(row, col) = level == l ? 1.0 : 0.0;  // dummy coding, level 1 as reference
+      }
+    }
+  }
+  const Eigen::VectorXd beta = X.colPivHouseholderQr().solve(Y);
+  return (Y - X * beta).squaredNorm();
+}
+
+study::StudyDesign design_on(const std::string& array, std::size_t factors,
+                             std::size_t replicates) {
+  const fs::path dir = fs::temp_directory_path() / "repose_analysis_glm";
+  fs::create_directories(dir);
+  fs::copy_file(REPOSE_SOURCE_DIR "/designs/pa3200_base.toml", dir / "base.toml",
+                fs::copy_options::overwrite_existing);
+  const study::OrthogonalArray a = study::catalogue_array(array);
+  std::string text = "[study]\nname = \"glm\"\nbase = \"base.toml\"\narray = \"" + array +
+                     "\"\nreplicates = " + std::to_string(replicates) + "\n";
+  for (std::size_t f = 0; f < factors; ++f) {
+    text += "[[factor]]\nname = \"F" + std::to_string(f) + "\"\ncolumn = " + std::to_string(f + 1) +
+            "\nlevels = [";
+    for (int l = 1; l <= a.levels[f]; ++l) {
+      text += std::string(l > 1 ? ", " : "") + "{ label = \"" + std::to_string(l) +
+              "\", set = { \"material.friction\" = " + std::to_string(0.1 * l) + " } }";
+    }
+    text += "]\n";
+  }
+  const std::string name =
+      "glm_" + std::to_string(a.runs()) + "_" + std::to_string(factors) + ".toml";
+  std::ofstream(dir / name) << text;
+  return study::load_design((dir / name).string());
+}
+
+TEST(Analysis, SumsOfSquaresAgreeWithLeastSquaresOnRandomData) {
+  std::mt19937_64 rng(99);
+  std::normal_distribution<double> noise(30.0, 2.0);
+  const std::vector<std::tuple<std::string, std::size_t, std::size_t>> cases = {
+      {"L8(4^1 2^4)", 3, 3}, {"L9(3^4)", 3, 1}, {"L16(4^5)", 3, 2}, {"L18(2^1 3^7)", 5, 1}};
+  for (const auto& [array, factors, replicates] : cases) {
+    const study::StudyDesign d = design_on(array, factors, replicates);
+    std::vector<std::vector<double>> y(d.array.runs());
+    for (auto& run : y) {
+      for (std::size_t q = 0; q < replicates; ++q) run.push_back(noise(rng));
+    }
+    const study::Analysis a = study::analyze(d, y, "y");
+    std::vector<std::size_t> all(factors);
+    std::iota(all.begin(), all.end(), 0);
+    const double full = rss(d, y, all);
+    EXPECT_NEAR(a.unpooled.error.ss, full, 1e-9 * full) << array;
+    for (std::size_t f = 0; f < factors; ++f) {
+      std::vector<std::size_t> without;
+      for (std::size_t g : all) {
+        if (g != f) without.push_back(g);
+      }
+      const double ss = rss(d, y, without) - full;
+      EXPECT_NEAR(a.unpooled.factors[f].ss, ss, 1e-9 * a.unpooled.total.ss)
+          << array << " factor " << f;
+    }
+    double total = 0, mean = 0, n = 0;
+    for (const auto& run : y) {
+      for (double v : run) {
+        mean += v;
+        ++n;
+      }
+    }
+    mean /= n;
+    for (const auto& run : y) {
+      for (double v : run) total += (v - mean) * (v - mean);
+    }
+    EXPECT_NEAR(a.unpooled.total.ss, total, 1e-9 * total) << array;
+    EXPECT_EQ(
+        a.unpooled.error.df +
+            [&] {
+              double df = 0;
+              for (const auto& row : a.unpooled.factors) df += row.df;
+              return df;
+            }(),
+        n - 1)
+        << array;
+  }
+}
+
+TEST(FDistribution, CriticalValuesMatchTablesAndLargeDegreesOfFreedom) {
+  EXPECT_NEAR(study::f_critical(0.05, 3, 3), 9.277, 5e-4);
+  EXPECT_NEAR(study::f_critical(0.05, 1, 3), 10.128, 5e-4);
+  EXPECT_NEAR(study::f_critical(0.10, 3, 4), 4.191, 5e-4);
+  EXPECT_NEAR(study::f_critical(0.25, 1, 6), 1.621, 5e-4);
+  // df2 -> infinity: df1 F tends to chi-square(df1): chi2_0.95(1) = 3.841459, chi2_0.99(10)
+  // = 23.209251.
+  EXPECT_NEAR(study::f_critical(0.05, 1, 1e6), 3.841459, 1e-4);
+  EXPECT_NEAR(study::f_critical(0.01, 10, 1e6), 2.3209251, 1e-4);
+  EXPECT_NEAR(study::t_critical_two_sided(0.05, 1e6), 1.959964, 1e-5);
+  // Every (df1, df2) on a grid from 1 to 1e6: the value inverts the upper tail.
+  for (double df1 : {1.0, 2.0, 3.0, 7.0, 30.0, 1e3, 1e6}) {
+    for (double df2 : {1.0, 2.0, 3.0, 7.0, 30.0, 1e3, 1e6}) {
+      for (double alpha : study::kAlphas) {
+        const double f = study::f_critical(alpha, df1, df2);
+        ASSERT_TRUE(std::isfinite(f) && f > 0) << df1 << " " << df2 << " " << alpha;
+        EXPECT_NEAR(study::f_upper_tail(f, df1, df2), alpha, 1e-9) << df1 << " " << df2;
+      }
+    }
+  }
+}
+
+TEST(Analysis, SignalToNoiseRatios) {
+  EXPECT_NEAR(study::signal_to_noise(study::Objective::smaller, {30, 40}),
+              -10 * std::log10((900.0 + 1600.0) / 2), 1e-12);
+  EXPECT_NEAR(study::signal_to_noise(study::Objective::larger, {30, 40}),
+              -10 * std::log10((1 / 900.0 + 1 / 1600.0) / 2), 1e-12);
+  EXPECT_NEAR(study::signal_to_noise(study::Objective::nominal, {30, 40}),
+              10 * std::log10(35.0 * 35.0 / 50.0), 1e-12);
+}
+
+TEST(Analysis, MalformedResponseFilesAreRefused) {
+  const fs::path dir = fs::temp_directory_path() / "repose_responses";
+  fs::create_directories(dir);
+  auto error_of = [&dir](const std::string& name, const std::string& text) -> std::string {
+    std::ofstream(dir / name) << text;
+    try {
+      study::read_responses_csv((dir / name).string(), 4);
+    } catch (const study::ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(error_of("ok.csv", "run,y1,y2\n1,3,4\n2,3,4\n3,3,4\n4,3,4\n"), "");
+  EXPECT_NE(error_of("missing.csv", "run,y\n1,3\n2,3\n4,3\n").find("runs 3 are missing"),
+            std::string::npos);
+  EXPECT_NE(error_of("text.csv", "run,y\n1,3\n2,abc\n3,3\n4,3\n")
+                .find("text.csv:3: column y: \"abc\" is not a number"),
+            std::string::npos);
+  EXPECT_NE(error_of("count.csv", "run,y\n1,3\n2,3\n3,3\n4,3\n5,3\n")
+                .find("not a run number from 1 to 4"),
+            std::string::npos);
+  EXPECT_NE(error_of("twice.csv", "run,y\n1,3\n1,3\n3,3\n4,3\n").find("run 1 appears twice"),
+            std::string::npos);
+  EXPECT_NE(error_of("header.csv", "trial,y\n1,3\n").find("needs a 'run' column"),
+            std::string::npos);
+  EXPECT_NE(error_of("cells.csv", "run,y\n1,3,4\n").find("3 cells, the header has 2"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace repose::test
