@@ -103,7 +103,7 @@ std::string significance_sentences(const AnovaTable& t) {
 std::string main_effects_svg(const StudyDesign& d, const Analysis& a) {
   const std::size_t panels = d.factors.size();
   const double pw = 300, ph = 260, left = 70, top = 50;
-  const double width = left + panels * (pw + 40), height = top + ph + 90;
+  const double width = left + static_cast<double>(panels) * (pw + 40), height = top + ph + 90;
   double lo = 1e300, hi = -1e300;
   for (std::size_t f = 0; f < panels; ++f) {
     const ColumnRange& c = a.ranges[d.factors[f].column];
@@ -128,8 +128,10 @@ std::string main_effects_svg(const StudyDesign& d, const Analysis& a) {
     << (a.level_mean_half_width.empty() ? "" : ", bars: 95 % confidence interval") << "</text>\n";
   for (std::size_t f = 0; f < panels; ++f) {
     const ColumnRange& c = a.ranges[d.factors[f].column];
-    const double x0 = left + f * (pw + 40);
-    auto X = [&](std::size_t i) { return x0 + pw * (i + 0.5) / static_cast<double>(c.k.size()); };
+    const double x0 = left + static_cast<double>(f) * (pw + 40);
+    auto X = [&](std::size_t i) {
+      return x0 + pw * (static_cast<double>(i) + 0.5) / static_cast<double>(c.k.size());
+    };
     auto Y = [&](double v) { return top + ph * (hi - v) / (hi - lo); };
     s << "<rect x='" << x0 << "' y='" << top << "' width='" << pw << "' height='" << ph
       << "' fill='none' stroke='#888'/>\n";

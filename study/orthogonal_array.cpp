@@ -167,7 +167,10 @@ std::string level_signature(const std::vector<int>& levels) {
   for (std::size_t i = 0; i < levels.size();) {
     std::size_t j = i;
     while (j < levels.size() && levels[j] == levels[i]) ++j;
-    out += (out.empty() ? "" : " ") + std::to_string(levels[i]) + "^" + std::to_string(j - i);
+    if (!out.empty()) out += ' ';
+    out += std::to_string(levels[i]);
+    out += '^';
+    out += std::to_string(j - i);
     i = j;
   }
   return out;
