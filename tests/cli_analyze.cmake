@@ -9,9 +9,13 @@ if(NOT code EQUAL 0)
   message(FATAL_ERROR "exit code ${code}: ${err}")
 endif()
 file(READ ${dir}/anova.csv anova)
-foreach(expected "unpooled,A,7.9914375,3" "unpooled,B,0.3160125,1"
-                 "unpooled,error (empty columns),1.5723375,3"
-                 "pooled,A,7.9914375,3,2.6638125,5.6426")
+string(FIND "${anova}" "source,ss,df,ms,f,p,F_0.01,F_0.05,F_0.10,F_0.25" header_at)
+if(NOT header_at EQUAL 0)
+  message(FATAL_ERROR "anova.csv header: ${anova}")
+endif()
+foreach(expected "\nA,7.9914375,3,2.6638125,5.08252" "\nB,0.3160125,1,0.3160125,0.60294"
+                 "\nerror (empty columns),1.5723375,3,0.5241125,"
+                 "\nA,7.9914375,3,2.6638125,5.642624513,0.06396322392")
   string(FIND "${anova}" "${expected}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "anova.csv lacks '${expected}':\n${anova}")
