@@ -194,9 +194,11 @@ void World::compute_forces(double dt_s) {
       if (g.overlap_m > 0) {
         const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, rj);
         const double m_eff = 1.0 / (p_.inverse_mass[i] + p_.inverse_mass[j]);
-        // eq. 16: I_r = 1 / (1/(I1 + m1 r1^2) + 1/(I2 + m2 r2^2))
-        const double inertia_r = 1.0 / (1.0 / (p_.inertia[i] + p_.mass[i] * ri * ri) +
-                                        1.0 / (p_.inertia[j] + p_.mass[j] * rj * rj));
+        // eq. 16: I_r = 1 / (1/(I1 + m1 r1^2) + 1/(I2 + m2 r2^2)), needed by the rolling dashpot
+        const double inertia_r = c.rolling_damping_ratio > 0
+                                     ? 1.0 / (1.0 / (p_.inertia[i] + p_.mass[i] * ri * ri) +
+                                              1.0 / (p_.inertia[j] + p_.mass[j] * rj * rj))
+                                     : 0.0;
         k = touching_coefficients(c, s.kn, s.ks, m_eff, g.effective_radius_m, inertia_r, c.friction,
                                   c.rolling_resistance);
         // The contact point lies midway through the overlap.

@@ -32,9 +32,8 @@ std::string anova_csv(const Analysis& a) {
   std::string out = "source,ss,df,ms,f,p,F_0.01,F_0.05,F_0.10,F_0.25,contribution_percent,table\n";
   auto rows = [&out](const std::string& table, const AnovaTable& t) {
     auto line = [&](const AnovaRow& r) {
-      out += r.source + "," + g(r.ss, 10) + "," + g(r.df) + "," +
-             (r.df > 0 ? g(r.ms, 10) : "") + "," + (r.f ? g(*r.f, 10) : "") + "," +
-             (r.p ? g(*r.p, 10) : "") + ",";
+      out += r.source + "," + g(r.ss, 10) + "," + g(r.df) + "," + (r.df > 0 ? g(r.ms, 10) : "") +
+             "," + (r.f ? g(*r.f, 10) : "") + "," + (r.p ? g(*r.p, 10) : "") + ",";
       for (std::size_t k = 0; k < kAlphas.size(); ++k) {
         out += (r.critical ? g((*r.critical)[k], 10) : "") + ",";
       }
