@@ -7,6 +7,11 @@ add_library(repose_study
   aor_test.cpp
   analysis.cpp
   analysis_report.cpp
+  calibration.cpp
+  calibration_file.cpp
+  calibration_report.cpp
+  measurements.cpp
+  noisy_root.cpp
   f_distribution.cpp
   atomic_file.cpp
   design.cpp

@@ -355,9 +355,10 @@ std::vector<std::vector<double>> responses_from_runs_csv(const StudyDesign& d,
     for (std::size_t q = 0; q < y[r].size(); ++q) {
       if (y[r][q])
         row.push_back(*y[r][q]);
-      else
-        missing +=
-            (missing.empty() ? "" : ", ") + std::to_string(r + 1) + "/" + std::to_string(q + 1);
+      else {
+        if (!missing.empty()) missing.append(", ");
+        missing.append(std::to_string(r + 1)).append("/").append(std::to_string(q + 1));
+      }
     }
     out.push_back(row);
   }

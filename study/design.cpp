@@ -37,66 +37,6 @@ unsigned long job_seed(unsigned long study_seed, std::size_t run, std::size_t re
   return static_cast<unsigned long>(h & 0xffffffffull);
 }
 
-namespace {
-
-std::string line_of(const std::string& path, const toml::node& node) {
-  return path + ":" + std::to_string(node.source().begin.line);
-}
-
-// A TOML value written back as TOML text, for apply_key.
-std::string toml_text(const toml::node& node) {
-  if (const auto* s = node.as_string()) {
-    std::string out = "\"";
-    for (char c : s->get()) {
-      if (c == '"' || c == '\\') out += '\\';
-      out += c;
-    }
-    return out + "\"";
-  }
-  if (const auto* i = node.as_integer()) return std::to_string(i->get());
-  if (const auto* f = node.as_floating_point()) {
-    // The shortest text that reads back to the same double.
-    char buffer[40];
-    for (int precision = 6; precision <= 17; ++precision) {
-      std::snprintf(buffer, sizeof buffer, "%.*g", precision, f->get());
-      if (std::strtod(buffer, nullptr) == f->get()) break;
-    }
-    std::string t = buffer;
-    if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
-    return t;
-  }
-  if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
-  if (const auto* a = node.as_array()) {
-    std::string out = "[";
-    for (std::size_t k = 0; k < a->size(); ++k) out += (k ? ", " : "") + toml_text(*a->get(k));
-    return out + "]";
-  }
-  throw std::invalid_argument("must be a number, string, boolean or array");
-}
-
-template <class F>
-void for_keys(const toml::table& table, const std::string& where, const std::string& prefix,
-              const std::vector<std::string>& allowed, F f) {
-  for (const auto& [key, node] : table) {
-    const std::string k(key.str());
-    if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
-      std::string list;
-      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw ConfigError(line_of(where, node) + ": unknown key '" + prefix + k + "' (" + prefix +
-                        " takes " + list + ")");
-    }
-    f(k, node);
-  }
-}
-
-std::string required_string(const toml::node& node, const std::string& where,
-                            const std::string& key) {
-  if (auto v = node.value<std::string>()) return *v;
-  throw ConfigError(line_of(where, node) + ": " + key + " must be a string");
-}
-
-}  // namespace
-
 TestConfig StudyDesign::run_config(std::size_t run, std::size_t replicate) const {
   TestConfig config = base;
   const std::vector<std::size_t> levels = run_levels(run);
@@ -105,7 +45,7 @@ TestConfig StudyDesign::run_config(std::size_t run, std::size_t replicate) const
       apply_key(config, key, value, path + ": factor " + factors[f].name);
     }
   }
-  config.solver.seed = job_seed(seed, run, replicate);
+  config.solver.seed = job_seed(seed, common_seeds ? 0 : run, first_replicate + replicate);
   return config;
 }
 

@@ -45,6 +45,12 @@ struct StudyDesign {
   OrthogonalArray array;
   std::vector<std::size_t> empty_columns;  // 0-based
   bool full_factorial = false;  // the assigned columns hold every combination of the factors once
+  // Replicate q of every run gets the same seed (common random numbers: calibration sweeps, where
+  // differences between runs should not carry packing noise that differs from run to run).
+  bool common_seeds = false;
+  // Seeds of replicate q are those of replicate first_replicate + q (more replicates of a
+  // calibration point, added later in their own directory).
+  std::size_t first_replicate = 0;
 
   // The test configuration of a run (0-based), seeded for one replicate (0-based).
   TestConfig run_config(std::size_t run, std::size_t replicate) const;

@@ -10,7 +10,9 @@
 #include "study/aor_output.hpp"
 #include "study/aor_test.hpp"
 #include "study/atomic_file.hpp"
+#include "study/calibration.hpp"
 #include "study/design.hpp"
+#include "study/measurements.hpp"
 #include "study/orthogonal_array.hpp"
 #include "study/progress.hpp"
 #include "study/study_runner.hpp"
@@ -101,6 +103,110 @@ int run_design(const std::string& path, unsigned jobs, std::optional<std::size_t
                  s.failed);
   }
   return s.failed > 0 ? kExitRunFailed : kExitOk;
+}
+
+int run_calibrate(const std::string& path, bool sweep, unsigned jobs, const std::string& out_dir,
+                  bool dry_run, bool quiet) {
+  const CalibrationDef c = load_calibration(path);
+  if (dry_run) {
+    std::cout << calibration_plan(c, sweep);
+    return kExitOk;
+  }
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  CalibrationRunOptions o;
+  o.out_dir = out_dir;
+  o.jobs = jobs;
+  o.quiet = quiet;
+  o.interrupt = &g_interrupt;
+  if (!quiet && (sweep || c.parameters.size() == 1)) std::cerr << calibration_plan(c, sweep);
+  auto interrupted = [] {
+    std::fprintf(stderr,
+                 "interrupted: every finished simulation is kept; run the same command again "
+                 "to resume\n");
+    return kExitInterrupted;
+  };
+  if (sweep) {
+    const SweepOutcome s = run_calibration_sweep(c, o);
+    if (s.interrupted) return interrupted();
+    std::printf("%s: %zu simulations, %.1f s\n%s", c.name.c_str(), s.simulations, s.wall_time_s,
+                s.conclusion.c_str());
+    std::printf("wrote %s/calibration.md, sweep.csv, sweep.svg%s\n", s.out_dir.c_str(),
+                s.calibrated_written ? ", calibrated.toml" : "");
+    return kExitOk;
+  }
+  const AutoOutcome a = run_automatic_calibration(c, o);
+  if (a.interrupted) return interrupted();
+  const NoisyRootResult& r = a.root;
+  if (r.status == NoisyRootStatus::out_of_range) {
+    std::fprintf(stderr, "error: %s\nno calibrated.toml was written; the evaluations are in %s\n",
+                 r.message.c_str(), (a.out_dir + "/calibration.md").c_str());
+    return kExitRunFailed;
+  }
+  std::printf(
+      "%s = %s +- %.2g (standard uncertainty; %s)\nsimulated %s there %.4g +- %.3g (95 %%, n = "
+      "%zu); target %.4g\n%zu evaluations, %zu simulations, %.1f s\nwrote %s/calibrated.toml, "
+      "calibration.md, evaluations.csv, calibration.svg\n",
+      c.parameters[0].name.c_str(), value_text(r.x).c_str(), r.x_se, to_string(r.status),
+      c.response.c_str(), r.at_answer->response.mean, r.at_answer->response.half_width,
+      r.at_answer->response.n, c.target.mean, r.evaluations.size(), r.simulations, a.wall_time_s,
+      a.out_dir.c_str());
+  return kExitOk;
+}
+
+int run_measure_aor(const std::vector<double>& values, const std::string& file) {
+  std::vector<double> v = values;
+  if (!file.empty()) {
+    for (const std::vector<double>& row : read_number_rows(file))
+      v.insert(v.end(), row.begin(), row.end());
+  }
+  if (v.size() < 2) {
+    std::cerr << "error: give two or more readings: repose measure aor 36.1 35.3 35.3 ... or "
+                 "--file FILE\n";
+    return kExitBadInput;
+  }
+  const SampleStats s = sample_stats(v);
+  std::printf(
+      "n = %zu readings\nmean = %.4f deg\nsd = %.4f deg (n - 1)\nstandard error = %.4f deg\n95 %% "
+      "interval of the mean = [%.4f, %.4f] deg (+- %.4f, t with %zu df)\n",
+      s.n, s.mean, s.sd, s.se, s.mean - s.half_width, s.mean + s.half_width, s.half_width, s.n - 1);
+  return kExitOk;
+}
+
+int run_measure_shear(const std::vector<std::string>& pairs, const std::string& file) {
+  std::vector<std::pair<double, double>> data;
+  for (const std::string& p : pairs) {
+    const auto comma = p.find(',');
+    char* end1 = nullptr;
+    char* end2 = nullptr;
+    const std::string a = p.substr(0, comma),
+                      b = comma == std::string::npos ? "" : p.substr(comma + 1);
+    const double s = std::strtod(a.c_str(), &end1), t = std::strtod(b.c_str(), &end2);
+    if (comma == std::string::npos || end1 == a.c_str() || *end1 || end2 == b.c_str() || *end2) {
+      std::cerr << "error: --pair takes NORMAL,SHEAR (two numbers), got '" << p << "'\n";
+      return kExitBadInput;
+    }
+    data.emplace_back(s, t);
+  }
+  if (!file.empty()) {
+    for (const std::vector<double>& row : read_number_rows(file)) {
+      if (row.size() != 2) {
+        std::cerr << "error: " << file
+                  << ": each line needs two numbers (normal stress, shear "
+                     "stress)\n";
+        return kExitBadInput;
+      }
+      data.emplace_back(row[0], row[1]);
+    }
+  }
+  const ShearFit f = fit_shear(data);
+  std::printf(
+      "n = %zu (normal, shear) pairs; least-squares line tau = mu sigma + c (paper eq. 2)\nmu "
+      "(internal friction coefficient) = %.4f +- %.4f (standard error)\nangle of internal "
+      "friction = atan(mu) = %.2f +- %.2f deg\nc (intercept, the unit of the stresses) = %.4g +- "
+      "%.3g\nr2 = %.5f\n",
+      f.n, f.mu, f.mu_se, f.angle_deg, f.angle_se_deg, f.cohesion, f.cohesion_se, f.r2);
+  return kExitOk;
 }
 
 void print_array(const OrthogonalArray& a) {
@@ -254,6 +360,44 @@ int main(int argc, char** argv) {
   analyze_cmd->add_flag("--pool-below-one", pool_below_one, "pool every factor whose F < 1");
   analyze_cmd->add_option("--out", analyze_out, "directory (default results/<study name>)");
 
+  CLI::App* calibrate = app.add_subcommand(
+      "calibrate",
+      "Calibrate contact parameters against a measured AOR: automatic (one parameter) or --sweep");
+  std::string calibration_path, calibrate_out;
+  bool sweep = false, calibrate_dry = false, calibrate_quiet = false;
+  unsigned calibrate_jobs = 0;
+  calibrate
+      ->add_option("file", calibration_path,
+                   "calibration file (TOML), e.g. "
+                   "designs/pa3200_calibration.toml")
+      ->required();
+  calibrate->add_flag("--sweep", sweep,
+                      "run every sweep value (grid, or one parameter at a time) instead of the "
+                      "automatic root finder");
+  calibrate->add_option("--jobs", calibrate_jobs, "parallel simulations (default: all cores)");
+  calibrate->add_option("--out", calibrate_out, "output directory (default results/<name>)");
+  calibrate->add_flag("--dry-run", calibrate_dry, "print the plan and the estimated cost only");
+  calibrate->add_flag("--quiet", calibrate_quiet, "no progress lines");
+
+  CLI::App* measure = app.add_subcommand("measure", "Statistics of measured data");
+  measure->require_subcommand(1);
+  CLI::App* measure_aor =
+      measure->add_subcommand("aor", "Mean, sd and 95 % interval of repeated AOR readings (deg)");
+  std::vector<double> readings;
+  std::string readings_file;
+  measure_aor->add_option("readings", readings, "readings in degrees, e.g. 36.1 35.3 35.3");
+  measure_aor->add_option("--file", readings_file,
+                          "a file of readings (spaces, commas or lines; # comments)");
+  CLI::App* measure_shear = measure->add_subcommand(
+      "shear", "Fit tau = mu sigma + c to direct shear data: internal friction and its angle");
+  std::vector<std::string> shear_pairs;
+  std::string shear_file;
+  measure_shear->add_option("--pair", shear_pairs,
+                            "NORMAL,SHEAR stresses of one test in one unit, e.g. --pair 100,52 "
+                            "(repeatable)");
+  measure_shear->add_option("--file", shear_file,
+                            "a file with two numbers per line: normal stress, shear stress");
+
   CLI::App* design_cmd = app.add_subcommand("design", "The orthogonal-array catalogue");
   design_cmd->require_subcommand(1);
   design_cmd->add_subcommand("list", "List the catalogue");
@@ -284,6 +428,26 @@ int main(int argc, char** argv) {
     }
     if (analyze_cmd->parsed()) {
       return run_analyze(analyze_design, responses, pool, pool_below_one, analyze_out);
+    }
+    if (calibrate->parsed()) {
+      return run_calibrate(calibration_path, sweep, calibrate_jobs, calibrate_out, calibrate_dry,
+                           calibrate_quiet);
+    }
+    if (measure_aor->parsed()) {
+      try {
+        return run_measure_aor(readings, readings_file);
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return kExitBadInput;
+      }
+    }
+    if (measure_shear->parsed()) {
+      try {
+        return run_measure_shear(shear_pairs, shear_file);
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return kExitBadInput;
+      }
     }
     if (design_cmd->parsed()) {
       if (show->parsed()) {

@@ -14,6 +14,7 @@
 #include "study/aor_output.hpp"
 #include "study/aor_test.hpp"
 #include "study/atomic_file.hpp"
+#include "study/csv.hpp"
 
 namespace repose::study {
 
@@ -22,16 +23,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
 
 std::string job_name(std::size_t run, std::size_t replicate) {
   char name[64];
@@ -77,32 +68,6 @@ std::string fingerprint(const StudyDesign& d) {
 struct JobStatus {
   std::string phase = "queued";
 };
-
-// Splits one CSV line (fields may be quoted).
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        fields.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.emplace_back();
-    } else {
-      fields.back() += c;
-    }
-  }
-  return fields;
-}
 
 // A Markdown table of the runs and their response, from runs.csv.
 std::string runs_summary_markdown(const StudyDesign& d, const std::string& runs_csv) {

@@ -16,6 +16,9 @@ add_executable(study_tests
   test_aor_measure.cpp
   test_config.cpp
   test_design.cpp
+  test_calibration_file.cpp
+  test_measurements.cpp
+  test_noisy_root.cpp
   test_orthogonal_array.cpp
   test_packing.cpp
   test_psd.cpp)
@@ -23,7 +26,7 @@ target_link_libraries(study_tests PRIVATE repose_study GTest::gtest_main repose_
 target_compile_definitions(study_tests PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(study_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS study)
 
-add_executable(scenario_tests test_aor_scenario.cpp test_study_runner.cpp)
+add_executable(scenario_tests test_aor_scenario.cpp test_calibration.cpp test_study_runner.cpp)
 target_link_libraries(scenario_tests PRIVATE repose_study GTest::gtest_main repose_warnings)
 target_compile_definitions(scenario_tests PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT 300)
@@ -42,9 +45,12 @@ add_test(NAME cli.bad_design_exits_2
 add_test(NAME cli.analyze_table8
          COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_analyze.cmake)
+add_test(NAME cli.measure_and_calibrate
+         COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_measure_calibrate.cmake)
 add_test(NAME cli.kill_and_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:repose>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
 set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run cli.bad_design_exits_2
-                     cli.analyze_table8 cli.kill_and_resume
+                     cli.analyze_table8 cli.measure_and_calibrate cli.kill_and_resume
                      PROPERTIES LABELS cli)

@@ -1,0 +1,103 @@
+// Calibration files: the shipped ones load as the paper's sweeps; malformed ones are refused with
+// file, line and key.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "study/calibration.hpp"
+#include "study/calibration_file.hpp"
+
+namespace repose::study {
+namespace {
+
+const std::string kDesigns = std::string(REPOSE_SOURCE_DIR) + "/designs/";
+
+TEST(CalibrationFile, PaperSweepsAreTables3And4) {
+  const CalibrationDef c = load_calibration(kDesigns + "pa3200_calibration.toml");
+  ASSERT_EQ(c.parameters.size(), 2u);
+  EXPECT_EQ(c.sweep_mode, SweepMode::one_at_a_time);
+  EXPECT_EQ(c.parameters[0].sweep, (std::vector<double>{0.4, 0.5, 0.6, 0.7, 0.8}));
+  EXPECT_EQ(c.parameters[1].sweep, (std::vector<double>{0.4, 0.45, 0.5, 0.55, 0.6}));
+  EXPECT_EQ(c.target.n, 9u);
+  EXPECT_NEAR(c.target.mean, 35.49, 0.005);  // Table 1
+  // One at a time: 5 + 5 points, the shared (0.5, 0.5) simulated once.
+  const std::vector<CalibrationPoint> points = sweep_points(c);
+  EXPECT_EQ(points.size(), 10u);
+  const StudyDesign d = points_design(c, points, "t");
+  EXPECT_EQ(d.array.runs(), 9u);
+  EXPECT_TRUE(d.common_seeds);
+  // Common seeds: replicate 2 has the same seed at every point, replicates differ.
+  EXPECT_EQ(d.run_config(0, 1).solver.seed, d.run_config(8, 1).solver.seed);
+  EXPECT_NE(d.run_config(0, 0).solver.seed, d.run_config(0, 1).solver.seed);
+  // The friction sweep holds the rolling resistance at its base value.
+  EXPECT_DOUBLE_EQ(points[7].values[0], 0.5);
+  EXPECT_DOUBLE_EQ(points[7].values[1], 0.5);
+  EXPECT_DOUBLE_EQ(d.run_config(6, 0).material.contact.friction, 0.45);
+}
+
+TEST(CalibrationFile, TiedKeysAreSetTogether) {
+  const CalibrationDef c = load_calibration(kDesigns + "pa3200_calibrate_rolling.toml");
+  ASSERT_EQ(c.parameters.size(), 1u);
+  EXPECT_EQ(c.parameters[0].keys.size(), 2u);
+  CalibrationPoint p;
+  p.values = {0.35};
+  const TestConfig t = points_design(c, {p}, "t").run_config(0, 0);
+  EXPECT_DOUBLE_EQ(t.material.contact.rolling_resistance, 0.35);
+  EXPECT_DOUBLE_EQ(t.material.contact.wall_rolling_resistance, 0.35);
+}
+
+std::string refusal(const std::string& text) {
+  const std::string path = testing::TempDir() + "/calibration.toml";
+  std::ofstream(testing::TempDir() + "/base.toml") << "[psd]\nmin = 0.4e-3\nmax = 0.6e-3\n";
+  std::ofstream(path) << text;
+  try {
+    load_calibration(path);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+const std::string kHead = "[calibration]\nbase = \"base.toml\"\ntarget = 30.0\n";
+const std::string kParameter =
+    "[[parameter]]\nkey = \"material.rolling_resistance\"\nmin = 0.1\nmax = 0.8\n";
+
+TEST(CalibrationFile, MalformedFilesAreRefused) {
+  EXPECT_EQ(refusal(kHead + kParameter), "(accepted)");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {kHead + "replicate = 3\n" + kParameter,
+       "calibration.toml:4: unknown key 'calibration.replicate'"},
+      {kHead + "replicates = 1\n" + kParameter, "calibration.replicates must be an integer >= 2"},
+      {kHead + "target_measurements = [1.0, 2.0]\n" + kParameter, "not both"},
+      {"[calibration]\nbase = \"base.toml\"\n" + kParameter, "needs target_measurements"},
+      {kHead + "tolerance = -1.0\n" + kParameter, "calibration.tolerance must be >= 0"},
+      {kHead + "sweep_mode = \"spiral\"\n" + kParameter, "must be \"grid\" or \"one_at_a_time\""},
+      {kHead + "response = \"aor\"\n" + kParameter, "not a column of result.csv"},
+      {kHead + "max_replicates = 2\nreplicates = 4\n" + kParameter,
+       "at least calibration.replicates"},
+      {kHead, "no [[parameter]] blocks"},
+      {kHead + "[[parameter]]\nkey = \"material.rolling_resistanse\"\nmin = 0.1\nmax = 0.8\n",
+       "material.rolling_resistance"},  // the suggestion
+      {kHead + "[[parameter]]\nkey = \"material.friction\"\nmin = 0.8\nmax = 0.1\n",
+       "min 0.8 must be below max 0.1"},
+      {kHead + "[[parameter]]\nkey = \"material.friction\"\nmin = -0.2\nmax = 0.5\n",
+       "friction = -0.2 gives an invalid configuration"},
+      {kHead + kParameter + "sweep = [0.1, 0.9]\n", "sweep value 0.9 is outside [min, max]"},
+      {kHead + kParameter + "sweep = [0.5, 0.2]\n", "ascending"},
+      {kHead + kParameter + kParameter, "belongs to two parameters"},
+      {kHead + "[[parameter]]\nkey = \"solver.seed\"\nmin = 1.0\nmax = 5.0\n",
+       "cannot be calibrated"},
+      {kHead + "[[parameter]]\nmin = 0.1\nmax = 0.8\n", "needs key"},
+      {kHead + "[[parameter]]\nkey = \"material.friction\"\nmax = 0.8\n", "needs min and max"},
+  };
+  for (const auto& [text, expected] : cases) {
+    const std::string message = refusal(text);
+    EXPECT_NE(message.find(expected), std::string::npos)
+        << "expected '" << expected << "' in: " << message << "\nfor:\n"
+        << text;
+    EXPECT_NE(message.find("calibration.toml"), std::string::npos) << message;
+  }
+}
+
+}  // namespace
+}  // namespace repose::study

@@ -1,0 +1,158 @@
+// The noisy root finder on cheap synthetic responses whose root is known: y = a + b x + noise.
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "study/noisy_root.hpp"
+
+namespace repose::study {
+namespace {
+
+struct Synthetic {
+  double a = 20, b = 15;  // response 20 + 15 x; root of 27.5 at x = 0.5
+  double sd = 2.0;        // noise of one simulation
+  double shared = 0.0;    // sd of a per-replicate offset shared by every x (common seeds)
+  std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng{gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free};
+  std::vector<double> offsets;
+  std::size_t calls = 0;
+
+  explicit Synthetic(unsigned long seed) { gsl_rng_set(rng.get(), seed); }
+  double offset(std::size_t q) {
+    while (offsets.size() <= q) offsets.push_back(gsl_ran_gaussian(rng.get(), shared));
+    return offsets[q];
+  }
+  NoisyEvaluator evaluator() {
+    return [this](const std::vector<double>& xs, std::size_t first, std::size_t count) {
+      ++calls;
+      std::vector<std::vector<double>> out;
+      for (double x : xs) {
+        std::vector<double> v;
+        for (std::size_t q = first; q < first + count; ++q)
+          v.push_back(a + b * x + offset(q) + gsl_ran_gaussian(rng.get(), sd));
+        out.push_back(v);
+      }
+      return out;
+    };
+  }
+};
+
+NoisyRootOptions options() {
+  NoisyRootOptions o;
+  o.target = 27.5;
+  o.tolerance = 0.3;
+  o.max_evaluations = 12;
+  o.replicates = 4;
+  o.max_replicates = 16;
+  return o;
+}
+
+TEST(NoisyRoot, ConvergesWithinItsStatedUncertaintyOverManySeeds) {
+  // Over 300 seeds the answer lies within 2 stated standard uncertainties of the true root in
+  // about 95 % of them (a normal error); we require 90 %, and the uncertainties must be honest:
+  // the root mean square of the standardised error is near 1 (0.85 measured), and they are
+  // small (the noise allows better than 0.1 in x).
+  const double root = 0.5;
+  int within = 0, converged = 0;
+  std::vector<double> uncertainties;
+  double z2 = 0;  // sum of squared standardised errors
+  for (unsigned long seed = 1; seed <= 300; ++seed) {
+    Synthetic s(seed);
+    const NoisyRootResult r = find_noisy_root(0.0, 1.0, s.evaluator(), options());
+    ASSERT_NE(r.status, NoisyRootStatus::out_of_range) << seed;
+    ASSERT_TRUE(r.at_answer.has_value());
+    if (r.status == NoisyRootStatus::converged) ++converged;
+    EXPECT_GT(r.x_se, 0.0);
+    if (std::abs(r.x - root) <= 2 * r.x_se) ++within;
+    z2 += std::pow((r.x - root) / r.x_se, 2);
+    uncertainties.push_back(r.x_se);
+    std::size_t n = 0;
+    for (const NoisyEvaluation& e : r.evaluations) n += e.values.size();
+    EXPECT_EQ(n, r.simulations);
+  }
+  // The root mean square of (x - root) / u is 1 for an exact uncertainty.
+  const double rms_z = std::sqrt(z2 / 300);
+  EXPECT_GT(rms_z, 0.6);
+  EXPECT_LT(rms_z, 1.4);
+  std::sort(uncertainties.begin(), uncertainties.end());
+  EXPECT_GE(within, 270) << "coverage of +-2u: " << within << " of 300";
+  EXPECT_GT(converged, 240);
+  EXPECT_LT(uncertainties[150], 0.1);
+}
+
+TEST(NoisyRoot, CommonSeedsAreUsedForTheDifference) {
+  // A large offset shared by every x (sd 5, as the same packing would give) with little
+  // independent noise: the paired difference sees through it, so the bracket keeps shrinking
+  // and the finder converges on the root of this seed set's mean curve.
+  int converged = 0;
+  for (unsigned long seed = 1; seed <= 50; ++seed) {
+    Synthetic s(seed);
+    s.sd = 0.3;
+    s.shared = 5.0;
+    NoisyRootOptions o = options();
+    o.paired = true;
+    const NoisyRootResult r = find_noisy_root(0.0, 1.0, s.evaluator(), o);
+    if (r.status == NoisyRootStatus::out_of_range) continue;  // the shared offset moved it out
+    if (r.status == NoisyRootStatus::converged) ++converged;
+    EXPECT_LE(std::abs(r.at_answer->response.mean - 27.5), 1.0);
+  }
+  EXPECT_GE(converged, 30);
+}
+
+TEST(NoisyRoot, RefusesATargetOutsideTheRange) {
+  Synthetic s(7);
+  NoisyRootOptions o = options();
+  o.target = 50;  // the response ends at 35
+  const NoisyRootResult r = find_noisy_root(0.0, 1.0, s.evaluator(), o);
+  EXPECT_EQ(r.status, NoisyRootStatus::out_of_range);
+  EXPECT_NE(r.message.find("outside what the range reaches"), std::string::npos) << r.message;
+  EXPECT_FALSE(r.at_answer.has_value());
+  EXPECT_EQ(r.evaluations.size(), 2u);  // only the ends were simulated
+}
+
+TEST(NoisyRoot, NoiseLimitedWhenTheResponseIsFlat) {
+  // A response with no slope near the target, drowned in noise: the ends' means do not differ
+  // significantly once the bracket closes in, and the finder says so instead of iterating.
+  Synthetic s(3);
+  s.b = 1.0;  // 20 .. 21 over the range, sd 2
+  NoisyRootOptions o = options();
+  o.target = 20.5;
+  o.tolerance = 0.01;
+  o.max_replicates = 4;
+  const NoisyRootResult r = find_noisy_root(0.0, 1.0, s.evaluator(), o);
+  if (r.status != NoisyRootStatus::out_of_range) {
+    EXPECT_NE(r.status, NoisyRootStatus::converged);
+    EXPECT_LE(r.evaluations.size(), o.max_evaluations);
+  }
+}
+
+TEST(NoisyRoot, DoublesReplicatesWhileUndecided) {
+  Synthetic s(11);
+  NoisyRootOptions o = options();
+  o.max_replicates = 32;
+  const NoisyRootResult r = find_noisy_root(0.0, 1.0, s.evaluator(), o);
+  for (const NoisyEvaluation& e : r.evaluations) {
+    const std::size_t n = e.values.size();
+    EXPECT_TRUE(n == 4 || n == 8 || n == 16 || n == 32) << n;
+    if (n > 4) {
+      // Doubled only because the smaller sample's interval held the target.
+      const SampleStats half = sample_stats(
+          std::vector<double>(e.values.begin(), e.values.begin() + static_cast<long>(n / 2)));
+      EXPECT_LE(std::abs(half.mean - o.target), half.half_width);
+      EXPECT_GT(std::abs(half.mean - o.target), o.tolerance);
+    }
+  }
+}
+
+TEST(NoisyRoot, RejectsBadOptions) {
+  Synthetic s(1);
+  NoisyRootOptions o = options();
+  EXPECT_THROW(find_noisy_root(1.0, 0.0, s.evaluator(), o), std::invalid_argument);
+  o.replicates = 1;
+  EXPECT_THROW(find_noisy_root(0.0, 1.0, s.evaluator(), o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace repose::study
