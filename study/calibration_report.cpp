@@ -50,10 +50,11 @@ const char* kColors[] = {"#1f4fa8", "#c0392b", "#27ae60", "#8e44ad", "#d35400", 
 
 // Panels side by side: response against parameter, 95 % bars, the target's mean (dashed) and
 // its mean +- sd band, answers as vertical lines with +- u.
-std::string plot_svg(const std::string& title, const std::string& y_label,
-                     const std::vector<Panel>& panels, const SampleStats& target) {
-  const double pw = 340, ph = 260, left = 70, top = 50;
-  const double width = left + static_cast<double>(panels.size()) * (pw + 60);
+std::string plot_svg(const std::string& title, const std::string& subtitle,
+                     const std::string& y_label, const std::vector<Panel>& panels,
+                     const SampleStats& target) {
+  const double pw = 340, ph = 260, left = 70, top = 62;
+  const double width = std::max(660.0, left + static_cast<double>(panels.size()) * (pw + 60));
   double lo = target.mean - std::max(target.sd, 1e-9), hi = target.mean + std::max(target.sd, 1e-9);
   for (const Panel& p : panels) {
     for (const Series& s : p.series) {
@@ -73,7 +74,8 @@ std::string plot_svg(const std::string& title, const std::string& y_label,
   std::ostringstream s;
   s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height
     << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n<text x='"
-    << left << "' y='24' font-size='15'>" << title << "</text>\n";
+    << left << "' y='22' font-size='15'>" << title << "</text>\n<text x='" << left
+    << "' y='42' font-size='11'>" << subtitle << "</text>\n";
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const Panel& p = panels[k];
     double xlo = 1e300, xhi = -1e300;
@@ -327,8 +329,10 @@ bool write_sweep_report(const CalibrationDef& c, SweepOutcome& o) {
     panels.push_back(p);
   }
   write_file_atomically(dir + "/sweep.svg",
-                        plot_svg("Calibration " + c.name + ": mean " + c.response +
-                                     " (bars: 95 % CI), target mean (dashed) +- sd (band)",
+                        plot_svg("Calibration " + c.name + ": sweep",
+                                 "mean " + c.response +
+                                     " (bars: 95 % CI), target mean (dashed) +- sd (band), "
+                                     "crossing +- u (grey)",
                                  c.response + unit_of(c.response), panels, c.target));
   if (write_calibrated) {
     char heading[512];
@@ -414,9 +418,9 @@ bool write_auto_report(const CalibrationDef& c, const AutoOutcome& o) {
   panel.series.push_back(s);
   if (ok) panel.marks.emplace_back(r.x, r.x_se);
   write_file_atomically(dir + "/calibration.svg",
-                        plot_svg("Calibration " + c.name +
-                                     ": evaluations in order (bars: 95 % "
-                                     "CI), target mean +- sd (band), answer +- u",
+                        plot_svg("Calibration " + c.name + ": automatic",
+                                 "evaluations numbered in order (bars: 95 % CI), target mean "
+                                 "(dashed) +- sd (band), answer +- u (grey)",
                                  c.response + unit_of(c.response), {panel}, c.target));
   if (ok) {
     char heading[512];
