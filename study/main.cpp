@@ -65,9 +65,36 @@ int run_analyze(const std::string& path, const std::string& responses,
   return kExitOk;
 }
 
+// "K/N" of --shard.
+std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
+  std::size_t k = 0, n = 0;
+  char rest = 0;
+  if (std::sscanf(text.c_str(), "%zu/%zu%c", &k, &n, &rest) != 2 || k < 1 || k > n) {
+    throw ConfigError("--shard takes K/N with 1 <= K <= N, e.g. --shard 2/8; got '" + text + "'");
+  }
+  return {k, n};
+}
+
+int run_merge(const std::string& path, const std::vector<std::string>& dirs,
+              const std::string& out_dir) {
+  const StudyDesign design = load_design(path);
+  const StudyRunSummary s = merge_shards(design, dirs, out_dir);
+  std::printf("%s: merged %zu shard(s), %zu of %zu jobs (%zu failed); results in %s/runs.csv\n",
+              design.name.c_str(), dirs.size(), s.finished, s.total, s.failed, s.out_dir.c_str());
+  if (s.failed == 0) {
+    analyze_and_report(design, responses_from_runs_csv(design, s.out_dir + "/runs.csv"),
+                       design.response, {}, s.out_dir);
+    return kExitOk;
+  }
+  std::fprintf(stderr, "%zu job(s) failed (see runs.csv): no analysis\n", s.failed);
+  return kExitRunFailed;
+}
+
 int run_design(const std::string& path, unsigned jobs, std::optional<std::size_t> replicates,
-               const std::string& out_dir, bool dry_run, bool quiet) {
+               const std::string& out_dir, bool dry_run, bool quiet, const std::string& shard) {
   StudyDesign design = load_design(path);
+  const auto [shard_k, shard_n] =
+      shard.empty() ? std::pair<std::size_t, std::size_t>{0, 0} : parse_shard(shard);
   if (replicates) design.replicates = *replicates;
   if (dry_run) {
     std::cout << describe_plan(design) << "\n" << dry_run_table(design);
@@ -81,6 +108,8 @@ int run_design(const std::string& path, unsigned jobs, std::optional<std::size_t
   options.jobs = jobs;
   options.quiet = quiet;
   options.interrupt = &g_interrupt;
+  options.shard = shard_k;
+  options.shards = shard_n;
   const StudyRunSummary s = run_study(design, options);
   std::printf(
       "%s: %zu of %zu jobs finished (%zu failed), %zu run now in %.1f s; results in "
@@ -93,7 +122,10 @@ int run_design(const std::string& path, unsigned jobs, std::optional<std::size_t
                  "to resume\n");
     return kExitInterrupted;
   }
-  if (s.failed == 0) {
+  if (shard_n > 0) {
+    std::printf("shard %zu/%zu done; when every shard is, run: repose merge %s DIR...\n", shard_k,
+                shard_n, path.c_str());
+  } else if (s.failed == 0) {
     analyze_and_report(design, responses_from_runs_csv(design, s.out_dir + "/runs.csv"),
                        design.response, {}, s.out_dir);
   } else {
@@ -344,6 +376,19 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   run->add_option("--out", study_out, "output directory (default results/<study name>)");
   run->add_flag("--dry-run", dry_run, "print the run table and the estimated cost, run nothing");
+  std::string shard;
+  run->add_option("--shard", shard,
+                  "K/N: run only shard K of N (jobs balanced by estimated cost) into its own "
+                  "directory (default results/<name>_shard_K_of_N); combine with repose merge");
+
+  CLI::App* merge = app.add_subcommand(
+      "merge", "Assemble the shards of a study (repose run --shard K/N) and analyse it");
+  std::string merge_design, merge_out;
+  std::vector<std::string> merge_dirs;
+  merge->add_option("design", merge_design, "the study design the shards ran")->required();
+  merge->add_option("shards", merge_dirs, "the shard directories, every one of 1/N .. N/N")
+      ->required();
+  merge->add_option("--out", merge_out, "output directory (default results/<study name>)");
   run->add_flag("--quiet", study_quiet, "no progress lines");
 
   CLI::App* analyze_cmd =
@@ -424,7 +469,10 @@ int main(int argc, char** argv) {
       return run_aor(config_path, sets, seed, out_dir, vtk_every, quiet);
     }
     if (run->parsed()) {
-      return run_design(design_path, jobs, replicates, study_out, dry_run, study_quiet);
+      return run_design(design_path, jobs, replicates, study_out, dry_run, study_quiet, shard);
+    }
+    if (merge->parsed()) {
+      return run_merge(merge_design, merge_dirs, merge_out);
     }
     if (analyze_cmd->parsed()) {
       return run_analyze(analyze_design, responses, pool, pool_below_one, analyze_out);

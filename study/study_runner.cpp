@@ -111,10 +111,42 @@ std::string runs_csv_header(const StudyDesign& d) {
   return header + ",failure";
 }
 
+std::vector<std::size_t> shard_assignment(const StudyDesign& d, std::size_t shards) {
+  const std::size_t jobs = d.array.runs() * d.replicates;
+  std::vector<double> cost(d.array.runs());
+  for (std::size_t r = 0; r < d.array.runs(); ++r)
+    cost[r] = estimate_cost(d.run_config(r, 0)).wall_time_s;
+  std::vector<std::size_t> order(jobs);
+  for (std::size_t j = 0; j < jobs; ++j) order[j] = j;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return cost[a / d.replicates] > cost[b / d.replicates];
+  });
+  std::vector<double> load(shards, 0.0);
+  std::vector<std::size_t> shard(jobs, 0);
+  for (std::size_t j : order) {
+    const std::size_t k =
+        static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+    shard[j] = k;
+    load[k] += cost[j / d.replicates];
+  }
+  return shard;
+}
+
 StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) {
   const auto start = Clock::now();
   StudyRunSummary summary;
-  summary.out_dir = options.out_dir.empty() ? "results/" + d.name : options.out_dir;
+  const bool sharded = options.shards > 0;
+  if (sharded && (options.shard < 1 || options.shard > options.shards)) {
+    throw ConfigError("--shard " + std::to_string(options.shard) + "/" +
+                      std::to_string(options.shards) + ": K must be between 1 and N");
+  }
+  const std::string shard_tag =
+      sharded ? "shard " + std::to_string(options.shard) + "/" + std::to_string(options.shards)
+              : std::string();
+  summary.out_dir = !options.out_dir.empty() ? options.out_dir
+                    : sharded ? "results/" + d.name + "_shard_" + std::to_string(options.shard) +
+                                    "_of_" + std::to_string(options.shards)
+                              : "results/" + d.name;
   const fs::path dir = summary.out_dir;
   const fs::path runs_dir = dir / "runs";
   const std::string print = fingerprint(d);
@@ -123,7 +155,17 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
                       " holds the results of a different design or "
                       "configuration (fingerprint.txt differs); use another --out or remove it");
   }
+  const std::string shard_text = sharded ? "shard = " + shard_tag.substr(6) + "\n" : "";
+  if (fs::exists(dir / "fingerprint.txt") &&
+      (fs::exists(dir / "shard.txt") != sharded ||
+       (sharded && read_file(dir / "shard.txt") != shard_text))) {
+    throw ConfigError(summary.out_dir + " holds " +
+                      (fs::exists(dir / "shard.txt") ? "another shard of the study (shard.txt)"
+                                                     : std::string("a whole study's results")) +
+                      "; use another --out");
+  }
   fs::create_directories(runs_dir);
+  if (sharded) write_file_atomically((dir / "shard.txt").string(), shard_text);
   // Temporary files of jobs interrupted while being written.
   for (const auto& entry : fs::directory_iterator(runs_dir)) {
     if (entry.path().filename().string().find(".tmp") != std::string::npos) fs::remove(entry);
@@ -139,10 +181,16 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
     std::size_t run, replicate;
   };
   std::vector<Job> pending;
-  summary.total = d.array.runs() * d.replicates;
+  std::vector<bool> mine(d.array.runs() * d.replicates, true);
+  if (sharded) {
+    const std::vector<std::size_t> shard = shard_assignment(d, options.shards);
+    for (std::size_t j = 0; j < mine.size(); ++j) mine[j] = shard[j] == options.shard - 1;
+  }
+  summary.total = static_cast<std::size_t>(std::count(mine.begin(), mine.end(), true));
   for (std::size_t r = 0; r < d.array.runs(); ++r) {
     for (std::size_t q = 0; q < d.replicates; ++q) {
-      if (!fs::exists(runs_dir / (job_name(r, q) + ".csv"))) pending.push_back({r, q});
+      if (mine[r * d.replicates + q] && !fs::exists(runs_dir / (job_name(r, q) + ".csv")))
+        pending.push_back({r, q});
     }
   }
   // Longest first (by the cost estimate), so that the slowest runs do not start last.
@@ -234,8 +282,9 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
   auto last_print = Clock::now() - std::chrono::hours(1);
   std::size_t already = summary.total - pending.size();
   if (!options.quiet) {
-    std::fprintf(stderr, "%s: %zu jobs, %zu finished before, %zu to run on %u worker(s)\n",
-                 d.name.c_str(), summary.total, already, pending.size(), workers);
+    std::fprintf(stderr, "%s%s%s: %zu jobs, %zu finished before, %zu to run on %u worker(s)\n",
+                 d.name.c_str(), sharded ? " " : "", shard_tag.c_str(), summary.total, already,
+                 pending.size(), workers);
   }
   while (done_now.load() < pending.size() && !pending.empty()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -291,7 +340,7 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
   for (std::size_t r = 0; r < d.array.runs(); ++r) {
     for (std::size_t q = 0; q < d.replicates; ++q) {
       const fs::path file = runs_dir / (job_name(r, q) + ".csv");
-      if (!fs::exists(file)) continue;
+      if (!mine[r * d.replicates + q] || !fs::exists(file)) continue;
       const std::string text = read_file(file);
       const std::string row = text.substr(text.find('\n') + 1);
       runs += row;
@@ -303,12 +352,88 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
     }
   }
   write_file_atomically((dir / "runs.csv").string(), runs);
-  write_file_atomically((dir / "summary.md").string(), runs_summary_markdown(d, runs));
+  if (!sharded)
+    write_file_atomically((dir / "summary.md").string(), runs_summary_markdown(d, runs));
   write_file_atomically((dir / "timing.csv").string(), timing);
   summary.ran_now = done_now.load();
   summary.interrupted = summary.finished < summary.total;
   summary.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
   return summary;
+}
+
+StudyRunSummary merge_shards(const StudyDesign& d, const std::vector<std::string>& shard_dirs,
+                             const std::string& out_dir) {
+  if (shard_dirs.empty()) throw ConfigError("merge needs the shard directories");
+  const std::string print = fingerprint(d);
+  std::size_t shards = 0;
+  std::vector<std::string> dir_of;
+  for (const std::string& s : shard_dirs) {
+    const fs::path dir = s;
+    if (!fs::exists(dir / "fingerprint.txt"))
+      throw ConfigError(s + ": not a study directory (no fingerprint.txt)");
+    if (read_file(dir / "fingerprint.txt") != print) {
+      throw ConfigError(s + " holds the results of a different design or configuration than " +
+                        d.path + " (fingerprint.txt differs)");
+    }
+    if (!fs::exists(dir / "shard.txt")) {
+      throw ConfigError(s + " is not a shard (no shard.txt): it was run without --shard");
+    }
+    std::size_t k = 0, n = 0;
+    if (std::sscanf(read_file(dir / "shard.txt").c_str(), "shard = %zu/%zu", &k, &n) != 2 ||
+        k < 1 || k > n) {
+      throw ConfigError(s + "/shard.txt: unreadable");
+    }
+    if (shards == 0) {
+      shards = n;
+      dir_of.assign(n, "");
+    }
+    if (n != shards) {
+      throw ConfigError(s + " is shard " + std::to_string(k) + "/" + std::to_string(n) +
+                        ", the others are of " + std::to_string(shards));
+    }
+    if (!dir_of[k - 1].empty())
+      throw ConfigError("shard " + std::to_string(k) + "/" + std::to_string(n) +
+                        " is given twice: " + dir_of[k - 1] + " and " + s);
+    dir_of[k - 1] = s;
+  }
+  for (std::size_t k = 0; k < shards; ++k) {
+    if (dir_of[k].empty()) {
+      throw ConfigError("shard " + std::to_string(k + 1) + "/" + std::to_string(shards) +
+                        " is missing: run repose run " + d.path + " --shard " +
+                        std::to_string(k + 1) + "/" + std::to_string(shards));
+    }
+  }
+  const std::vector<std::size_t> shard = shard_assignment(d, shards);
+  const fs::path out = out_dir.empty() ? "results/" + d.name : out_dir;
+  if (fs::exists(out / "fingerprint.txt") && read_file(out / "fingerprint.txt") != print) {
+    throw ConfigError(out.string() + " holds the results of a different design or configuration");
+  }
+  // Every job of every shard must be finished before anything is copied.
+  for (std::size_t r = 0; r < d.array.runs(); ++r) {
+    for (std::size_t q = 0; q < d.replicates; ++q) {
+      const std::size_t k = shard[r * d.replicates + q];
+      if (!fs::exists(fs::path(dir_of[k]) / "runs" / (job_name(r, q) + ".csv"))) {
+        throw ConfigError("shard " + std::to_string(k + 1) + "/" + std::to_string(shards) + " (" +
+                          dir_of[k] + ") is unfinished: " + job_name(r, q) +
+                          " is missing; run its repose run --shard again to resume it");
+      }
+    }
+  }
+  fs::create_directories(out / "runs");
+  for (std::size_t r = 0; r < d.array.runs(); ++r) {
+    for (std::size_t q = 0; q < d.replicates; ++q) {
+      const fs::path from = fs::path(dir_of[shard[r * d.replicates + q]]) / "runs";
+      for (const char* ext : {".time", ".csv"}) {  // .csv last: it marks the job finished
+        const std::string name = job_name(r, q) + ext;
+        if (fs::exists(from / name))
+          write_file_atomically((out / "runs" / name).string(), read_file(from / name));
+      }
+    }
+  }
+  StudyRunOptions o;
+  o.out_dir = out.string();
+  o.quiet = true;
+  return run_study(d, o);  // nothing left to run: assembles runs.csv and the summary
 }
 
 std::string dry_run_table(const StudyDesign& d) {

@@ -21,6 +21,8 @@ struct StudyRunOptions {
   unsigned jobs = 0;                             // workers; 0: all cores
   bool quiet = false;                            // no progress lines
   const std::atomic<bool>* interrupt = nullptr;  // set by a signal handler
+  // --shard K/N: run only shard K (1-based) of N, into its own directory (shard.txt says which).
+  std::size_t shard = 0, shards = 0;  // 0: the whole study
 };
 
 struct StudyRunSummary {
@@ -39,6 +41,17 @@ StudyRunSummary run_study(const StudyDesign& design, const StudyRunOptions& opti
 
 // The run table of --dry-run: factor levels, the values they set, and the estimated cost.
 std::string dry_run_table(const StudyDesign& design);
+
+// The shard (0-based) of every job (index run * replicates + replicate) when the study is split
+// into `shards`: longest estimated job first to the least-loaded shard (ties: the lower shard),
+// so the assignment is deterministic and balanced by cost.
+std::vector<std::size_t> shard_assignment(const StudyDesign& design, std::size_t shards);
+
+// Assembles shard directories of one study into out_dir (refusing shards of another design or
+// configuration, a missing, repeated or unfinished shard), then writes runs.csv and the summary
+// as a local run would. Throws ConfigError with the reason.
+StudyRunSummary merge_shards(const StudyDesign& design, const std::vector<std::string>& shard_dirs,
+                             const std::string& out_dir);
 
 // The header of runs.csv.
 std::string runs_csv_header(const StudyDesign& design);

@@ -1,4 +1,5 @@
 // The study runner on a tiny study (four runs x two replicates, about a second per job):
+// shards merged equal to a local run, refusals of missing, repeated, foreign or unfinished shards;
 // results independent of the worker count, resume after a lost job, refusal of a foreign
 // directory, a clean interrupt.
 #include <gtest/gtest.h>
@@ -129,6 +130,98 @@ TEST(StudyRunner, AFailedJobIsRecordedWithItsReasonAndTheStudyGoesOn) {
   EXPECT_NE(csv.find("the heap could not be measured: the plate holds only 2 contour columns"),
             std::string::npos)
       << csv;
+}
+
+}  // namespace
+}  // namespace repose::test
+
+namespace repose::test {
+namespace {
+
+TEST(StudyRunner, ShardsMergedEqualTheLocalRun) {
+  const study::StudyDesign d = tiny();
+  const fs::path local = fresh("shard_local"), merged = fresh("shard_merged");
+  run(d, local, 2);
+  std::vector<std::string> dirs;
+  std::size_t jobs = 0;
+  for (std::size_t k = 1; k <= 3; ++k) {
+    study::StudyRunOptions o;
+    o.out_dir = fresh("shard_" + std::to_string(k)).string();
+    o.jobs = 2;
+    o.quiet = true;
+    o.shard = k;
+    o.shards = 3;
+    const study::StudyRunSummary s = study::run_study(d, o);
+    EXPECT_EQ(s.finished, s.total);
+    jobs += s.total;
+    dirs.push_back(o.out_dir);
+  }
+  EXPECT_EQ(jobs, 8u);  // every job in exactly one shard
+  // Balanced by estimated cost: every run of the tiny study costs the same, so 3, 3, 2 jobs.
+  const std::vector<std::size_t> a = study::shard_assignment(d, 3);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_GE(std::count(a.begin(), a.end(), k), 2) << k;
+
+  // A missing shard, a repeated one and a foreign one are refused before anything is written.
+  auto refusal = [&](const std::vector<std::string>& given, const study::StudyDesign& design) {
+    try {
+      study::merge_shards(design, given, merged.string());
+    } catch (const study::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_NE(refusal({dirs[0], dirs[2]}, d).find("shard 2/3 is missing"), std::string::npos);
+  EXPECT_NE(refusal({dirs[0], dirs[1], dirs[1]}, d).find("given twice"), std::string::npos);
+  study::StudyDesign other = d;
+  other.seed = 12;
+  EXPECT_NE(refusal(dirs, other).find("different design or configuration"), std::string::npos);
+  EXPECT_NE(refusal({dirs[0], dirs[1], local.string()}, d).find("not a shard"), std::string::npos);
+  EXPECT_FALSE(fs::exists(merged));
+
+  const study::StudyRunSummary m = study::merge_shards(d, dirs, merged.string());
+  EXPECT_EQ(m.finished, 8u);
+  EXPECT_EQ(m.ran_now, 0u);
+  EXPECT_EQ(read(merged / "runs.csv"), read(local / "runs.csv"));
+
+  // A shard's directory cannot be resumed as a whole study, nor as another shard.
+  EXPECT_THROW(run(d, dirs[0], 1), study::ConfigError);
+  study::StudyRunOptions o;
+  o.out_dir = dirs[0];
+  o.quiet = true;
+  o.shard = 2;
+  o.shards = 3;
+  EXPECT_THROW(study::run_study(d, o), study::ConfigError);
+}
+
+TEST(StudyRunner, UnfinishedShardIsRefused) {
+  const study::StudyDesign d = tiny();
+  std::vector<std::string> dirs;
+  for (std::size_t k = 1; k <= 2; ++k) {
+    study::StudyRunOptions o;
+    o.out_dir = fresh("unfinished_" + std::to_string(k)).string();
+    o.jobs = 2;
+    o.quiet = true;
+    o.shard = k;
+    o.shards = 2;
+    study::run_study(d, o);
+    dirs.push_back(o.out_dir);
+  }
+  // Lose one finished job of shard 2.
+  for (const auto& e : fs::directory_iterator(fs::path(dirs[1]) / "runs")) {
+    if (e.path().extension() == ".csv") {
+      fs::remove(e.path());
+      break;
+    }
+  }
+  const fs::path merged = fresh("unfinished_merged");
+  try {
+    study::merge_shards(d, dirs, merged.string());
+    FAIL() << "an unfinished shard must be refused";
+  } catch (const study::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("shard 2/2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unfinished"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(merged / "runs.csv"));
 }
 
 }  // namespace
