@@ -12,14 +12,7 @@
 namespace repose::study {
 
 std::string value_text(double value) {
-  char buffer[40];
-  for (int precision = 6; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  std::string t = buffer;
-  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
-  return t;
+  return toml_float_text(value);
 }
 
 namespace {

@@ -29,6 +29,18 @@ inline std::string line_of(const std::string& path, const toml::node& node) {
   return path + ":" + std::to_string(node.source().begin.line);
 }
 
+// A double as the shortest TOML float text that reads back to the same value ("0.45", "1e-05").
+inline std::string toml_float_text(double value) {
+  char buffer[40];
+  for (int precision = 6; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  std::string t = buffer;
+  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
+  return t;
+}
+
 // A TOML value written back as TOML text, for apply_key.
 inline std::string toml_text(const toml::node& node) {
   if (const auto* s = node.as_string()) {
@@ -40,17 +52,7 @@ inline std::string toml_text(const toml::node& node) {
     return out + "\"";
   }
   if (const auto* i = node.as_integer()) return std::to_string(i->get());
-  if (const auto* f = node.as_floating_point()) {
-    // The shortest text that reads back to the same double.
-    char buffer[40];
-    for (int precision = 6; precision <= 17; ++precision) {
-      std::snprintf(buffer, sizeof buffer, "%.*g", precision, f->get());
-      if (std::strtod(buffer, nullptr) == f->get()) break;
-    }
-    std::string t = buffer;
-    if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
-    return t;
-  }
+  if (const auto* f = node.as_floating_point()) return toml_float_text(f->get());
   if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
   if (const auto* a = node.as_array()) {
     std::string out = "[";
