@@ -19,6 +19,7 @@ endif()
 option(REPOSE_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(REPOSE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(REPOSE_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(REPOSE_MPI "Build MPI execution of studies (mpirun -n N repose run DESIGN)" OFF)
 
 add_library(repose_warnings INTERFACE)
 target_compile_options(repose_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

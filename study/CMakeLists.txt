@@ -26,3 +26,11 @@ target_link_libraries(repose_study PUBLIC repose_engine GSL::gsl tomlplusplus::t
 
 add_executable(repose main.cpp)
 target_link_libraries(repose PRIVATE repose_study CLI11::CLI11 repose_warnings)
+
+# -DREPOSE_MPI=ON: mpirun -n N repose run DESIGN spreads a study's jobs over the ranks.
+if(REPOSE_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_sources(repose_study PRIVATE mpi_study.cpp)
+  target_link_libraries(repose_study PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(repose_study PUBLIC REPOSE_WITH_MPI)
+endif()

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <csignal>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <sstream>
 
@@ -13,6 +14,9 @@
 #include "study/calibration.hpp"
 #include "study/design.hpp"
 #include "study/measurements.hpp"
+#ifdef REPOSE_WITH_MPI
+#include "study/mpi_study.hpp"
+#endif
 #include "study/orthogonal_array.hpp"
 #include "study/progress.hpp"
 #include "study/study_runner.hpp"
@@ -90,32 +94,52 @@ int run_merge(const std::string& path, const std::vector<std::string>& dirs,
   return kExitRunFailed;
 }
 
-int run_design(const std::string& path, unsigned jobs, std::optional<std::size_t> replicates,
-               const std::string& out_dir, bool dry_run, bool quiet, const std::string& shard) {
-  StudyDesign design = load_design(path);
-  const auto [shard_k, shard_n] =
-      shard.empty() ? std::pair<std::size_t, std::size_t>{0, 0} : parse_shard(shard);
-  if (replicates) design.replicates = *replicates;
-  if (dry_run) {
+struct RunRequest {
+  std::string path;
+  unsigned jobs = 0;
+  std::optional<std::size_t> replicates;
+  std::string out_dir;
+  bool dry_run = false, quiet = false;
+  std::string shard;
+};
+
+using StudyRunner = std::function<StudyRunSummary(const StudyDesign&, const StudyRunOptions&)>;
+
+// repose run, once the design is loaded; `runner` runs the jobs (here, or over MPI ranks).
+int run_loaded_design(StudyDesign design, const RunRequest& request, const StudyRunner& runner) {
+  const auto [shard_k, shard_n] = request.shard.empty() ? std::pair<std::size_t, std::size_t>{0, 0}
+                                                        : parse_shard(request.shard);
+  if (request.replicates) design.replicates = *request.replicates;
+  if (request.dry_run) {
     std::cout << describe_plan(design) << "\n" << dry_run_table(design);
     return kExitOk;
   }
-  if (!quiet) std::cerr << describe_plan(design);
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+  if (!request.quiet) std::cerr << describe_plan(design);
   StudyRunOptions options;
-  options.out_dir = out_dir;
-  options.jobs = jobs;
-  options.quiet = quiet;
+  options.out_dir = request.out_dir;
+  options.jobs = request.jobs;
+  options.quiet = request.quiet;
   options.interrupt = &g_interrupt;
   options.shard = shard_k;
   options.shards = shard_n;
-  const StudyRunSummary s = run_study(design, options);
+  const StudyRunSummary s = runner(design, options);
   std::printf(
       "%s: %zu of %zu jobs finished (%zu failed), %zu run now in %.1f s; results in "
       "%s/runs.csv\n",
       design.name.c_str(), s.finished, s.total, s.failed, s.ran_now, s.wall_time_s,
       s.out_dir.c_str());
+  if (s.busy_s_by_rank.size() > 1) {
+    std::string csv = "rank,jobs,busy_s\n";
+    std::printf("busy time by MPI rank (wall seconds in jobs run now):");
+    for (std::size_t r = 0; r < s.busy_s_by_rank.size(); ++r) {
+      char line[96];
+      std::snprintf(line, sizeof line, "%zu,%zu,%.3f\n", r, s.jobs_by_rank[r], s.busy_s_by_rank[r]);
+      csv += line;
+      std::printf(" rank %zu %.1f s (%zu jobs)%s", r, s.busy_s_by_rank[r], s.jobs_by_rank[r],
+                  r + 1 < s.busy_s_by_rank.size() ? "," : "\n");
+    }
+    write_file_atomically(s.out_dir + "/ranks.csv", csv);
+  }
   if (s.interrupted) {
     std::fprintf(stderr,
                  "interrupted: every finished job is kept; run the same command again "
@@ -124,7 +148,7 @@ int run_design(const std::string& path, unsigned jobs, std::optional<std::size_t
   }
   if (shard_n > 0) {
     std::printf("shard %zu/%zu done; when every shard is, run: repose merge %s DIR...\n", shard_k,
-                shard_n, path.c_str());
+                shard_n, request.path.c_str());
   } else if (s.failed == 0) {
     analyze_and_report(design, responses_from_runs_csv(design, s.out_dir + "/runs.csv"),
                        design.response, {}, s.out_dir);
@@ -135,6 +159,58 @@ int run_design(const std::string& path, unsigned jobs, std::optional<std::size_t
                  s.failed);
   }
   return s.failed > 0 ? kExitRunFailed : kExitOk;
+}
+
+#ifdef REPOSE_WITH_MPI
+// repose run started by mpirun: every rank reads the design; rank 0 runs the study and reports,
+// the others run the jobs it hands them and print nothing.
+int run_design_mpi(const RunRequest& request) {
+  mpi::Session session;
+  std::optional<StudyDesign> design;
+  std::string error;
+  int code = kExitOk;
+  try {
+    design = load_design(request.path);
+    if (!request.shard.empty()) parse_shard(request.shard);
+  } catch (const ConfigError& e) {
+    error = e.what();
+    code = kExitBadInput;
+  } catch (const std::exception& e) {
+    error = e.what();
+    code = kExitRunFailed;
+  }
+  if (!session.all(code == kExitOk)) {
+    if (session.rank() == 0) {
+      std::cerr << "error: "
+                << (code != kExitOk ? error : "another MPI rank could not read " + request.path)
+                << "\n";
+    }
+    return code != kExitOk ? code : kExitBadInput;
+  }
+  const StudyRunner runner = [&session](const StudyDesign& d, const StudyRunOptions& o) {
+    return mpi::run_study(session, d, o);
+  };
+  if (session.rank() == 0) return run_loaded_design(*design, request, runner);
+  if (request.dry_run) return kExitOk;
+  StudyRunOptions options;
+  options.jobs = request.jobs;
+  options.quiet = true;
+  options.interrupt = &g_interrupt;
+  if (request.replicates) design->replicates = *request.replicates;
+  mpi::run_study(session, *design, options);
+  return kExitOk;
+}
+#endif
+
+int run_design(const RunRequest& request) {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+#ifdef REPOSE_WITH_MPI
+  if (mpi::launched_by_mpi()) return run_design_mpi(request);
+#endif
+  return run_loaded_design(
+      load_design(request.path), request,
+      [](const StudyDesign& d, const StudyRunOptions& o) { return run_study(d, o); });
 }
 
 int run_calibrate(const std::string& path, bool sweep, unsigned jobs, const std::string& out_dir,
@@ -469,7 +545,7 @@ int main(int argc, char** argv) {
       return run_aor(config_path, sets, seed, out_dir, vtk_every, quiet);
     }
     if (run->parsed()) {
-      return run_design(design_path, jobs, replicates, study_out, dry_run, study_quiet, shard);
+      return run_design({design_path, jobs, replicates, study_out, dry_run, study_quiet, shard});
     }
     if (merge->parsed()) {
       return run_merge(merge_design, merge_dirs, merge_out);

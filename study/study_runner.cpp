@@ -132,6 +132,48 @@ std::vector<std::size_t> shard_assignment(const StudyDesign& d, std::size_t shar
   return shard;
 }
 
+JobOutcome run_job(const StudyDesign& d, std::size_t run, std::size_t replicate,
+                   const std::function<bool()>& cancelled,
+                   const std::function<void(const std::string&)>& on_phase) {
+  const TestConfig config = d.run_config(run, replicate);
+  AorOptions aor;
+  aor.cancelled = cancelled;
+  if (on_phase) aor.progress = [&on_phase](const AorProgress& p) { on_phase(to_string(p.phase)); };
+  const auto job_start = Clock::now();
+  JobOutcome outcome;
+  std::string failure;
+  std::vector<std::pair<std::string, std::string>> fields;
+  try {
+    const AorResult result = run_aor_test(config, aor);
+    if (!result.heap.ok) failure = "the heap could not be measured: " + result.heap.problem;
+    fields = result_fields(result, config);
+  } catch (const RunCancelled&) {
+    outcome.cancelled = true;
+    return outcome;
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  outcome.wall_time_s = std::chrono::duration<double>(Clock::now() - job_start).count();
+  std::string row = std::to_string(run + 1) + "," + std::to_string(replicate + 1) + "," +
+                    std::to_string(config.solver.seed);
+  const std::vector<std::size_t> levels = d.run_levels(run);
+  for (std::size_t f = 0; f < d.factors.size(); ++f) {
+    row += "," + csv_field(d.factors[f].levels[levels[f]].label);
+  }
+  row += failure.empty() ? ",ok" : ",failed";
+  for (const std::string& c : recorded_result_columns()) {
+    std::string value;
+    if (failure.empty()) {
+      for (const auto& [name, v] : fields) {
+        if (name == c) value = v;
+      }
+    }
+    row += "," + value;
+  }
+  outcome.row = row + "," + csv_field(failure) + "\n";
+  return outcome;
+}
+
 StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) {
   const auto start = Clock::now();
   StudyRunSummary summary;
@@ -177,10 +219,7 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
                                             d.base_path + "), every key resolved\n"));
   write_file_atomically((dir / "plan.txt").string(), describe_plan(d) + "\n" + dry_run_table(d));
 
-  struct Job {
-    std::size_t run, replicate;
-  };
-  std::vector<Job> pending;
+  std::vector<JobQueue::Job> pending;
   std::vector<bool> mine(d.array.runs() * d.replicates, true);
   if (sharded) {
     const std::vector<std::size_t> shard = shard_assignment(d, options.shards);
@@ -190,7 +229,7 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
   for (std::size_t r = 0; r < d.array.runs(); ++r) {
     for (std::size_t q = 0; q < d.replicates; ++q) {
       if (mine[r * d.replicates + q] && !fs::exists(runs_dir / (job_name(r, q) + ".csv")))
-        pending.push_back({r, q});
+        pending.push_back({0, r, q});
     }
   }
   // Longest first (by the cost estimate), so that the slowest runs do not start last.
@@ -198,12 +237,17 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
   for (std::size_t r = 0; r < d.array.runs(); ++r)
     cost[r] = estimate_cost(d.run_config(r, 0)).wall_time_s;
   std::stable_sort(pending.begin(), pending.end(),
-                   [&cost](const Job& a, const Job& b) { return cost[a.run] > cost[b.run]; });
+                   [&cost](const JobQueue::Job& a, const JobQueue::Job& b) {
+                     return cost[a.run] > cost[b.run];
+                   });
+  for (std::size_t k = 0; k < pending.size(); ++k) pending[k].index = k;
   const std::string header = runs_csv_header(d);
   unsigned workers =
       options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   workers = static_cast<unsigned>(
       std::min<std::size_t>(workers, std::max<std::size_t>(1, pending.size())));
+  RemoteWorkers* const remote = options.remote;
+  const unsigned slots = workers + (remote ? remote->slots() : 0u);
 
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done_now{0};
@@ -213,68 +257,83 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
   std::string write_error;
   auto interrupted = [&options] { return options.interrupt && options.interrupt->load(); };
 
-  auto worker = [&] {
-    for (;;) {
-      if (interrupted()) return;
-      const std::size_t k = next++;
-      if (k >= pending.size()) return;
-      const Job job = pending[k];
-      const TestConfig config = d.run_config(job.run, job.replicate);
-      AorOptions aor;
-      aor.cancelled = interrupted;
-      aor.progress = [&, k](const AorProgress& p) {
-        std::lock_guard<std::mutex> lock(status_mutex);
-        status[k].phase = to_string(p.phase);
-      };
-      const auto job_start = Clock::now();
-      std::string failure;
-      std::vector<std::pair<std::string, std::string>> fields;
-      try {
-        const AorResult result = run_aor_test(config, aor);
-        if (!result.heap.ok) failure = "the heap could not be measured: " + result.heap.problem;
-        fields = result_fields(result, config);
-      } catch (const RunCancelled&) {
-        std::lock_guard<std::mutex> lock(status_mutex);
-        status[k].phase = "stopped";
-        return;
-      } catch (const std::exception& e) {
-        failure = e.what();
-      }
-      const double wall = std::chrono::duration<double>(Clock::now() - job_start).count();
-      std::string row = std::to_string(job.run + 1) + "," + std::to_string(job.replicate + 1) +
-                        "," + std::to_string(config.solver.seed);
-      const std::vector<std::size_t> levels = d.run_levels(job.run);
-      for (std::size_t f = 0; f < d.factors.size(); ++f) {
-        row += "," + csv_field(d.factors[f].levels[levels[f]].label);
-      }
-      row += failure.empty() ? ",ok" : ",failed";
-      for (const std::string& c : recorded_result_columns()) {
-        std::string value;
-        if (failure.empty()) {
-          for (const auto& [name, v] : fields) {
-            if (name == c) value = v;
-          }
-        }
-        row += "," + value;
-      }
-      row += "," + csv_field(failure);
-      try {
-        const std::string base = (runs_dir / job_name(job.run, job.replicate)).string();
-        char text[64];
-        std::snprintf(text, sizeof text, "%.3f\n", wall);
-        write_file_atomically(base + ".time", text);
-        write_file_atomically(base + ".csv", header + "\n" + row + "\n");  // marks it finished
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(status_mutex);
-        write_error = e.what();
-        return;
-      }
+  // Records a finished job (from a local worker or a remote one): its files, then its status.
+  auto record = [&](std::size_t k, const JobOutcome& outcome, int rank) {
+    const JobQueue::Job& job = pending[k];
+    if (outcome.cancelled) {
       std::lock_guard<std::mutex> lock(status_mutex);
-      status[k].phase = failure.empty() ? "done" : "failed";
-      job_wall[k] = wall;
-      ++done_now;
+      status[k].phase = "stopped";
+      return;
+    }
+    try {
+      const std::string base = (runs_dir / job_name(job.run, job.replicate)).string();
+      char text[64];
+      std::snprintf(text, sizeof text, "%.3f\n", outcome.wall_time_s);
+      write_file_atomically(base + ".time", text);
+      write_file_atomically(base + ".csv", header + "\n" + outcome.row);  // marks it finished
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(status_mutex);
+      write_error = e.what();
+      status[k].phase = "stopped";
+      return;
+    }
+    std::lock_guard<std::mutex> lock(status_mutex);
+    status[k].phase = outcome.row.find(",failed,") == std::string::npos ? "done" : "failed";
+    job_wall[k] = outcome.wall_time_s;
+    const std::size_t r = static_cast<std::size_t>(rank);
+    if (summary.busy_s_by_rank.size() <= r) {
+      summary.busy_s_by_rank.resize(r + 1, 0.0);
+      summary.jobs_by_rank.resize(r + 1, 0);
+    }
+    summary.busy_s_by_rank[r] += outcome.wall_time_s;
+    ++summary.jobs_by_rank[r];
+    ++done_now;
+  };
+  auto take = [&]() -> std::optional<JobQueue::Job> {
+    if (interrupted()) return std::nullopt;
+    {
+      std::lock_guard<std::mutex> lock(status_mutex);
+      if (!write_error.empty()) return std::nullopt;
+    }
+    const std::size_t k = next++;
+    if (k >= pending.size()) return std::nullopt;
+    return pending[k];
+  };
+
+  auto worker = [&] {
+    while (const std::optional<JobQueue::Job> job = take()) {
+      const std::size_t k = job->index;
+      const JobOutcome outcome =
+          run_job(d, job->run, job->replicate, interrupted, [&, k](const std::string& phase) {
+            std::lock_guard<std::mutex> lock(status_mutex);
+            status[k].phase = phase;
+          });
+      record(k, outcome, 0);
+      if (outcome.cancelled) return;
     }
   };
+
+  // The queue the remote workers take jobs from, on this (the main) thread.
+  struct Queue : JobQueue {
+    std::function<std::optional<Job>()> take_job;
+    std::function<void(std::size_t, const std::string&)> mark;
+    std::function<void(std::size_t, const JobOutcome&, int)> finish_job;
+    std::optional<Job> take(int rank) override {
+      std::optional<Job> job = take_job();
+      if (job) mark(job->index, "rank " + std::to_string(rank));
+      return job;
+    }
+    void finish(std::size_t index, const JobOutcome& outcome, int rank) override {
+      finish_job(index, outcome, rank);
+    }
+  } queue;
+  queue.take_job = take;
+  queue.mark = [&](std::size_t k, const std::string& phase) {
+    std::lock_guard<std::mutex> lock(status_mutex);
+    status[k].phase = phase;
+  };
+  queue.finish_job = record;
+  if (remote) remote->start();
 
   std::vector<std::thread> threads;
   for (unsigned w = 0; w < workers && !pending.empty(); ++w) threads.emplace_back(worker);
@@ -282,24 +341,32 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
   auto last_print = Clock::now() - std::chrono::hours(1);
   std::size_t already = summary.total - pending.size();
   if (!options.quiet) {
-    std::fprintf(stderr, "%s%s%s: %zu jobs, %zu finished before, %zu to run on %u worker(s)\n",
+    std::string where = std::to_string(workers) + " worker(s)";
+    if (remote) where += " here and " + std::to_string(remote->slots()) + " on other ranks";
+    std::fprintf(stderr, "%s%s%s: %zu jobs, %zu finished before, %zu to run on %s\n",
                  d.name.c_str(), sharded ? " " : "", shard_tag.c_str(), summary.total, already,
-                 pending.size(), workers);
+                 pending.size(), where.c_str());
   }
-  while (done_now.load() < pending.size() && !pending.empty()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  for (;;) {
+    if (remote) remote->poll(queue);
+    const bool remote_done = !remote || remote->done();
+    if (done_now.load() >= pending.size() && remote_done) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(remote ? 20 : 200));
     bool all_stopped = true;
     {
       std::lock_guard<std::mutex> lock(status_mutex);
-      if (!write_error.empty()) break;
+      const bool failed_write = !write_error.empty();
       for (std::size_t k = 0; k < status.size(); ++k) {
-        if (status[k].phase != "done" && status[k].phase != "failed" &&
-            status[k].phase != "stopped" && !(interrupted() && status[k].phase == "queued")) {
+        const std::string& p = status[k].phase;
+        if (p != "done" && p != "failed" && p != "stopped" &&
+            !((interrupted() || failed_write) && p == "queued")) {
           all_stopped = false;
         }
       }
+      if (failed_write && !remote) break;
+      if (failed_write && all_stopped && remote_done) break;
     }
-    if (interrupted() && all_stopped) break;
+    if (interrupted() && all_stopped && remote_done) break;
     const auto now = Clock::now();
     if (options.quiet || now - last_print < std::chrono::seconds(terminal ? 1 : 10)) continue;
     last_print = now;
@@ -325,7 +392,7 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
     }
     char eta[64];
     const double ratio = estimated_done > 0 ? actual / estimated_done : 1.0;
-    std::snprintf(eta, sizeof eta, ", about %.0f s left", ratio * estimated_left / workers);
+    std::snprintf(eta, sizeof eta, ", about %.0f s left", ratio * estimated_left / slots);
     std::fprintf(stderr, "%sjobs %zu/%zu done%s; running:%s%s", terminal ? "\r\033[K" : "",
                  already + done_now.load(), summary.total, eta, running.c_str(),
                  terminal ? "" : "\n");

@@ -9,12 +9,53 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "study/design.hpp"
 
 namespace repose::study {
+
+// One job's outcome: its runs.csv row (without the header, ending in a newline) and wall time.
+struct JobOutcome {
+  std::string row;
+  double wall_time_s = 0;
+  bool cancelled = false;  // stopped by the interrupt: nothing to record
+};
+
+// Runs job (run, replicate) of the design. A simulation that fails gives a row with status
+// "failed" and the reason; on_phase (may be empty) hears the AOR test's phases.
+JobOutcome run_job(const StudyDesign& design, std::size_t run, std::size_t replicate,
+                   const std::function<bool()>& cancelled,
+                   const std::function<void(const std::string& phase)>& on_phase);
+
+// The runner's queue as remote workers see it; used on the runner's main thread only.
+class JobQueue {
+ public:
+  struct Job {
+    std::size_t index, run, replicate;  // index: position in the runner's queue
+  };
+  // The next job for the given MPI rank, or none (all taken, interrupted or a write failed).
+  virtual std::optional<Job> take(int rank) = 0;
+  // Writes the job's files (the one place that writes) and marks it finished or stopped.
+  virtual void finish(std::size_t index, const JobOutcome& outcome, int rank) = 0;
+
+ protected:
+  ~JobQueue() = default;
+};
+
+// Workers in other processes (the MPI ranks, study/mpi_study.hpp). The runner calls start() once
+// its directory is ready, then poll() on its main thread many times a second until done().
+class RemoteWorkers {
+ public:
+  virtual ~RemoteWorkers() = default;
+  virtual unsigned slots() const = 0;  // jobs they run at once
+  virtual void start() = 0;
+  virtual void poll(JobQueue& queue) = 0;
+  virtual bool done() const = 0;  // every remote worker has stopped asking for jobs
+};
 
 struct StudyRunOptions {
   std::string out_dir;                           // default results/<study name>
@@ -23,6 +64,7 @@ struct StudyRunOptions {
   const std::atomic<bool>* interrupt = nullptr;  // set by a signal handler
   // --shard K/N: run only shard K (1-based) of N, into its own directory (shard.txt says which).
   std::size_t shard = 0, shards = 0;  // 0: the whole study
+  RemoteWorkers* remote = nullptr;    // MPI ranks sharing the jobs; null: this process only
 };
 
 struct StudyRunSummary {
@@ -33,6 +75,9 @@ struct StudyRunSummary {
   std::size_t ran_now = 0;
   bool interrupted = false;
   double wall_time_s = 0;
+  // Wall seconds spent in jobs finished now, and their number, by MPI rank (0: this process).
+  std::vector<double> busy_s_by_rank;
+  std::vector<std::size_t> jobs_by_rank;
 };
 
 // Throws ConfigError when the directory holds a different study, std::runtime_error when it

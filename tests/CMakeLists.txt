@@ -54,3 +54,20 @@ add_test(NAME cli.kill_and_resume
 set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run cli.bad_design_exits_2
                      cli.analyze_table8 cli.measure_and_calibrate cli.kill_and_resume
                      PROPERTIES LABELS cli)
+
+# The MPI build: mpirun -np 2 on the tiny study equals the local run (tests/cli_mpi.cmake).
+if(REPOSE_MPI)
+  set(repose_mpi_flags "")
+  execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE mpi_version
+                  ERROR_QUIET)
+  if(mpi_version MATCHES "Open MPI|OpenRTE")
+    # Two ranks on a machine of any size; CI runs as root.
+    set(repose_mpi_flags "--oversubscribe --allow-run-as-root")
+  endif()
+  add_test(NAME cli.mpi_matches_local
+           COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose> -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DMPIEXEC=${MPIEXEC_EXECUTABLE} "-DMPIFLAGS=${repose_mpi_flags}"
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_mpi
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_mpi.cmake)
+  set_tests_properties(cli.mpi_matches_local PROPERTIES LABELS "cli;mpi" TIMEOUT 300)
+endif()
