@@ -95,6 +95,7 @@ void WorldDef::validate() const {
           "must not exceed 1 (it multiplies the stability limit), got " + format(time_step_safety));
     }
   }
+  require_non_negative("min_steps_per_contact", min_steps_per_contact);
   require_non_negative("neighbor_skin_m", neighbor_skin_m);
   if (deletion_height_m) require_finite("deletion_height_m", *deletion_height_m);
   for (std::size_t w = 0; w < walls.size(); ++w) {

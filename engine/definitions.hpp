@@ -109,6 +109,9 @@ struct WorldDef {
   // otherwise it is time_step_safety * the stability limit (see time_step.hpp).
   double time_step_s = 0;
   double time_step_safety = 0.2;
+  // Refuse a time step that resolves the shortest contact (time_step.hpp) by fewer steps than
+  // this; 0: no check.
+  double min_steps_per_contact = 0;
 
   // Verlet skin (m): pairs closer than the interaction range plus the skin are listed; the list is
   // rebuilt once something has moved half the skin. 0 picks 0.2 * the smallest radius.

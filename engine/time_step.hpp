@@ -22,6 +22,22 @@ struct StabilityLimit {
 // The limit for the particles of def (infinite when there are none).
 StabilityLimit stability_limit(const WorldDef& def);
 
+// The shortest normal contact among def's particles: half the period of the damped linear
+// oscillator, t_c = pi / (omega_n sqrt(1 - beta_n^2)) with omega_n = sqrt(kn / m_eff), for each
+// particle against an equal one (m_eff = m / 2) and, if there are walls, against a wall
+// (m_eff = m). Infinite when there are no particles.
+struct ContactDuration {
+  double duration_s;
+  double radius_m;  // the particle that sets it
+};
+ContactDuration shortest_contact_duration(const WorldDef& def);
+
+// The time step def gets: time_step_s if given, else time_step_safety x the stability limit.
+// Throws DefinitionError (field time_step_s or time_step_safety, whichever set it) when the step
+// is above the stability limit or resolves the shortest contact by fewer than
+// def.min_steps_per_contact steps, or when it cannot be derived (no particles).
+double checked_time_step(const WorldDef& def);
+
 // Stiffnesses of a contact (N/m) for particle radii r1, r2 (r2 = infinity for a wall).
 struct SpringStiffness {
   double kn;

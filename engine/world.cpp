@@ -17,13 +17,6 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-std::string seconds(double value) {
-  std::ostringstream out;
-  out.precision(4);
-  out << value << " s";
-  return out.str();
-}
-
 }  // namespace
 
 World::World(const WorldDef& def)
@@ -37,25 +30,8 @@ World::World(const WorldDef& def)
       search_(0, 0) {
   def.validate();
 
-  const StabilityLimit limit = stability_limit(def);
-  stability_limit_ = limit.time_step_s;
-  if (def.time_step_s > 0) {
-    if (def.time_step_s > stability_limit_) {
-      throw DefinitionError("time_step_s",
-                            seconds(def.time_step_s) + " is above the stability limit " +
-                                seconds(stability_limit_) +
-                                " (sqrt(m/k) of the lightest, stiffest contact, particle radius " +
-                                std::to_string(limit.critical_radius_m) +
-                                " m); use at most that, or leave it 0 for " + "the automatic step");
-    }
-    dt_ = def.time_step_s;
-  } else {
-    if (def.particles.empty()) {
-      throw DefinitionError("time_step_s",
-                            "cannot be derived automatically without particles; give it");
-    }
-    dt_ = def.time_step_safety * stability_limit_;
-  }
+  stability_limit_ = stability_limit(def).time_step_s;
+  dt_ = checked_time_step(def);
 
   double r_min = kInfinity;
   for (const ParticleDef& pd : def.particles) r_min = std::min(r_min, pd.radius_m);

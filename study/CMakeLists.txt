@@ -14,6 +14,7 @@ add_library(repose_study
   noisy_root.cpp
   f_distribution.cpp
   atomic_file.cpp
+  blowup_guard.cpp
   design.cpp
   packing.cpp
   psd.cpp

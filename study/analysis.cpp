@@ -72,10 +72,19 @@ void finish_table(AnovaTable& t, std::size_t runs, std::size_t replicates) {
 
 }  // namespace
 
+MissingPolicy parse_missing_policy(const std::string& text) {
+  if (text == "refuse") return MissingPolicy::refuse;
+  if (text == "run-mean") return MissingPolicy::run_mean;
+  throw ConfigError("--missing takes refuse or run-mean, got '" + text + "'");
+}
+
 Analysis analyze(const StudyDesign& d, const std::vector<std::vector<double>>& y,
-                 const std::string& response_name, const PoolRequest& pool) {
+                 const std::string& response_name, const PoolRequest& pool,
+                 const std::vector<MissingValue>& missing) {
   Analysis a;
   a.response_name = response_name;
+  a.missing = missing;
+  const auto estimated = static_cast<double>(missing.size());
   a.runs = d.array.runs();
   if (y.size() != a.runs) {
     throw ConfigError("the responses have " + std::to_string(y.size()) + " runs, the array " +
@@ -159,15 +168,16 @@ Analysis analyze(const StudyDesign& d, const std::vector<std::vector<double>>& y
   const double ss_runs = between - cf;
   t.empty_error = error_row("error (empty columns)", ss_runs - factor_ss,
                             static_cast<double>(a.runs - 1) - factor_df);
-  t.pure_error =
-      error_row("error (replicates)", squares - between, static_cast<double>(a.runs) * (r - 1));
+  // Each estimated value adds nothing to the replicate error and takes one degree of freedom.
+  t.pure_error = error_row("error (replicates)", squares - between,
+                           static_cast<double>(a.runs) * (r - 1) - estimated);
   // The F tests' error: both terms combined, named after the one there is if only one has df.
   const char* error_name = t.pure_error.df <= 0    ? "error (empty columns)"
                            : t.empty_error.df <= 0 ? "error (replicates)"
                                                    : "error (combined)";
   t.error =
       error_row(error_name, t.empty_error.ss + t.pure_error.ss, t.empty_error.df + t.pure_error.df);
-  t.total = error_row("total", squares - cf, n_total - 1);
+  t.total = error_row("total", squares - cf, n_total - 1 - estimated);
   finish_table(t, a.runs, a.replicates);
   a.unpooled = t;
 
@@ -322,7 +332,9 @@ std::vector<std::vector<double>> read_responses_csv(const std::string& path, std
 }
 
 std::vector<std::vector<double>> responses_from_runs_csv(const StudyDesign& d,
-                                                         const std::string& path) {
+                                                         const std::string& path,
+                                                         MissingPolicy policy,
+                                                         std::vector<MissingValue>* missing) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": no results (run the study first)");
   std::string line;
@@ -349,24 +361,44 @@ std::vector<std::vector<double>> responses_from_runs_csv(const StudyDesign& d,
     }
   }
   std::vector<std::vector<double>> out;
-  std::string missing;
+  std::string absent, hopeless;
+  std::vector<MissingValue> estimated;
   for (std::size_t r = 0; r < y.size(); ++r) {
     std::vector<double> row;
-    for (std::size_t q = 0; q < y[r].size(); ++q) {
-      if (y[r][q])
-        row.push_back(*y[r][q]);
-      else {
-        if (!missing.empty()) missing.append(", ");
-        missing.append(std::to_string(r + 1)).append("/").append(std::to_string(q + 1));
+    double sum = 0;
+    std::size_t have = 0;
+    for (const std::optional<double>& v : y[r]) {
+      if (v) {
+        sum += *v;
+        ++have;
       }
     }
+    for (std::size_t q = 0; q < y[r].size(); ++q) {
+      if (y[r][q]) {
+        row.push_back(*y[r][q]);
+        continue;
+      }
+      if (!absent.empty()) absent.append(", ");
+      absent.append(std::to_string(r + 1)).append("/").append(std::to_string(q + 1));
+      const double estimate = have > 0 ? sum / static_cast<double>(have) : 0.0;
+      estimated.push_back({r, q, estimate});
+      row.push_back(estimate);
+    }
+    if (have == 0) hopeless.append(hopeless.empty() ? "" : ", ").append(std::to_string(r + 1));
     out.push_back(row);
   }
-  if (!missing.empty()) {
-    throw ConfigError(path + ": no " + d.response + " for run/replicate " + missing +
+  if (!absent.empty() && policy == MissingPolicy::refuse) {
+    throw ConfigError(path + ": no " + d.response + " for run/replicate " + absent +
                       " (missing or failed); the ANOVA needs every job. Re-run the study to "
-                      "resume it, or analyse the runs you have with --responses FILE.csv");
+                      "resume it, analyse the others with --missing run-mean (each missing "
+                      "value replaced by its run's mean, one error degree of freedom less "
+                      "each), or give the responses with --responses FILE.csv");
   }
+  if (!hopeless.empty()) {
+    throw ConfigError(path + ": run(s) " + hopeless + " have no " + d.response +
+                      " in any replicate, so no missing-value estimate exists; re-run them");
+  }
+  if (missing) *missing = estimated;
   return out;
 }
 

@@ -57,9 +57,16 @@ struct Prediction {
   double effective_n;
 };
 
+// A job whose response is missing (failed or not run) and what stands in for it.
+struct MissingValue {
+  std::size_t run, replicate;  // 0-based
+  double estimate;             // the mean of the run's other replicates
+};
+
 struct Analysis {
   std::string response_name;
   std::size_t runs = 0, replicates = 0;
+  std::vector<MissingValue> missing;  // estimated entries of y
   double grand_mean = 0;
   std::vector<ColumnRange> ranges;  // every column of the array
   std::vector<std::string> rank;    // factor names by R, largest first
@@ -75,9 +82,21 @@ struct PoolRequest {
   bool f_below_one = false;          // the rule
 };
 
-// y[run][replicate]; every run needs the same number of replicates (>= 1).
+// What the analysis of a study's runs.csv does with missing jobs.
+enum class MissingPolicy {
+  refuse,   // no analysis (the default)
+  run_mean  // the missing-value estimate: the mean of the run's other replicates, which
+            // minimises the error sum of squares; the error and total lose one degree of
+            // freedom per estimated value (Yates's missing-plot technique, one-way case)
+};
+MissingPolicy parse_missing_policy(const std::string& text);  // "refuse" | "run-mean"
+
+// y[run][replicate]; every run needs the same number of replicates (>= 1). `missing` lists the
+// entries of y that are estimates (MissingPolicy::run_mean): each takes one degree of freedom
+// from the replicate error and the total, and the report names them.
 Analysis analyze(const StudyDesign& design, const std::vector<std::vector<double>>& y,
-                 const std::string& response_name, const PoolRequest& pool = {});
+                 const std::string& response_name, const PoolRequest& pool = {},
+                 const std::vector<MissingValue>& missing = {});
 
 // Taguchi signal-to-noise ratio of one run's replicates, in dB.
 double signal_to_noise(Objective objective, const std::vector<double>& replicates);
@@ -87,10 +106,13 @@ double signal_to_noise(Objective objective, const std::vector<double>& replicate
 // response_name receives the header of the first response column.
 std::vector<std::vector<double>> read_responses_csv(const std::string& path, std::size_t runs,
                                                     std::string* response_name = nullptr);
-// Responses of a finished study from DIR/runs.csv (the design's response column); refuses
-// missing or failed jobs, naming them.
-std::vector<std::vector<double>> responses_from_runs_csv(const StudyDesign& design,
-                                                         const std::string& runs_csv_path);
+// Responses of a finished study from DIR/runs.csv (the design's response column). Missing or
+// failed jobs are refused, naming them, unless the policy is run_mean: each is then replaced by
+// the mean of its run's other replicates and listed in *missing (a run with none left is
+// refused).
+std::vector<std::vector<double>> responses_from_runs_csv(
+    const StudyDesign& design, const std::string& runs_csv_path,
+    MissingPolicy policy = MissingPolicy::refuse, std::vector<MissingValue>* missing = nullptr);
 
 // Outputs: range.csv, anova.csv, report.md, main_effects.svg in dir; the console summary.
 void write_analysis(const StudyDesign& design, const std::vector<std::vector<double>>& y,

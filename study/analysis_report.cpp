@@ -210,7 +210,18 @@ void write_analysis(const StudyDesign& d, const std::vector<std::vector<double>>
   r << "# Analysis of study " << d.name << "\n\n"
     << describe_plan(d) << "\nResponse: `" << a.response_name
     << "`, objective: " << to_string(d.objective) << " is better; " << a.runs << " runs x "
-    << a.replicates << " replicate(s).\n\n## Design and range analysis\n\n| run |";
+    << a.replicates << " replicate(s).\n";
+  if (!a.missing.empty()) {
+    r << "\n**Missing values.** " << a.missing.size()
+      << " job(s) had no result (failed or not run) and were replaced by the mean of their "
+         "run's other replicates (`--missing run-mean`, the missing-value estimate that "
+         "minimises the error sum of squares); the replicate error and the total have "
+      << a.missing.size() << " degree(s) of freedom less. Estimated (run/replicate = value):";
+    for (const MissingValue& m : a.missing)
+      r << " " << m.run + 1 << "/" << m.replicate + 1 << " = " << fixed(m.estimate, 3) << ";";
+    r << " see runs.csv for why each failed.\n";
+  }
+  r << "\n## Design and range analysis\n\n| run |";
   for (const FactorDef& f : d.factors) r << " " << f.name << " |";
   r << " " << a.response_name << " |\n|---|";
   for (std::size_t f = 0; f < d.factors.size(); ++f) r << "---|";

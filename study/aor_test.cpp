@@ -6,6 +6,7 @@
 
 #include "engine/mass_model.hpp"
 #include "engine/time_step.hpp"
+#include "study/blowup_guard.hpp"
 #include "study/packing.hpp"
 
 namespace repose::study {
@@ -74,6 +75,7 @@ engine::WorldDef world_definition(const TestConfig& config,
   def.damping = config.material.damping;
   def.time_step_s = config.solver.time_step_s;
   def.time_step_safety = config.solver.time_step_safety;
+  def.min_steps_per_contact = config.solver.min_steps_per_contact;
   def.deletion_height_m = -d_max;
   const double half_l = 0.5 * config.test.plate_width_m;
   const double half_d = 0.5 * config.test.cylinder_diameter_m;
@@ -100,14 +102,16 @@ std::string engine_key(const std::string& field) {
 
 class PhaseRunner {
  public:
-  PhaseRunner(engine::World& world, const TestConfig& config, const AorOptions& options)
-      : world_(world), config_(config), options_(options) {}
+  PhaseRunner(engine::World& world, const TestConfig& config, const AorOptions& options,
+              const BlowUpLimits& limits)
+      : world_(world), config_(config), options_(options), guard_(limits) {}
 
   // Steps until done() holds at a check, or the phase has lasted limit_s of simulated time.
   // Returns whether done() held.
   template <class Done, class Eta>
   bool run(AorPhase phase, double limit_s, Done done, Eta eta_sim_s) {
     const double start = world_.time_s();
+    guard_.start_phase(world_, to_string(phase), phase != AorPhase::lift);  // lift: walls move
     const auto steps_per_check = std::max<std::int64_t>(
         1, static_cast<std::int64_t>(config_.solver.check_interval_s / world_.time_step_s()));
     for (;;) {
@@ -129,6 +133,7 @@ class PhaseRunner {
                            std::max(0.0, sim_left) / sim_per_wall});
       }
       if (options_.cancelled && options_.cancelled()) throw RunCancelled();
+      guard_.check(world_);
       if (done()) return true;
       if (elapsed >= limit_s) return false;
     }
@@ -138,9 +143,32 @@ class PhaseRunner {
   engine::World& world_;
   const TestConfig& config_;
   const AorOptions& options_;
+  BlowUpGuard guard_;
 };
 
 }  // namespace
+
+void check_time_step(const TestConfig& config) {
+  engine::WorldDef def;
+  def.mass_model = config.material.mass_model;
+  def.thickness_m = config.material.thickness_m;
+  def.contact = config.material.contact;
+  def.time_step_s = config.solver.time_step_s;
+  def.time_step_safety = config.solver.time_step_safety;
+  def.min_steps_per_contact = config.solver.min_steps_per_contact;
+  def.walls = {{"plate", engine::Vec(-1, 0), engine::Vec(1, 0), engine::Vec(0, 0)}};
+  engine::ParticleDef smallest;
+  smallest.radius_m = 0.5 * config.psd.min_m;
+  smallest.density_kg_m3 = config.material.density_kg_m3;
+  def.particles = {smallest};
+  try {
+    engine::checked_time_step(def);
+  } catch (const engine::DefinitionError& e) {
+    std::string message = e.what();
+    message = message.substr(message.find(": ") + 2);
+    throw ConfigError(config.where(engine_key(e.field())) + " " + message);
+  }
+}
 
 AorCostEstimate estimate_cost(const TestConfig& config) {
   AorCostEstimate e{};
@@ -177,6 +205,7 @@ AorCostEstimate estimate_cost(const TestConfig& config) {
 
 AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   const auto wall_start = Clock::now();
+  check_time_step(config);
   AorResult result;
   result.seed = config.solver.seed;
   if (options.progress) options.progress({AorPhase::fill, 0, 0, 0, 0});
@@ -192,8 +221,9 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   // the lift ends when the walls' lower ends clear the powder).
   const double wall_height = std::max(config.test.cylinder_height_m, kDepositOverfill * fill);
   std::optional<engine::World> maybe_world;
+  const engine::WorldDef def = world_definition(config, deposit, d_max, wall_height);
   try {
-    maybe_world.emplace(world_definition(config, deposit, d_max, wall_height));
+    maybe_world.emplace(def);
   } catch (const engine::DefinitionError& e) {
     std::string message = e.what();
     message = message.substr(message.find(": ") + 2);
@@ -217,11 +247,27 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
     for (const BondNumber& b : result.bond_numbers) {
       log << "  d = " << b.diameter_m * 1e6 << " um: " << b.bond << ";";
     }
+    const engine::ContactDuration t_c = engine::shortest_contact_duration(def);
     log << "\ntime step " << world.time_step_s() << " s (stability limit "
-        << world.stability_limit_s() << " s); " << deposit.size() << " disks deposited\n";
+        << world.stability_limit_s() << " s; the shortest contact, " << t_c.duration_s
+        << " s, takes " << t_c.duration_s / world.time_step_s() << " steps); " << deposit.size()
+        << " disks deposited\n";
   }
 
-  PhaseRunner runner(world, config, options);
+  // Blow-up limits: solver.blowup_speed, or 10 x the free-fall speed from the walls' top (at
+  // least 1 m/s and 10 x the lift speed); the domain is generous, a particle outside it has
+  // been thrown out.
+  const double g = config.solver.gravity_m_s2;
+  BlowUpLimits limits;
+  limits.max_speed_m_s =
+      config.solver.blowup_speed_m_s > 0
+          ? config.solver.blowup_speed_m_s
+          : std::max({1.0, 10 * std::sqrt(2 * g * wall_height), 10 * config.test.lift_speed_m_s});
+  limits.half_width_m = config.test.plate_width_m + wall_height;
+  limits.max_height_m = 3 * wall_height + config.test.plate_width_m;
+  limits.floor_height_m = -d_max;
+  limits.gravity_m_s2 = g;
+  PhaseRunner runner(world, config, options, limits);
   const double rest_speed = config.solver.rest_speed_m_s;
   auto at_rest = [&world, rest_speed] { return world.observe().max_speed_m_s < rest_speed; };
   auto unknown = [] { return std::numeric_limits<double>::infinity(); };

@@ -94,6 +94,11 @@ struct AorCostEstimate {
 };
 AorCostEstimate estimate_cost(const TestConfig& config);
 
+// Refuses, before anything runs, a time step above the stability limit or one that resolves the
+// shortest contact (the smallest disks of the size distribution, against each other and a wall)
+// by fewer than solver.min_steps_per_contact steps: ConfigError naming the key to change.
+void check_time_step(const TestConfig& config);
+
 // Runs the whole test. Throws ConfigError for a configuration the engine refuses (for example a
 // time step above the stability limit).
 AorResult run_aor_test(const TestConfig& config, const AorOptions& options = {});

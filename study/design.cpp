@@ -307,15 +307,14 @@ StudyDesign load_design(const std::string& path) {
   std::set<std::vector<std::size_t>> seen;
   for (std::size_t r = 0; r < d.array.runs(); ++r) seen.insert(d.run_levels(r));
   d.full_factorial = seen.size() == combinations && d.array.runs() == combinations;
-  // A given time step must hold for every run (the smallest disks of each run set the limit).
+  // The time step must be stable and resolve the contacts in every run (the smallest disks of
+  // each run set both limits).
   for (std::size_t r = 0; r < d.array.runs(); ++r) {
     const TestConfig c = d.run_config(r, 0);
-    if (c.solver.time_step_s <= 0) continue;
-    const double limit = estimate_cost(c).stability_limit_s;
-    if (c.solver.time_step_s > limit) {
-      throw ConfigError(c.where("solver.time_step") + " " + std::to_string(c.solver.time_step_s) +
-                        " s is above the stability limit " + std::to_string(limit) + " s of run " +
-                        std::to_string(r + 1));
+    try {
+      check_time_step(c);
+    } catch (const ConfigError& e) {
+      throw ConfigError(std::string(e.what()) + " (run " + std::to_string(r + 1) + ")");
     }
   }
   return d;

@@ -47,25 +47,34 @@ PoolRequest pool_request(const std::vector<std::string>& names, bool below_one) 
 // Analyses responses and writes range.csv, anova.csv, report.md and main_effects.svg to dir.
 void analyze_and_report(const StudyDesign& design, const std::vector<std::vector<double>>& y,
                         const std::string& response, const PoolRequest& pool,
-                        const std::string& dir) {
-  const Analysis a = analyze(design, y, response, pool);
+                        const std::string& dir, const std::vector<MissingValue>& missing = {}) {
+  const Analysis a = analyze(design, y, response, pool, missing);
+  if (!missing.empty()) {
+    std::cout << missing.size()
+              << " missing value(s) replaced by the mean of their run's other replicates "
+                 "(--missing run-mean); the error has "
+              << missing.size() << " degree(s) of freedom less (report.md lists them)\n";
+  }
   write_analysis(design, y, a, dir);
   std::cout << console_summary(design, a) << "wrote " << dir
             << "/report.md, range.csv, anova.csv, main_effects.svg\n";
 }
 
 int run_analyze(const std::string& path, const std::string& responses,
-                const std::vector<std::string>& pool, bool pool_below_one, std::string out_dir) {
+                const std::vector<std::string>& pool, bool pool_below_one, std::string out_dir,
+                const std::string& missing_policy) {
+  const MissingPolicy policy = parse_missing_policy(missing_policy);
   const StudyDesign design = load_design(path);
   if (out_dir.empty()) out_dir = "results/" + design.name;
   std::vector<std::vector<double>> y;
+  std::vector<MissingValue> missing;
   std::string response = design.response;
   if (!responses.empty()) {
     y = read_responses_csv(responses, design.array.runs(), &response);
   } else {
-    y = responses_from_runs_csv(design, out_dir + "/runs.csv");
+    y = responses_from_runs_csv(design, out_dir + "/runs.csv", policy, &missing);
   }
-  analyze_and_report(design, y, response, pool_request(pool, pool_below_one), out_dir);
+  analyze_and_report(design, y, response, pool_request(pool, pool_below_one), out_dir, missing);
   return kExitOk;
 }
 
@@ -154,9 +163,9 @@ int run_loaded_design(StudyDesign design, const RunRequest& request, const Study
                        design.response, {}, s.out_dir);
   } else {
     std::fprintf(stderr,
-                 "%zu job(s) failed (see runs.csv): no analysis; fix and re-run, or "
-                 "analyse the runs you have with repose analyze --responses\n",
-                 s.failed);
+                 "%zu job(s) failed (see runs.csv and summary.md): no analysis; fix and "
+                 "re-run, or analyse the others with repose analyze %s --missing run-mean\n",
+                 s.failed, request.path.c_str());
   }
   return s.failed > 0 ? kExitRunFailed : kExitOk;
 }
@@ -479,6 +488,13 @@ int main(int argc, char** argv) {
   analyze_cmd->add_option("--pool", pool, "factors to pool into the error, e.g. --pool B")
       ->delimiter(',');
   analyze_cmd->add_flag("--pool-below-one", pool_below_one, "pool every factor whose F < 1");
+  std::string missing_policy = "refuse";
+  analyze_cmd
+      ->add_option("--missing", missing_policy,
+                   "failed or missing jobs: refuse (default: no analysis) or run-mean (each "
+                   "replaced by the mean of its run's other replicates, one error degree of "
+                   "freedom less each; listed in report.md)")
+      ->check(CLI::IsMember({"refuse", "run-mean"}));
   analyze_cmd->add_option("--out", analyze_out, "directory (default results/<study name>)");
 
   CLI::App* calibrate = app.add_subcommand(
@@ -551,7 +567,8 @@ int main(int argc, char** argv) {
       return run_merge(merge_design, merge_dirs, merge_out);
     }
     if (analyze_cmd->parsed()) {
-      return run_analyze(analyze_design, responses, pool, pool_below_one, analyze_out);
+      return run_analyze(analyze_design, responses, pool, pool_below_one, analyze_out,
+                         missing_policy);
     }
     if (calibrate->parsed()) {
       return run_calibrate(calibration_path, sweep, calibrate_jobs, calibrate_out, calibrate_dry,

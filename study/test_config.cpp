@@ -193,6 +193,13 @@ const std::vector<KeySpec>& key_table() {
              [](TestConfig& c) -> double& { return c.solver.time_step_s; }),
       number("solver.time_step_safety", "-", "fraction of the stability limit",
              [](TestConfig& c) -> double& { return c.solver.time_step_safety; }),
+      number("solver.min_steps_per_contact", "-",
+             "refuse a time step resolving the shortest contact by fewer steps",
+             [](TestConfig& c) -> double& { return c.solver.min_steps_per_contact; }),
+      number("solver.blowup_speed", "m/s",
+             "a particle faster than this is a numerical blow-up (0: 10 x free fall from the "
+             "cylinder top)",
+             [](TestConfig& c) -> double& { return c.solver.blowup_speed_m_s; }),
       number("solver.gravity", "m/s^2", "gravitational acceleration",
              [](TestConfig& c) -> double& { return c.solver.gravity_m_s2; }),
       number("solver.rest_speed", "m/s", "at rest when the fastest particle is slower",
@@ -389,6 +396,8 @@ void validate(const TestConfig& c) {
   if (!(c.solver.time_step_safety > 0 && c.solver.time_step_safety <= 1)) {
     fail("solver.time_step_safety", "must be in (0, 1]");
   }
+  non_negative("solver.min_steps_per_contact", c.solver.min_steps_per_contact);
+  non_negative("solver.blowup_speed", c.solver.blowup_speed_m_s);
   non_negative("solver.gravity", c.solver.gravity_m_s2);
   positive("solver.rest_speed", c.solver.rest_speed_m_s, "m/s");
   non_negative("solver.settle_time_limit", c.solver.settle_time_limit_s);

@@ -41,6 +41,8 @@ struct TestGeometry {
 struct SolverConfig {
   double time_step_s = 0;  // 0: time_step_safety * stability limit
   double time_step_safety = 0.2;
+  double min_steps_per_contact = 10;  // refuse a step resolving the shortest contact by fewer
+  double blowup_speed_m_s = 0;        // a faster particle is a blow-up (0: automatic)
   double gravity_m_s2 = 9.81;
   double rest_speed_m_s = 5e-4;       // at rest when the fastest particle is slower than this
   double settle_time_limit_s = 0.05;  // before the lift

@@ -267,3 +267,83 @@ TEST(Analysis, MalformedResponseFilesAreRefused) {
 
 }  // namespace
 }  // namespace repose::test
+
+namespace repose::test {
+namespace {
+
+TEST(Analysis, AMissingJobIsRefusedOrEstimatedByItsRunMeanWithOneDegreeOfFreedomLess) {
+  // The tiny study: L4, mu in column 1, mu_r in column 2, column 3 empty; 2 replicates.
+  const study::StudyDesign d = study::load_design(REPOSE_SOURCE_DIR "/tests/data/tiny_study.toml");
+  ASSERT_EQ(d.array.runs(), 4u);
+  ASSERT_EQ(d.replicates, 2u);
+  const double y[4][2] = {{30.1, 31.3}, {33.0, 32.2}, {28.4, 0}, {35.5, 34.1}};
+  const fs::path dir = fs::temp_directory_path() / "repose_missing_test";
+  fs::create_directories(dir);
+  const std::string path = (dir / "runs.csv").string();
+  {
+    std::ofstream out(path);
+    out << "run,replicate,status," << d.response << ",failure\n";
+    for (int r = 0; r < 4; ++r) {
+      for (int q = 0; q < 2; ++q) {
+        if (r == 2 && q == 1)
+          out << "3,2,failed,,\"numerical blow-up\"\n";
+        else
+          out << r + 1 << "," << q + 1 << ",ok," << y[r][q] << ",\n";
+      }
+    }
+  }
+  try {
+    study::responses_from_runs_csv(d, path);
+    FAIL() << "a missing job was accepted";
+  } catch (const study::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("run/replicate 3/2"), std::string::npos) << e.what();
+  }
+  std::vector<study::MissingValue> missing;
+  const std::vector<std::vector<double>> filled =
+      study::responses_from_runs_csv(d, path, study::MissingPolicy::run_mean, &missing);
+  ASSERT_EQ(missing.size(), 1u);
+  EXPECT_EQ(missing[0].run, 2u);
+  EXPECT_EQ(missing[0].replicate, 1u);
+  EXPECT_DOUBLE_EQ(filled[2][1], 28.4);  // the mean of the one other replicate
+  const study::Analysis a = study::analyze(d, filled, d.response, {}, missing);
+
+  // Independently: sums of squares of the filled table; degrees of freedom less one each for the
+  // replicate error and the total.
+  double total = 0, squares = 0;
+  for (const auto& run : filled)
+    for (double v : run) total += v, squares += v * v;
+  const double cf = total * total / 8;
+  auto factor_ss = [&](std::size_t column) {
+    double k[2] = {0, 0};
+    for (std::size_t r = 0; r < 4; ++r)
+      k[d.array.rows[r][column] - 1] += filled[r][0] + filled[r][1];
+    return k[0] * k[0] / 4 + k[1] * k[1] / 4 - cf;
+  };
+  double pure = 0, between = 0;
+  for (const auto& run : filled) {
+    const double m = (run[0] + run[1]) / 2;
+    pure += (run[0] - m) * (run[0] - m) + (run[1] - m) * (run[1] - m);
+    between += 2 * m * m;
+  }
+  const double empty = between - cf - factor_ss(0) - factor_ss(1);
+  EXPECT_DOUBLE_EQ(a.unpooled.pure_error.df, 3);  // 4 x (2 - 1) - 1
+  EXPECT_DOUBLE_EQ(a.unpooled.total.df, 6);       // 8 - 1 - 1
+  EXPECT_DOUBLE_EQ(a.unpooled.empty_error.df, 1);
+  EXPECT_NEAR(a.unpooled.pure_error.ss, pure, 1e-9);
+  EXPECT_NEAR(a.unpooled.total.ss, squares - cf, 1e-9);
+  const double ms_e = (pure + empty) / 4;
+  ASSERT_TRUE(a.unpooled.factors[0].f.has_value());
+  EXPECT_NEAR(*a.unpooled.factors[0].f, factor_ss(0) / ms_e, 1e-9 * factor_ss(0) / ms_e);
+  EXPECT_EQ(a.missing.size(), 1u);
+
+  // The report says so.
+  study::write_analysis(d, filled, a, dir.string());
+  std::ifstream in(dir / "report.md");
+  const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find("**Missing values.** 1 job(s)"), std::string::npos);
+  EXPECT_NE(report.find("3/2 = 28.400"), std::string::npos) << report;
+  EXPECT_THROW(study::parse_missing_policy("zero"), study::ConfigError);
+}
+
+}  // namespace
+}  // namespace repose::test

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "study/analysis.hpp"
 #include "study/study_runner.hpp"
 
 namespace repose::test {
@@ -222,6 +223,63 @@ TEST(StudyRunner, UnfinishedShardIsRefused) {
     EXPECT_NE(std::string(e.what()).find("unfinished"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(merged / "runs.csv"));
+}
+
+}  // namespace
+}  // namespace repose::test
+
+namespace repose::test {
+namespace {
+
+TEST(StudyRunner, ABlownUpRunFailsWithItsStepAndTheAnalysisRefusesUnlessTold) {
+  // A Hamaker constant of 1e-10 J (physical ones are 1e-21 to 1e-18 J) makes the van der Waals
+  // force so steep near contact that the time step, set by the springs, cannot follow it: the
+  // integration blows up within the first check interval.
+  const fs::path dir = fresh("blowup");
+  fs::create_directories(dir);
+  fs::copy_file(REPOSE_SOURCE_DIR "/tests/data/tiny_base.toml", dir / "tiny_base.toml");
+  std::ofstream(dir / "blowup.toml")
+      << "[study]\nname = \"blowup\"\nbase = \"tiny_base.toml\"\narray = \"full_factorial\"\n"
+         "replicates = 2\n[[factor]]\nname = \"hamaker\"\nlevels = [\n"
+         "  { label = \"PA3200\", set = { \"material.hamaker\" = 6.5e-20 } },\n"
+         "  { label = \"absurd\", set = { \"material.hamaker\" = 1e-10 } },\n]\n";
+  const study::StudyDesign d = study::load_design((dir / "blowup.toml").string());
+  const study::StudyRunSummary s = run(d, dir / "out", 2);
+  EXPECT_EQ(s.finished, 4u);
+  EXPECT_EQ(s.failed, 2u);  // both replicates of run 2
+  const std::string csv = read(dir / "out" / "runs.csv");
+  EXPECT_NE(csv.find("\n1,1,"), std::string::npos);
+  EXPECT_NE(csv.find("\n2,2,"), std::string::npos);
+  EXPECT_NE(csv.find("numerical blow-up in the settle phase at step "), std::string::npos) << csv;
+  EXPECT_NE(csv.find("above solver.blowup_speed"), std::string::npos) << csv;
+  // The failed rows carry no response value.
+  std::istringstream rows(csv);
+  std::string line;
+  std::getline(rows, line);
+  while (std::getline(rows, line)) {
+    if (line.rfind("2,", 0) == 0) {
+      EXPECT_NE(line.find(",failed,"), std::string::npos) << line;
+      EXPECT_EQ(line.find(",ok,"), std::string::npos) << line;
+    }
+  }
+  EXPECT_NE(read(dir / "out" / "summary.md").find("failed: numerical blow-up"), std::string::npos);
+  // The analysis refuses, and says how it could go on; run 2 has no replicate left, so even the
+  // missing-value estimate is refused.
+  const std::string runs = (dir / "out" / "runs.csv").string();
+  try {
+    study::responses_from_runs_csv(d, runs);
+    FAIL() << "an analysis with failed runs was accepted";
+  } catch (const study::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("2/1, 2/2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--missing run-mean"), std::string::npos) << e.what();
+  }
+  try {
+    study::responses_from_runs_csv(d, runs, study::MissingPolicy::run_mean);
+    FAIL() << "a run with no replicate was estimated";
+  } catch (const study::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("no missing-value estimate"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <set>
 
 #include "engine/time_step.hpp"
@@ -148,6 +150,47 @@ TEST(TimeStep, AStepAboveTheStabilityLimitIsRefused) {
   EXPECT_NO_THROW(engine::World{def});
   def.time_step_s = 0;
   EXPECT_DOUBLE_EQ(engine::World(def).time_step_s(), def.time_step_safety * limit);
+}
+
+TEST(TimeStep, ShortContactsAreResolvedOrRefused) {
+  // One disk of radius R on a plate: kn = 2 R t E / R = 2 t E against the wall (m_eff = m) and
+  // t E against an equal disk (m_eff = m/2), so both give omega_n^2 = 2 t E / m, and
+  // t_c = pi / (omega_n sqrt(1 - beta^2)) for the damped linear spring.
+  engine::WorldDef def = bare_world();
+  def.walls.push_back({"plate", Vec(-1, 0), Vec(1, 0), Vec(0, 0)});
+  def.particles = {particle(Vec(0, 1), 1e-3)};
+  const double r = 1e-3;
+  const double m = def.particles[0].density_kg_m3 * std::numbers::pi * r * r * def.thickness_m;
+  const double beta = def.contact.normal_damping_ratio;
+  const double omega = std::sqrt(2 * def.thickness_m * def.contact.effective_modulus_pa / m);
+  const double t_c = std::numbers::pi / (omega * std::sqrt(1 - beta * beta));
+  EXPECT_NEAR(engine::shortest_contact_duration(def).duration_s, t_c, 1e-12 * t_c);
+
+  // The automatic step resolves it by t_c / dt steps: one more than that is refused, naming the
+  // safety factor that set the step; one fewer is accepted.
+  const double dt = engine::World(def).time_step_s();
+  def.min_steps_per_contact = t_c / dt + 1;
+  try {
+    engine::World world(def);
+    FAIL() << "an unresolved contact was accepted";
+  } catch (const engine::DefinitionError& e) {
+    EXPECT_EQ(e.field(), "time_step_safety");
+    EXPECT_NE(std::string(e.what()).find("by only"), std::string::npos) << e.what();
+  }
+  def.min_steps_per_contact = t_c / dt - 1;
+  EXPECT_NO_THROW(engine::World{def});
+  // A given step of t_c / 12 against a minimum of 15 steps: refused, naming the step.
+  def.time_step_s = t_c / 12;
+  ASSERT_LT(def.time_step_s, engine::stability_limit(def).time_step_s);
+  def.min_steps_per_contact = 15;
+  try {
+    engine::World world(def);
+    FAIL() << "an unresolved contact was accepted";
+  } catch (const engine::DefinitionError& e) {
+    EXPECT_EQ(e.field(), "time_step_s");
+  }
+  def.min_steps_per_contact = 10;
+  EXPECT_NO_THROW(engine::World{def});
 }
 
 TEST(TimeStep, LimitIsSqrtMassOverStiffnessOfTheStiffestMode) {

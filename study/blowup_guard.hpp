@@ -1,0 +1,57 @@
+// Numerical blow-up detection for a running AOR test (checked at every solver.check_interval).
+//
+// An explicit DEM integration that goes unstable shows it as non-finite positions or velocities,
+// particles far faster than anything the test can produce, particles outside the test's domain,
+// or kinetic energy growing with nothing feeding it. Each is a failed run, never a result: check()
+// throws SimulationBlowUp with the reason, the step and the simulated time.
+//
+// The energy test applies while no wall moves (settle and rest): the kinetic energy may then not
+// exceed twice the energy available when the phase started, kinetic + elastic + gravitational
+// measured from the deletion height (the lowest a particle can go). Van der Waals attraction adds
+// at most ~Bo D0/R of m g R per contact, far below that margin. While the cylinder is lifted the
+// walls do work on the powder, so only the other three tests apply.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "engine/world.hpp"
+
+namespace repose::study {
+
+struct SimulationBlowUp : std::runtime_error {
+  SimulationBlowUp(const std::string& what, std::int64_t step_)
+      : std::runtime_error(what), step(step_) {}
+  std::int64_t step;
+};
+
+struct BlowUpLimits {
+  double max_speed_m_s;  // faster is a blow-up
+  double half_width_m;   // the domain: |x| <= half_width_m, y <= max_height_m
+  double max_height_m;
+  double floor_height_m;  // the deletion height: gravitational energy is measured from it
+  double gravity_m_s2;
+};
+
+class BlowUpGuard {
+ public:
+  explicit BlowUpGuard(const BlowUpLimits& limits) : limits_(limits) {}
+
+  // Starts a phase; with no_input the energy test applies until the next phase.
+  void start_phase(const engine::World& world, const char* phase, bool no_input);
+
+  // Throws SimulationBlowUp naming the phase, the step, the time and the particle (by id).
+  void check(const engine::World& world) const;
+
+  // Energy (J) available for motion: kinetic + elastic + m g (y - floor).
+  double available_energy_j(const engine::World& world) const;
+
+ private:
+  BlowUpLimits limits_;
+  const char* phase_ = "";
+  bool energy_test_ = false;
+  double budget_j_ = 0;
+};
+
+}  // namespace repose::study
