@@ -9,11 +9,31 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# Link-time optimisation lets the contact law inline into the force loop.
-include(CheckIPOSupported)
-check_ipo_supported(RESULT repose_ipo_supported OUTPUT repose_ipo_output)
-if(repose_ipo_supported)
-  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+option(REPOSE_FUZZ "Build the fuzz targets as libFuzzer binaries (clang; ASan and UBSan on)" OFF)
+set(REPOSE_SANITIZE "" CACHE STRING "Sanitizers: address,undefined or thread (CI stages)")
+if(REPOSE_FUZZ)
+  set(REPOSE_SANITIZE "address,undefined")
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(REPOSE_SANITIZE)
+  # Every report is an error (no recovery), frames kept for readable stacks.
+  add_compile_options(-fsanitize=${REPOSE_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${REPOSE_SANITIZE})
+  if(REPOSE_SANITIZE MATCHES "address")
+    # Use-after-scope instrumentation of the many small Eigen temporaries triples the engine's
+    # time under ASan; heap, global and stack overflows are still caught.
+    add_compile_options(-fno-sanitize-address-use-after-scope)
+  endif()
+endif()
+if(NOT REPOSE_FUZZ)
+  # Link-time optimisation lets the contact law inline into the force loop (also under the
+  # sanitizers, where it keeps the suite's time within CI's).
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT repose_ipo_supported OUTPUT repose_ipo_output)
+  if(repose_ipo_supported)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
+  endif()
 endif()
 
 option(REPOSE_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
@@ -41,6 +61,7 @@ if(REPOSE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+add_subdirectory(fuzz)
 if(REPOSE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

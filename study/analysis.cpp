@@ -349,16 +349,36 @@ std::vector<std::vector<double>> responses_from_runs_csv(const StudyDesign& d,
                     value_c = column(d.response);
   std::vector<std::vector<std::optional<double>>> y(
       d.array.runs(), std::vector<std::optional<double>>(d.replicates));
+  std::vector<std::vector<bool>> seen(d.array.runs(), std::vector<bool>(d.replicates, false));
+  std::size_t line_number = 1;
   while (std::getline(in, line)) {
+    ++line_number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string at = path + ":" + std::to_string(line_number);
     // The response columns never hold quoted text; a quoted failure reason comes last.
     const std::vector<std::string> cells = split(line);
-    if (cells.size() <= std::max({run_c, rep_c, status_c, value_c})) continue;
-    const std::size_t run = std::stoul(cells[run_c]) - 1, rep = std::stoul(cells[rep_c]) - 1;
-    double v = 0;
-    if (run < y.size() && rep < d.replicates && cells[status_c] == "ok" &&
-        parse_number(cells[value_c], v)) {
-      y[run][rep] = v;
+    if (cells.size() <= std::max({run_c, rep_c, status_c, value_c})) {
+      throw ConfigError(at + ": " + std::to_string(cells.size()) + " cells, fewer than the " +
+                        std::to_string(header.size()) + " columns of the header");
     }
+    // A 1-based index within 1..count (fuzzing found an unchecked std::stoul here).
+    auto index = [&at](const std::string& text, std::size_t count, const char* what) {
+      double v = 0;
+      if (!parse_number(text, v) || v != std::floor(v) || v < 1 || v > static_cast<double>(count)) {
+        throw ConfigError(at + ": " + what + " '" + text + "' is not between 1 and " +
+                          std::to_string(count) + " (the design's " + what + "s)");
+      }
+      return static_cast<std::size_t>(v) - 1;
+    };
+    const std::size_t run = index(cells[run_c], y.size(), "run");
+    const std::size_t rep = index(cells[rep_c], d.replicates, "replicate");
+    if (seen[run][rep]) {
+      throw ConfigError(at + ": run " + cells[run_c] + ", replicate " + cells[rep_c] +
+                        " is listed twice");
+    }
+    seen[run][rep] = true;
+    double v = 0;
+    if (cells[status_c] == "ok" && parse_number(cells[value_c], v)) y[run][rep] = v;
   }
   std::vector<std::vector<double>> out;
   std::string absent, hopeless;

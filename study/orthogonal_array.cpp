@@ -232,7 +232,8 @@ bool has_strength_two(const OrthogonalArray& a, std::string* problem) {
   }
   for (std::size_t i = 0; i < a.columns(); ++i) {
     for (std::size_t j = i + 1; j < a.columns(); ++j) {
-      const std::size_t cells = static_cast<std::size_t>(a.levels[i] * a.levels[j]);
+      const std::size_t cells =
+          static_cast<std::size_t>(a.levels[i]) * static_cast<std::size_t>(a.levels[j]);
       if (a.runs() % cells != 0) {
         return fail("columns " + std::to_string(i + 1) + " and " + std::to_string(j + 1) +
                     " cannot be balanced: " + std::to_string(a.runs()) + " runs for " +
@@ -299,6 +300,15 @@ OrthogonalArray read_array_csv(const std::string& path) {
   a.levels.assign(header_columns, 1);
   for (const auto& row : a.rows) {
     for (std::size_t c = 0; c < header_columns; ++c) a.levels[c] = std::max(a.levels[c], row[c]);
+  }
+  // A column cannot have more levels than there are runs (found by fuzzing: a level of 277777777
+  // overflowed the level-pair count).
+  for (std::size_t c = 0; c < header_columns; ++c) {
+    if (static_cast<std::size_t>(a.levels[c]) > a.rows.size()) {
+      throw std::invalid_argument(path + ": column " + std::to_string(c + 1) + " has level " +
+                                  std::to_string(a.levels[c]) + ", more than the " +
+                                  std::to_string(a.rows.size()) + " runs");
+    }
   }
   a.name = path;
   std::string problem;

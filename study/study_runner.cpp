@@ -206,18 +206,28 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
                                                      : std::string("a whole study's results")) +
                       "; use another --out");
   }
-  fs::create_directories(runs_dir);
+  {
+    std::error_code error;
+    fs::create_directories(runs_dir, error);
+    if (error) {
+      throw std::runtime_error("cannot create the results directory " + runs_dir.string() + ": " +
+                               error.message());
+    }
+  }
   if (sharded) write_file_atomically((dir / "shard.txt").string(), shard_text);
   // Temporary files of jobs interrupted while being written.
   for (const auto& entry : fs::directory_iterator(runs_dir)) {
     if (entry.path().filename().string().find(".tmp") != std::string::npos) fs::remove(entry);
   }
-  write_file_atomically((dir / "fingerprint.txt").string(), print);
-  write_file_atomically((dir / "design.toml").string(), read_file(d.path));
-  write_file_atomically((dir / "base.toml").string(),
-                        to_toml(d.base, "# The base configuration of study " + d.name + " (" +
-                                            d.base_path + "), every key resolved\n"));
-  write_file_atomically((dir / "plan.txt").string(), describe_plan(d) + "\n" + dry_run_table(d));
+  // The study's description, written when it is new or changed (a resume writes nothing here).
+  auto describe = [](const fs::path& path, const std::string& text) {
+    if (!fs::exists(path) || read_file(path) != text) write_file_atomically(path.string(), text);
+  };
+  describe(dir / "fingerprint.txt", print);
+  describe(dir / "design.toml", read_file(d.path));
+  describe(dir / "base.toml", to_toml(d.base, "# The base configuration of study " + d.name + " (" +
+                                                  d.base_path + "), every key resolved\n"));
+  describe(dir / "plan.txt", describe_plan(d) + "\n" + dry_run_table(d));
 
   std::vector<JobQueue::Job> pending;
   std::vector<bool> mine(d.array.runs() * d.replicates, true);

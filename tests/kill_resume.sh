@@ -1,19 +1,34 @@
 #!/usr/bin/env bash
-# A study killed with SIGKILL at several points (while jobs run, while results are written) and
-# run again ends with the same runs.csv as an uninterrupted run, with no job lost or duplicated.
+# A study killed with SIGKILL at several points (right after a job's result was written, a moment
+# later while the next jobs run or write, at the start) and run again ends with the same runs.csv
+# as an uninterrupted run, with no job lost or duplicated. The kills wait for finished jobs, not
+# for fixed times, so the test holds however slow the build (sanitizers) or machine.
 set -euo pipefail
 repose=$1 source=$2 work=$3
 design=$source/tests/data/tiny_study.toml
 rm -rf "$work"
 mkdir -p "$work"
 "$repose" run "$design" --jobs 1 --out "$work/reference" --quiet > /dev/null
-for delay in 0.3 0.8 1.1 1.6; do
-  "$repose" run "$design" --jobs 1 --out "$work/killed" --quiet > /dev/null 2>&1 &
+finished() { ls "$1/runs" 2> /dev/null | grep -c '\.csv$' || true; }
+# Waits (up to 10 minutes) until DIR holds at least N finished jobs or the process has ended.
+wait_for() {
+  local dir=$1 n=$2 pid=$3 tries=0
+  while [ "$(finished "$dir")" -lt "$n" ] && kill -0 "$pid" 2> /dev/null; do
+    sleep 0.02
+    tries=$((tries + 1))
+    [ "$tries" -lt 30000 ] || { echo "no progress in $dir"; exit 1; }
+  done
+}
+# Kill points: after 1 job, 0.05 s after the 3rd, right at the start, after the 5th plus 0.2 s.
+for point in "1 0" "3 0.05" "0 0.1" "5 0.2"; do
+  read -r n delay <<< "$point"
+  "$repose" run "$design" --jobs 2 --out "$work/killed" --quiet > /dev/null 2>&1 &
   pid=$!
+  wait_for "$work/killed" "$n" "$pid"
   sleep "$delay"
   kill -9 "$pid" 2> /dev/null || true
   wait "$pid" 2> /dev/null || true
-  echo "killed after ${delay} s: $(ls "$work/killed/runs" 2> /dev/null | grep -c '\.csv$' || true) jobs finished"
+  echo "killed at $n job(s) + ${delay} s: $(finished "$work/killed") jobs finished"
 done
 "$repose" run "$design" --jobs 2 --out "$work/killed" --quiet
 cmp "$work/reference/runs.csv" "$work/killed/runs.csv"
@@ -23,10 +38,11 @@ rows=$(($(wc -l < "$work/killed/runs.csv") - 1))
 dupes=$(cut -d, -f1,2 "$work/killed/runs.csv" | sort | uniq -d | wc -l)
 [ "$dupes" -eq 0 ] || { echo "duplicated jobs in runs.csv"; exit 1; }
 if ls "$work/killed/runs" | grep -q '\.tmp'; then echo "temporary files left"; exit 1; fi
-# Ctrl-C (SIGINT): exit code 130, finished jobs kept, and the run resumes to the same runs.csv.
+# Ctrl-C (SIGINT) after the first job: exit code 130, finished jobs kept, and the run resumes to
+# the same runs.csv.
 "$repose" run "$design" --jobs 1 --out "$work/interrupted" --quiet > /dev/null 2>&1 &
 pid=$!
-sleep 1.2
+wait_for "$work/interrupted" 1 "$pid"
 kill -INT "$pid"
 code=0
 wait "$pid" || code=$?

@@ -343,6 +343,24 @@ TEST(Analysis, AMissingJobIsRefusedOrEstimatedByItsRunMeanWithOneDegreeOfFreedom
   EXPECT_NE(report.find("**Missing values.** 1 job(s)"), std::string::npos);
   EXPECT_NE(report.find("3/2 = 28.400"), std::string::npos) << report;
   EXPECT_THROW(study::parse_missing_policy("zero"), study::ConfigError);
+
+  // runs.csv lines that name no valid job are refused with file and line (fuzzing found an
+  // unchecked number conversion here).
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {",1,ok,30\n", "runs.csv:2: run ''"},
+      {"5,1,ok,30\n", "runs.csv:2: run '5' is not between 1 and 4"},
+      {"1,x,ok,30\n", "runs.csv:2: replicate 'x'"},
+      {"1,1,ok,30\n1,1,ok,31\n", "runs.csv:3: run 1, replicate 1 is listed twice"},
+      {"1,1\n", "runs.csv:2: 2 cells"}};
+  for (const auto& [row, message] : bad) {
+    std::ofstream(path) << "run,replicate,status," << d.response << "\n" << row;
+    try {
+      study::responses_from_runs_csv(d, path);
+      FAIL() << "accepted: " << row;
+    } catch (const study::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

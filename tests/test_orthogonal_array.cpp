@@ -79,6 +79,15 @@ TEST(OrthogonalArrays, UserArraysAreCheckedForStrengthTwo) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("junk.csv:2"), std::string::npos) << e.what();
   }
+  // More levels than runs (a fuzzer's input once overflowed the level-pair count).
+  const std::string huge = (dir / "huge.csv").string();
+  std::ofstream(huge) << "A,B\n1,1\n277777777,2\n";
+  try {
+    study::read_array_csv(huge);
+    FAIL() << "a level beyond the runs was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("more than the 2 runs"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -284,3 +284,51 @@ TEST(StudyRunner, ABlownUpRunFailsWithItsStepAndTheAnalysisRefusesUnlessTold) {
 
 }  // namespace
 }  // namespace repose::test
+
+namespace repose::test {
+namespace {
+
+// Eight short jobs (a 3 mm fill of the tiny test, about 65 disks), for the thread pool under
+// ThreadSanitizer as much as for determinism: 1 worker, and 4 workers interrupted after the first
+// finished job then resumed on 3, give the same runs.csv byte for byte.
+TEST(StudyRunner, ManyShortJobsGiveTheSameRunsCsvWhateverTheWorkersAndInterrupts) {
+  const fs::path dir = fresh("short_jobs");
+  fs::create_directories(dir);
+  fs::copy_file(REPOSE_SOURCE_DIR "/tests/data/tiny_base.toml", dir / "tiny_base.toml");
+  std::ofstream(dir / "short.toml")
+      << "[study]\nname = \"short\"\nbase = \"tiny_base.toml\"\narray = \"full_factorial\"\n"
+         "replicates = 2\n[[factor]]\nname = \"mu\"\nlevels = [\n"
+         "  { label = \"0.2\", set = { \"material.friction\" = 0.2, \"test.fill_height\" = 3e-3, "
+         "\"measure.column_width\" = 0.4e-3 } },\n"
+         "  { label = \"0.4\", set = { \"material.friction\" = 0.4, \"test.fill_height\" = 3e-3, "
+         "\"measure.column_width\" = 0.4e-3 } },\n"
+         "  { label = \"0.6\", set = { \"material.friction\" = 0.6, \"test.fill_height\" = 3e-3, "
+         "\"measure.column_width\" = 0.4e-3 } },\n"
+         "  { label = \"0.8\", set = { \"material.friction\" = 0.8, \"test.fill_height\" = 3e-3, "
+         "\"measure.column_width\" = 0.4e-3 } },\n"
+         "]\n";
+  const study::StudyDesign d = study::load_design((dir / "short.toml").string());
+  const study::StudyRunSummary one = run(d, dir / "one", 1);
+  EXPECT_EQ(one.finished, 8u);
+  EXPECT_EQ(one.failed, 0u);
+  std::atomic<bool> stop{false};
+  std::thread trigger([&] {
+    while (
+        !fs::exists(dir / "four" / "runs") ||
+        std::none_of(fs::directory_iterator(dir / "four" / "runs"), fs::directory_iterator(),
+                     [](const fs::directory_entry& e) { return e.path().extension() == ".csv"; })) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    stop = true;
+  });
+  const study::StudyRunSummary cut = run(d, dir / "four", 4, &stop);
+  trigger.join();
+  EXPECT_GE(cut.finished, 1u);
+  const study::StudyRunSummary rest = run(d, dir / "four", 3);
+  EXPECT_EQ(rest.finished, 8u);
+  EXPECT_EQ(cut.finished + rest.ran_now, 8u) << "every job run exactly once";
+  EXPECT_EQ(read(dir / "four" / "runs.csv"), read(dir / "one" / "runs.csv"));
+}
+
+}  // namespace
+}  // namespace repose::test

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Sanitizer builds (CI stages):
+#   bash scripts/sanitize.sh address   # ASan + UBSan (build-asan/): every ctest test but the
+#                                      # long physics scenarios, and the runner's scenarios
+#   bash scripts/sanitize.sh thread    # TSan (build-tsan/): the runner's thread-pool tests
+# Any report fails (no recovery; leaks too). The sanitizers make the engine about 7 times
+# slower, so the AOR physics scenarios (AorScenario.*, Calibration.*: 190 s of test time
+# normally) are left to the regular build; SANITIZE_ALL=1 runs the whole suite (about 13 min of
+# test time on 2 cores). Run scripts/setup.sh first for the dependencies.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+kind=${1:?usage: scripts/sanitize.sh address|thread}
+generator=()
+command -v ninja > /dev/null && generator=(-G Ninja)
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+case "$kind" in
+  address)
+    cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DREPOSE_SANITIZE=address,undefined -DREPOSE_BUILD_BENCH=OFF \
+      -DREPOSE_WERROR="${REPOSE_WERROR:-OFF}" > /dev/null
+    cmake --build build-asan --parallel "$(nproc)"
+    cd build-asan
+    if [ "${SANITIZE_ALL:-0}" = 1 ]; then
+      ctest --output-on-failure --parallel "$(nproc)" --timeout 1800
+    else
+      ctest --output-on-failure --parallel "$(nproc)" --timeout 900 -LE scenario
+      tests/scenario_tests --gtest_filter='StudyRunner.ManyShortJobs*:StudyRunner.ResumesAndRefusesAnotherStudysDirectory:StudyRunner.AFailedJob*:StudyRunner.ABlownUp*'
+    fi
+    ;;
+  thread)
+    cmake -S . -B build-tsan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DREPOSE_SANITIZE=thread -DREPOSE_BUILD_BENCH=OFF \
+      -DREPOSE_WERROR="${REPOSE_WERROR:-OFF}" > /dev/null
+    cmake --build build-tsan --parallel "$(nproc)" --target scenario_tests
+    build-tsan/tests/scenario_tests \
+      --gtest_filter='StudyRunner.ManyShortJobs*'
+    ;;
+  *)
+    echo "unknown sanitizer '$kind': address or thread" >&2
+    exit 2
+    ;;
+esac
