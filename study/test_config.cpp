@@ -5,6 +5,7 @@
 #include <functional>
 #include <sstream>
 
+#include "study/nearest_name.hpp"
 #include "study/toml_file.hpp"
 
 namespace repose::study {
@@ -237,34 +238,10 @@ const KeySpec* find_key(const std::string& key) {
   return nullptr;
 }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 std::string unknown_key_message(const std::string& key) {
-  std::string best;
-  std::size_t best_distance = 1000;
-  for (const KeySpec& spec : key_table()) {
-    const std::size_t d = edit_distance(key, spec.key);
-    if (d < best_distance) {
-      best_distance = d;
-      best = spec.key;
-    }
-  }
   std::string message = "unknown key '" + key + "'";
-  if (best_distance <= std::max<std::size_t>(3, key.size() / 2)) {
-    message += " (did you mean '" + best + "'?)";
+  if (const std::optional<std::string> best = nearest_name(key, known_keys())) {
+    message += " (did you mean '" + *best + "'?)";
   }
   return message;
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "study/nearest_name.hpp"
 #include "study/test_config.hpp"
 
 namespace repose::study {
@@ -70,8 +71,10 @@ void for_keys(const toml::table& table, const std::string& where, const std::str
     if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
       std::string list;
       for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw ConfigError(line_of(where, node) + ": unknown key '" + prefix + k + "' (" + prefix +
-                        " takes " + list + ")");
+      const std::optional<std::string> best = nearest_name(k, allowed);
+      throw ConfigError(line_of(where, node) + ": unknown key '" + prefix + k + "' (" +
+                        (best ? "did you mean '" + prefix + *best + "'? " : std::string()) +
+                        prefix + " takes " + list + ")");
     }
     f(k, node);
   }

@@ -66,7 +66,8 @@ TEST(CalibrationFile, MalformedFilesAreRefused) {
   EXPECT_EQ(refusal(kHead + kParameter), "(accepted)");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {kHead + "replicate = 3\n" + kParameter,
-       "calibration.toml:4: unknown key 'calibration.replicate'"},
+       "calibration.toml:4: unknown key 'calibration.replicate' (did you mean "
+       "'calibration.replicates'?"},
       {kHead + "replicates = 1\n" + kParameter, "calibration.replicates must be an integer >= 2"},
       {kHead + "target_measurements = [1.0, 2.0]\n" + kParameter, "not both"},
       {"[calibration]\nbase = \"base.toml\"\n" + kParameter, "needs target_measurements"},

@@ -75,7 +75,7 @@ TEST_F(MalformedDesign, EachIsRefusedWithAClearMessage) {
   };
   const std::vector<Case> cases = {
       {"unknown_study_key.toml", std::string(kStudy) + "replicate = 2\n" + kFactorA,
-       "unknown_study_key.toml:4: unknown key 'study.replicate'"},
+       "unknown_study_key.toml:4: unknown key 'study.replicate' (did you mean 'study.replicates'?"},
       {"unknown_section.toml", std::string(kStudy) + kFactorA + "[analysis]\nx = 1\n",
        "unknown section 'analysis'"},
       {"no_levels.toml", std::string(kStudy) + "[[factor]]\nname = \"A\"\n",
