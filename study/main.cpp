@@ -424,7 +424,8 @@ int run_aor(const std::string& config_path, const std::vector<std::string>& sets
 int main(int argc, char** argv) {
   CLI::App app{"Repose: virtual angle-of-repose tests on a 2D DEM engine"};
   app.footer(
-      "Exit codes: 0 success, 1 a run failed (nothing that looks like a result is written), "
+      "Exit codes: 0 success, 1 a run failed (nothing that looks like a result is written) or "
+      "results could not be written, "
       "2 bad input (file, key or option), 130 interrupted (finished jobs are kept).");
   app.require_subcommand(1);
 
