@@ -146,9 +146,10 @@ class PhaseRunner {
   BlowUpGuard guard_;
 };
 
-}  // namespace
-
-void check_time_step(const TestConfig& config) {
+// The smallest disk of the size distribution on a plate, with the configuration's contact law
+// and time step: the particle and contacts that set the stability limit and the shortest
+// contact.
+engine::WorldDef smallest_disk_on_a_plate(const TestConfig& config) {
   engine::WorldDef def;
   def.mass_model = config.material.mass_model;
   def.thickness_m = config.material.thickness_m;
@@ -161,6 +162,13 @@ void check_time_step(const TestConfig& config) {
   smallest.radius_m = 0.5 * config.psd.min_m;
   smallest.density_kg_m3 = config.material.density_kg_m3;
   def.particles = {smallest};
+  return def;
+}
+
+}  // namespace
+
+void check_time_step(const TestConfig& config) {
+  const engine::WorldDef def = smallest_disk_on_a_plate(config);
   try {
     engine::checked_time_step(def);
   } catch (const engine::DefinitionError& e) {
@@ -182,15 +190,7 @@ AorCostEstimate estimate_cost(const TestConfig& config) {
   }
   const double mean_area = 0.25 * std::numbers::pi * square / count;
   e.particles = 0.8 * config.test.cylinder_diameter_m * config.test.fill_height() / mean_area;
-  engine::WorldDef def;
-  def.mass_model = config.material.mass_model;
-  def.thickness_m = config.material.thickness_m;
-  def.contact = config.material.contact;
-  def.walls = {{"plate", engine::Vec(-1, 0), engine::Vec(1, 0), engine::Vec(0, 0)}};
-  engine::ParticleDef smallest;
-  smallest.radius_m = 0.5 * config.psd.min_m;
-  smallest.density_kg_m3 = config.material.density_kg_m3;
-  def.particles = {smallest};
+  const engine::WorldDef def = smallest_disk_on_a_plate(config);
   const double limit = engine::stability_limit(def).time_step_s;
   e.stability_limit_s = limit;
   e.time_step_s = config.solver.time_step_s > 0 ? config.solver.time_step_s
