@@ -93,9 +93,11 @@ repose::engine::WorldDef settling_box(std::size_t count) {
   return def;
 }
 
-void measure(benchmark::State& state, repose::engine::WorldDef def, std::int64_t steps_per_it) {
+void measure(benchmark::State& state, repose::engine::WorldDef def, std::int64_t steps_per_it,
+             int threads = 1) {
   const double before = resident_bytes();
   repose::engine::World world(def);
+  world.set_threads(threads);
   def = {};  // the definition's memory is not the world's
   const double bytes = resident_bytes() - before;
   double contacts = 0, seconds = 0;  // wall time of the steps alone (not of observe())
@@ -111,6 +113,7 @@ void measure(benchmark::State& state, repose::engine::WorldDef def, std::int64_t
   const double n = static_cast<double>(world.particle_count());
   const double contacts_per_step = contacts / static_cast<double>(iterations);
   state.counters["particles"] = n;
+  state.counters["threads"] = threads;
   state.counters["Mparticle_steps_per_s"] = steps * n / seconds * 1e-6;
   state.counters["ns_per_particle_step"] = seconds * 1e9 / (steps * n);
   state.counters["contacts_per_particle"] = contacts_per_step / n;
@@ -122,7 +125,7 @@ void BM_AorLift_20_100um(benchmark::State& state) {
   measure(state, lift_world(100e-6), 500);
 }
 void BM_AorLift_20_40um(benchmark::State& state) {
-  measure(state, lift_world(40e-6), 200);
+  measure(state, lift_world(40e-6), 200, static_cast<int>(state.range(0)));
 }
 void BM_SettlingBox(benchmark::State& state) {
   const auto count = static_cast<std::size_t>(state.range(0));
@@ -130,7 +133,13 @@ void BM_SettlingBox(benchmark::State& state) {
 }
 
 BENCHMARK(BM_AorLift_20_100um)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_AorLift_20_40um)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+// Argument: threads of the one run (1 and 2: the 2-thread target).
+BENCHMARK(BM_AorLift_20_40um)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0)
+    ->UseRealTime();
 BENCHMARK(BM_SettlingBox)
     ->Arg(3000)
     ->Arg(100000)

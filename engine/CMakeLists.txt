@@ -4,7 +4,9 @@ add_library(repose_engine
   definitions.cpp
   neighbor_list.cpp
   particles.cpp
+  thread_team.cpp
   time_step.cpp
   world.cpp)
 target_include_directories(repose_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(repose_engine PUBLIC Eigen3::Eigen PRIVATE repose_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(repose_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE repose_warnings)

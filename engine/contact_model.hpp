@@ -1,9 +1,9 @@
 // The contact law: PFC "linear" + "rrlinear" + Hamaker van der Waals, for disks in 2D.
 //
-// One contact is evaluated by evaluate_contact() in a fixed order (as MercuryDPM's
-// Interaction::computeForce does): geometry, then the normal part, then friction and rolling, which
-// read the normal spring force, then van der Waals, which acts across small gaps as well as in
-// contact. Each part is a few lines with the paper's equation next to it.
+// One contact is evaluated in a fixed order (as MercuryDPM's Interaction::computeForce does):
+// geometry (World), then the normal part, then friction and rolling, which read the normal spring
+// force (touching_contact), then van der Waals (van_der_waals_force), which acts across small gaps
+// as well as in contact. Each part is a few lines with the paper's equation next to it.
 //
 // Conventions. A contact joins body 1 and body 2 (for a particle-wall contact body 1 is the wall);
 // n is the unit normal from body 1 to body 2 and t = perpendicular(n). The force returned acts on
@@ -32,18 +32,18 @@ struct ContactHistory {
   double rolling_moment_n_m = 0;  // rolling spring moment M_r^k (on body 1; body 2 gets -M)
 };
 
+// The same contact seen with its bodies numbered the other way round (n -> -n, t -> -t): the
+// shear force on body 2 along t keeps its value (-F_s t = F_s (-t)), the rolling moment on body 1
+// changes sign (it was -M on the new body 1).
+inline ContactHistory swapped_bodies(const ContactHistory& h) {
+  return {h.shear_force_n, -h.rolling_moment_n_m};
+}
+
 // The motion of one body at the contact.
 struct ContactBody {
   Vec velocity{0, 0};  // m/s
   Rotation omega = 0;  // rad/s
   double lever_m = 0;  // distance from the body's centre to the contact point
-};
-
-// Shared geometry, computed once per contact.
-struct ContactGeometry {
-  Vec normal{1, 0};               // unit, body 1 -> body 2
-  double overlap_m = 0;           // delta = R1 + R2 - distance (> 0 in contact); negative: the gap
-  double effective_radius_m = 0;  // Rbar, eq. 11: 1/Rbar = 1/R1 + 1/R2; R for a wall
 };
 
 // Per-contact coefficients, from the radii and masses of the two bodies.
@@ -78,13 +78,11 @@ inline ContactCoefficients touching_coefficients(const ContactModelDef& def, dou
   return k;
 }
 
-struct ContactResult {
+// What one contact does to its two bodies over a step.
+struct ContactForce {
   Vec force_on_2{0, 0};  // N; body 1 receives -force_on_2
   double torque_1 = 0;   // N m
   double torque_2 = 0;   // N m
-  bool touching = false;
-  double normal_spring_force_n = 0;  // kn delta
-  double elastic_energy_j = 0;       // stored in the normal, shear and rolling springs
 };
 
 // PFC deformability: kn = A E* / L with A = 2 r t in 2D (r = min(R1, R2)), or pi r^2 for the sphere
@@ -105,10 +103,69 @@ inline double van_der_waals_force(const ContactModelDef& def, double diameter_1_
   return def.hamaker_j / (12.0 * z * z) * size;
 }
 
-// Evaluates one contact over one time step dt (s), updating its history. Geometry and coefficients
-// come from the caller (World), which knows whether body 1 is a particle or a wall.
-ContactResult evaluate_contact(const ContactGeometry& geometry, const ContactCoefficients& k,
-                               const ContactBody& body_1, const ContactBody& body_2,
-                               double vdw_force_n, double dt_s, ContactHistory& history);
+namespace detail {
+// Caps |value| at limit; returns whether it was capped (the contact slips).
+inline bool cap_magnitude(double& value, double limit) {
+  if (std::abs(value) <= limit) return false;
+  value = std::copysign(limit, value);
+  return true;
+}
+}  // namespace detail
+
+// The contact law of a touching contact (overlap delta > 0) over one time step dt (s): normal,
+// shear and rolling parts in that order, updating the history. n is the unit normal from body 1 to
+// body 2, rbar the effective radius (eq. 11). Inline: it is the engine's innermost loop. The van
+// der Waals attraction is added by the caller (for touching and nearly touching pairs alike), and
+// a pair that stops touching has its history reset by the caller.
+inline ContactForce touching_contact(const Vec& n, double overlap_m, double rbar,
+                                     const ContactCoefficients& k, const ContactBody& body_1,
+                                     const ContactBody& body_2, double dt_s,
+                                     ContactHistory& history) {
+  const Vec t = perpendicular(n);
+  // Relative velocity of body 2's contact point with respect to body 1's.
+  const Vec relative_velocity = body_2.velocity - body_1.velocity;
+  const double normal_velocity = relative_velocity.dot(n);
+  const double slip_velocity =
+      relative_velocity.dot(t) - (body_1.omega * body_1.lever_m + body_2.omega * body_2.lever_m);
+
+  // 1. Normal: linear spring without tension plus a viscous dashpot.
+  const double normal_spring = k.kn * overlap_m;
+  const double normal_dashpot = -k.normal_dashpot * normal_velocity;
+
+  // 2. Shear: incremental spring F_s <- F_s - ks du_s plus the dashpot; Coulomb limit
+  //    |F_s| <= mu F_n. A sliding contact carries exactly mu F_n (spring at the limit, no dashpot).
+  double shear_spring = history.shear_force_n - k.ks * slip_velocity * dt_s;
+  double shear_total = shear_spring - k.shear_dashpot * slip_velocity;
+  if (detail::cap_magnitude(shear_total, k.friction * normal_spring)) shear_spring = shear_total;
+  history.shear_force_n = shear_spring;
+
+  // 3. Rolling resistance, eqs. 9-13: M_r^k <- M_r^k - k_r dtheta_r, dtheta_r = (w1 - w2) dt, plus
+  //    the viscous part of eq. 14, M_r^d = -C_r (w1 - w2); the total is limited by eq. 13,
+  //    |M_r| <= mu_r Rbar F_n, and a contact rolling at the limit carries exactly that.
+  const double relative_omega = body_1.omega - body_2.omega;
+  double rolling_spring = history.rolling_moment_n_m - k.kr * relative_omega * dt_s;
+  double rolling_total = rolling_spring - k.rolling_dashpot * relative_omega;
+  if (detail::cap_magnitude(rolling_total, k.rolling_resistance * rbar * normal_spring)) {
+    rolling_spring = rolling_total;
+  }
+  history.rolling_moment_n_m = rolling_spring;
+
+  ContactForce out;
+  out.force_on_2 = (normal_spring + normal_dashpot) * n + shear_total * t;
+  // Torque of the shear force at each body's contact point (branch +lever n on body 1 with force
+  // -F_s t, branch -lever n on body 2 with force +F_s t): both are -lever F_s.
+  out.torque_1 = -body_1.lever_m * shear_total + rolling_total;
+  out.torque_2 = -body_2.lever_m * shear_total - rolling_total;
+  return out;
+}
+
+// Energy (J) stored in a touching contact's normal, shear and rolling springs.
+inline double contact_elastic_energy(double overlap_m, const ContactCoefficients& k,
+                                     const ContactHistory& history) {
+  double e = 0.5 * (k.kn * overlap_m) * overlap_m;
+  if (k.ks > 0) e += 0.5 * history.shear_force_n * history.shear_force_n / k.ks;
+  if (k.kr > 0) e += 0.5 * history.rolling_moment_n_m * history.rolling_moment_n_m / k.kr;
+  return e;
+}
 
 }  // namespace repose::engine

@@ -35,6 +35,42 @@ void NeighborList::remap(const std::vector<std::int64_t>& new_index, std::size_t
   *this = std::move(out);
 }
 
+void NeighborList::permute(const std::vector<std::uint32_t>& new_index,
+                           bool partners_are_particles) {
+  struct Entry {
+    std::uint32_t row, partner;
+    ContactHistory history;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(partner.size());
+  for (std::size_t i = 0; i < rows(); ++i) {
+    for (std::uint32_t e = offsets[i]; e < offsets[i + 1]; ++e) {
+      Entry x{new_index[i], partner[e], history[e]};
+      if (partners_are_particles) {
+        x.partner = new_index[partner[e]];
+        if (x.partner < x.row) {
+          std::swap(x.partner, x.row);
+          x.history = swapped_bodies(x.history);
+        }
+      }
+      entries.push_back(x);
+    }
+  }
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    return a.row != b.row ? a.row < b.row : a.partner < b.partner;
+  });
+  const std::size_t n = rows();
+  offsets.assign(n + 1, 0);
+  partner.clear();
+  history.clear();
+  for (const Entry& x : entries) {
+    ++offsets[x.row + 1];
+    partner.push_back(x.partner);
+    history.push_back(x.history);
+  }
+  for (std::size_t i = 0; i < n; ++i) offsets[i + 1] += offsets[i];
+}
+
 namespace {
 
 std::size_t bucket_of(std::int64_t cx, std::int64_t cy, std::size_t mask) {
@@ -150,15 +186,10 @@ void NeighborSearch::build_wall_pairs(const std::vector<Vec>& position,
   }
 }
 
-bool NeighborSearch::needs_rebuild(const std::vector<Vec>& position,
+bool NeighborSearch::needs_rebuild(double max_particle_move_sq,
                                    const std::vector<Wall>& walls) const {
-  if (reference_position_.size() != position.size()) return true;
-  double max_particle_sq = 0;
-  for (std::size_t i = 0; i < position.size(); ++i) {
-    max_particle_sq =
-        std::max(max_particle_sq, (position[i] - reference_position_[i]).squaredNorm());
-  }
-  const double max_particle = std::sqrt(max_particle_sq);
+  if (reference_wall_a_.size() != walls.size()) return true;
+  const double max_particle = std::sqrt(max_particle_move_sq);
   double max_wall = 0;
   for (std::size_t w = 0; w < walls.size(); ++w) {
     max_wall = std::max(max_wall, (walls[w].a - reference_wall_a_[w]).norm());

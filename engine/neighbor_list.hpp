@@ -31,6 +31,10 @@ struct NeighborList {
   // entries whose partner was deleted are dropped and partners are re-indexed too.
   void remap(const std::vector<std::int64_t>& new_index, std::size_t new_count,
              bool partners_are_particles);
+  // Re-indexes after the particles were renumbered (new_index[old] = new, a permutation). For a
+  // list of particle pairs, a pair whose two particles change order keeps its history with the
+  // bodies swapped (swapped_bodies in contact_model.hpp); rows stay sorted by partner.
+  void permute(const std::vector<std::uint32_t>& new_index, bool partners_are_particles);
 };
 
 class NeighborSearch {
@@ -46,7 +50,10 @@ class NeighborSearch {
 
   // Whether anything moved far enough since the last rebuild that a listed-out pair could now
   // interact: 2 max|dx_particle| > skin, or max|dx_particle| + max|dx_wall| > skin.
-  bool needs_rebuild(const std::vector<Vec>& position, const std::vector<Wall>& walls) const;
+  // The caller passes max |dx_particle|^2 (computed while it moves them: see reference_position).
+  bool needs_rebuild(double max_particle_move_sq, const std::vector<Wall>& walls) const;
+  // Positions at the last rebuild (empty before the first).
+  const std::vector<Vec>& reference_position() const { return reference_position_; }
 
   // Called after particles were deleted, so that the reference positions follow.
   void remap(const std::vector<std::int64_t>& new_index, std::size_t new_count);

@@ -14,7 +14,37 @@ void compact_array(std::vector<T>& values, const std::vector<char>& keep) {
   values.resize(out);
 }
 
+template <class T>
+void permute_array(std::vector<T>& values, const std::vector<std::uint32_t>& order,
+                   std::vector<T>& scratch) {
+  scratch.resize(values.size());
+  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = values[order[k]];
+  values.swap(scratch);
+}
+
+template <class T>
+void permute_array(std::vector<T>& values, const std::vector<std::uint32_t>& order) {
+  std::vector<T> scratch;
+  permute_array(values, order, scratch);
+}
+
 }  // namespace
+
+void Particles::permute(const std::vector<std::uint32_t>& order) {
+  permute_array(position, order);
+  permute_array(velocity, order);
+  permute_array(angle, order);
+  permute_array(angular_velocity, order);
+  permute_array(radius, order);
+  permute_array(mass, order);
+  permute_array(inertia, order);
+  permute_array(inverse_mass, order);
+  permute_array(inverse_inertia, order);
+  permute_array(id, order);
+  permute_array(force, order);
+  permute_array(torque, order);
+  permute_array(contact_force, order);
+}
 
 std::vector<std::int64_t> Particles::compact(const std::vector<char>& keep) {
   std::vector<std::int64_t> new_index(size(), -1);

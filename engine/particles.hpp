@@ -31,6 +31,8 @@ struct Particles {
   // Keeps the particles with keep[i] != 0, in order; returns the new index of every old index
   // (or -1 for a deleted one).
   std::vector<std::int64_t> compact(const std::vector<char>& keep);
+  // Renumbers: particle order[k] becomes particle k.
+  void permute(const std::vector<std::uint32_t>& order);
 };
 
 }  // namespace repose::engine

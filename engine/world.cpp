@@ -61,9 +61,9 @@ World::World(const WorldDef& def)
   wall_force_.assign(walls_.size(), Vec::Zero());
 
   delete_fallen_particles();
-  search_.rebuild(p_.position, p_.radius, walls_, pairs_, wall_pairs_);
+  rebuild_lists();
   // Forces at t = 0 from the initial positions; springs start unloaded (no increment).
-  compute_forces(0.0);
+  compute_forces(0.0, false);
 }
 
 void World::set_wall_velocity(std::size_t wall, const Vec& velocity_m_s) {
@@ -72,28 +72,69 @@ void World::set_wall_velocity(std::size_t wall, const Vec& velocity_m_s) {
   walls_[wall].velocity = velocity_m_s;
 }
 
-void World::step() {
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+void World::set_threads(int threads) {
+  if (threads < 1) throw DefinitionError("threads", "must be at least 1");
+  if (threads == this->threads()) return;
+  team_ = threads > 1 ? std::make_unique<ThreadTeam>(threads) : nullptr;
+  prepare_thread_buffers();
+}
+
+void World::kick_and_drift(std::size_t begin, std::size_t end, double& max_move_sq, bool& fell) {
   const double half = 0.5 * dt_;
-  const std::size_t n = p_.size();
-  for (std::size_t i = 0; i < n; ++i) {
+  const std::vector<Vec>& reference = search_.reference_position();
+  const double floor_y =
+      deletion_height_m_ ? *deletion_height_m_ : -std::numeric_limits<double>::infinity();
+  double move_sq = 0;
+  bool below = false;
+  for (std::size_t i = begin; i < end; ++i) {
     p_.velocity[i] += (half * p_.inverse_mass[i]) * p_.force[i];
     p_.angular_velocity[i] += half * p_.inverse_inertia[i] * p_.torque[i];
     p_.position[i] += dt_ * p_.velocity[i];
     p_.angle[i] += dt_ * p_.angular_velocity[i];
+    move_sq = std::max(move_sq, (p_.position[i] - reference[i]).squaredNorm());
+    below = below || p_.position[i].y() < floor_y;
+  }
+  max_move_sq = move_sq;
+  fell = below;
+}
+
+void World::step() {
+  const std::size_t n = p_.size();
+  double max_move_sq = 0;
+  bool fell = false;
+  if (search_.reference_position().size() != n) {
+    max_move_sq = kInfinity;  // no list for these particles yet
+  }
+  if (team_) {
+    const int members = team_->size();
+    std::vector<double> move(static_cast<std::size_t>(members), 0.0);
+    std::vector<char> below(static_cast<std::size_t>(members), 0);
+    team_->run([&](int m) {
+      const auto [b, e] = share(n, m, members);
+      bool f = false;
+      kick_and_drift(b, e, move[static_cast<std::size_t>(m)], f);
+      below[static_cast<std::size_t>(m)] = f ? 1 : 0;
+    });
+    for (int m = 0; m < members; ++m) {
+      max_move_sq = std::max(max_move_sq, move[static_cast<std::size_t>(m)]);
+      fell = fell || below[static_cast<std::size_t>(m)] != 0;
+    }
+  } else {
+    double move = 0;
+    kick_and_drift(0, n, move, fell);
+    max_move_sq = std::max(max_move_sq, move);
   }
   for (Wall& w : walls_) {
     w.a += dt_ * w.velocity;
     w.b += dt_ * w.velocity;
   }
-  delete_fallen_particles();
-  if (search_.needs_rebuild(p_.position, walls_)) {
-    search_.rebuild(p_.position, p_.radius, walls_, pairs_, wall_pairs_);
-  }
-  compute_forces(dt_);
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    p_.velocity[i] += (half * p_.inverse_mass[i]) * p_.force[i];
-    p_.angular_velocity[i] += half * p_.inverse_inertia[i] * p_.torque[i];
-  }
+  if (fell) delete_fallen_particles();
+  if (fell || search_.needs_rebuild(max_move_sq, walls_)) rebuild_lists();
+  compute_forces(dt_, true);
   time_ += dt_;
   ++steps_;
 }
@@ -117,8 +158,9 @@ std::size_t World::remove_particles(const std::function<bool(std::size_t)>& remo
   }
   if (removed == 0) return 0;
   compact(keep);
+  rebuild_lists();
   // Forces of the remaining particles without the removed ones' contacts (no spring increment).
-  compute_forces(0.0);
+  compute_forces(0.0, false);
   return removed;
 }
 
@@ -129,140 +171,331 @@ void World::compact(const std::vector<char>& keep) {
   search_.remap(new_index, p_.size());
 }
 
-void World::compute_forces(double dt_s) {
-  const std::size_t n = p_.size();
-  const ContactModelDef& c = contact_;
-  for (std::size_t i = 0; i < n; ++i) {
-    p_.contact_force[i].setZero();
-    p_.torque[i] = 0;
-  }
-  for (Vec& f : wall_force_) f.setZero();
-  elastic_energy_ = 0;
-  touching_ = 0;
+void World::rebuild_lists() {
+  sort_by_cell();
+  search_.rebuild(p_.position, p_.radius, walls_, pairs_, wall_pairs_);
+  refresh_pair_constants();
+}
 
-  // Particle-particle contacts.
+namespace {
+
+// Interleaves the low 32 bits of x and y (x in the even bits): the Morton (Z-order) code.
+std::uint64_t morton(std::uint32_t x, std::uint32_t y) {
+  auto spread = [](std::uint64_t v) {
+    v &= 0xFFFFFFFFull;
+    v = (v | (v << 16)) & 0x0000FFFF0000FFFFull;
+    v = (v | (v << 8)) & 0x00FF00FF00FF00FFull;
+    v = (v | (v << 4)) & 0x0F0F0F0F0F0F0F0Full;
+    v = (v | (v << 2)) & 0x3333333333333333ull;
+    v = (v | (v << 1)) & 0x5555555555555555ull;
+    return v;
+  };
+  return spread(x) | (spread(y) << 1);
+}
+
+}  // namespace
+
+void World::sort_by_cell() {
+  const std::size_t n = p_.size();
+  if (n < 2) return;
+  // Cells of the neighbour grid's size; the curve visits them in 2 x 2 blocks, recursively.
+  const double r_max = *std::max_element(p_.radius.begin(), p_.radius.end());
+  const double cell = 2.0 * r_max + reach_m_ + search_.skin_m();
+  Vec origin = p_.position[0];
+  for (const Vec& x : p_.position) origin = origin.cwiseMin(x);
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> key(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec xi = p_.position[i];
+    const Vec c = (p_.position[i] - origin) / cell;
+    // Clamped to the curve's range: a particle 4e9 cells away only loses locality.
+    const auto cx = static_cast<std::uint32_t>(std::min(c.x(), 4.0e9));
+    const auto cy = static_cast<std::uint32_t>(std::min(c.y(), 4.0e9));
+    key[i] = {morton(cx, cy), static_cast<std::uint32_t>(i)};
+  }
+  if (std::is_sorted(key.begin(), key.end())) return;
+  std::sort(key.begin(), key.end());
+  std::vector<std::uint32_t> order(n), new_index(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    order[k] = key[k].second;
+    new_index[key[k].second] = static_cast<std::uint32_t>(k);
+  }
+  p_.permute(order);
+  pairs_.permute(new_index, true);
+  wall_pairs_.permute(new_index, false);
+}
+
+void World::refresh_pair_constants() {
+  const ContactModelDef& c = contact_;
+  const std::size_t n = p_.size();
+  pair_k_.resize(pairs_.partner.size());
+  for (std::size_t i = 0; i < n; ++i) {
     const double ri = p_.radius[i];
     for (std::uint32_t e = pairs_.offsets[i]; e < pairs_.offsets[i + 1]; ++e) {
       const std::uint32_t j = pairs_.partner[e];
-      ContactHistory& history = pairs_.history[e];
-      const Vec d = p_.position[j] - xi;
       const double rj = p_.radius[j];
-      const double range = ri + rj + reach_m_;
-      const double dist_sq = d.squaredNorm();
-      if (dist_sq >= range * range) {
-        history = ContactHistory{};
-        continue;
-      }
-      const double dist = std::sqrt(dist_sq);
-      ContactGeometry g;
-      g.normal = dist > 0 ? Vec(d / dist) : Vec(1, 0);
-      g.overlap_m = ri + rj - dist;
-      g.effective_radius_m = ri * rj / (ri + rj);  // eq. 11
-
-      ContactCoefficients k;
-      ContactBody b1, b2;
-      b1.velocity = p_.velocity[i];
-      b1.omega = p_.angular_velocity[i];
-      b2.velocity = p_.velocity[j];
-      b2.omega = p_.angular_velocity[j];
-      if (g.overlap_m > 0) {
-        const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, rj);
-        const double m_eff = 1.0 / (p_.inverse_mass[i] + p_.inverse_mass[j]);
-        // eq. 16: I_r = 1 / (1/(I1 + m1 r1^2) + 1/(I2 + m2 r2^2)), needed by the rolling dashpot
-        const double inertia_r = c.rolling_damping_ratio > 0
-                                     ? 1.0 / (1.0 / (p_.inertia[i] + p_.mass[i] * ri * ri) +
-                                              1.0 / (p_.inertia[j] + p_.mass[j] * rj * rj))
-                                     : 0.0;
-        k = touching_coefficients(c, s.kn, s.ks, m_eff, g.effective_radius_m, inertia_r, c.friction,
-                                  c.rolling_resistance);
-        // The contact point lies midway through the overlap.
-        b1.lever_m = ri - 0.5 * g.overlap_m;
-        b2.lever_m = rj - 0.5 * g.overlap_m;
-      }
-      const double vdw = van_der_waals_force(c, 2 * ri, 2 * rj, -g.overlap_m);
-      const ContactResult r = evaluate_contact(g, k, b1, b2, vdw, dt_s, history);
-      p_.contact_force[j] += r.force_on_2;
-      p_.contact_force[i] -= r.force_on_2;
-      p_.torque[i] += r.torque_1;
-      p_.torque[j] += r.torque_2;
-      elastic_energy_ += r.elastic_energy_j;
-      touching_ += r.touching ? 1 : 0;
+      PairConstants& pc = pair_k_[e];
+      pc.radius_sum_m = ri + rj;
+      pc.effective_radius_m = ri * rj / (ri + rj);  // eq. 11
+      const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, rj);
+      const double m_eff = 1.0 / (p_.inverse_mass[i] + p_.inverse_mass[j]);
+      // eq. 16: I_r = 1 / (1/(I1 + m1 r1^2) + 1/(I2 + m2 r2^2)), needed by the rolling dashpot
+      const double inertia_r = c.rolling_damping_ratio > 0
+                                   ? 1.0 / (1.0 / (p_.inertia[i] + p_.mass[i] * ri * ri) +
+                                            1.0 / (p_.inertia[j] + p_.mass[j] * rj * rj))
+                                   : 0.0;
+      pc.k = touching_coefficients(c, s.kn, s.ks, m_eff, pc.effective_radius_m, inertia_r,
+                                   c.friction, c.rolling_resistance);
+      // eq. 6 at unit gap: F = Q / (12 Z^2) d1 d2 / (d1 + d2)
+      pc.vdw_n_m2 =
+          c.hamaker_j > 0 ? c.hamaker_j / 12.0 * (2 * ri) * (2 * rj) / (2 * ri + 2 * rj) : 0.0;
     }
   }
-
-  // Particle-wall contacts: body 1 is the wall (infinite mass, no spin), body 2 the particle.
+  wall_k_.resize(wall_pairs_.partner.size());
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec xi = p_.position[i];
     const double ri = p_.radius[i];
     for (std::uint32_t e = wall_pairs_.offsets[i]; e < wall_pairs_.offsets[i + 1]; ++e) {
-      const std::uint32_t w = wall_pairs_.partner[e];
-      ContactHistory& history = wall_pairs_.history[e];
-      const Wall& wall = walls_[w];
-      const Vec d = xi - wall.closest_point(xi);
-      const double range = ri + reach_m_;
-      const double dist_sq = d.squaredNorm();
-      if (dist_sq >= range * range) {
-        history = ContactHistory{};
-        continue;
-      }
-      const double dist = std::sqrt(dist_sq);
-      ContactGeometry g;
-      g.normal = dist > 0 ? Vec(d / dist) : wall.unit_normal();
-      g.overlap_m = ri - dist;
-      g.effective_radius_m = ri;  // Rbar = R for a wall
-
-      ContactCoefficients k;
-      ContactBody b1, b2;
-      b1.velocity = wall.velocity;
-      b2.velocity = p_.velocity[i];
-      b2.omega = p_.angular_velocity[i];
-      if (g.overlap_m > 0) {
-        const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, kInfinity);
-        // eq. 16 with a wall of infinite inertia: I_r = I + m r^2.
-        k = touching_coefficients(c, s.kn, s.ks, p_.mass[i], ri,
-                                  p_.inertia[i] + p_.mass[i] * ri * ri, c.wall_friction,
-                                  c.wall_rolling_resistance);
-        b2.lever_m = dist;  // the contact point is on the wall
-      }
-      const double vdw = van_der_waals_force(c, 2 * ri, kInfinity, -g.overlap_m);
-      const ContactResult r = evaluate_contact(g, k, b1, b2, vdw, dt_s, history);
-      p_.contact_force[i] += r.force_on_2;
-      wall_force_[w] -= r.force_on_2;
-      p_.torque[i] += r.torque_2;
-      elastic_energy_ += r.elastic_energy_j;
-      touching_ += r.touching ? 1 : 0;
+      PairConstants& pc = wall_k_[e];
+      pc.radius_sum_m = ri;
+      pc.effective_radius_m = ri;  // Rbar = R for a wall
+      const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, kInfinity);
+      // eq. 16 with a wall of infinite inertia: I_r = I + m r^2.
+      pc.k =
+          touching_coefficients(c, s.kn, s.ks, p_.mass[i], ri, p_.inertia[i] + p_.mass[i] * ri * ri,
+                                c.wall_friction, c.wall_rolling_resistance);
+      pc.vdw_n_m2 = c.hamaker_j > 0 ? c.hamaker_j / 12.0 * (2 * ri) : 0.0;  // eq. 7
     }
   }
+  wall_out_.resize(wall_pairs_.partner.size());
+  wall_active_.resize(wall_pairs_.partner.size());
+  prepare_thread_buffers();
+}
 
-  // Body forces and damping of the motion (eq. 3 and local damping).
+void World::prepare_thread_buffers() {
+  const std::size_t n = p_.size();
+  const int members = threads();
+  range_begin_.resize(static_cast<std::size_t>(members) + 1);
+  for (int m = 0; m < members; ++m)
+    range_begin_[static_cast<std::size_t>(m)] = share(n, m, members).first;
+  range_begin_[static_cast<std::size_t>(members)] = n;
+  // Pairs whose partner belongs to a later member: evaluated first (cross_), then summed into
+  // their partner before the partner's own pairs (cross_in_, in entry order).
+  cross_.assign(static_cast<std::size_t>(members), {});
+  cross_in_offsets_.assign(n + 1, 0);
+  cross_in_entry_.clear();
+  if (members == 1) return;
+  pair_out_.resize(pairs_.partner.size());
+  for (int m = 0; m < members; ++m) {
+    const std::size_t end = range_begin_[static_cast<std::size_t>(m) + 1];
+    for (std::size_t i = range_begin_[static_cast<std::size_t>(m)]; i < end; ++i) {
+      for (std::uint32_t e = pairs_.offsets[i]; e < pairs_.offsets[i + 1]; ++e) {
+        if (pairs_.partner[e] >= end) {
+          cross_[static_cast<std::size_t>(m)].push_back({static_cast<std::uint32_t>(i), e});
+          ++cross_in_offsets_[pairs_.partner[e] + 1];
+        }
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) cross_in_offsets_[i + 1] += cross_in_offsets_[i];
+  cross_in_entry_.resize(cross_in_offsets_[n]);
+  std::vector<std::uint32_t> fill(cross_in_offsets_.begin(), cross_in_offsets_.end() - 1);
+  for (const auto& list : cross_) {  // members in order, so each partner's entries in entry order
+    for (const auto& [i, e] : list) cross_in_entry_[fill[pairs_.partner[e]]++] = e;
+  }
+}
+
+// van der Waals magnitude (N) of a pair with constants pc at overlap delta (eq. 6-7): zero beyond
+// the cutoff gap, the gap floored at Z0.
+namespace {
+inline double vdw_force(const ContactModelDef& c, double vdw_n_m2, double overlap_m) {
+  const double gap = -overlap_m;
+  if (vdw_n_m2 <= 0 || gap >= c.vdw_cutoff_m) return 0;
+  const double z = std::max(gap, c.min_separation_m);
+  return vdw_n_m2 / (z * z);
+}
+}  // namespace
+
+bool World::pair_force(std::size_t i, std::uint32_t e, double dt_s, ContactForce& out) {
+  const std::uint32_t j = pairs_.partner[e];
+  const PairConstants& pc = pair_k_[e];
+  ContactHistory& history = pairs_.history[e];
+  const Vec d = p_.position[j] - p_.position[i];
+  const double range = pc.radius_sum_m + reach_m_;
+  const double dist_sq = d.squaredNorm();
+  if (dist_sq >= range * range) {
+    history = ContactHistory{};
+    return false;
+  }
+  const double dist = std::sqrt(dist_sq);
+  const Vec n = dist > 0 ? Vec(d / dist) : Vec(1, 0);
+  const double overlap = pc.radius_sum_m - dist;
+  if (overlap > 0) {
+    // The contact point lies midway through the overlap.
+    const ContactBody b1{p_.velocity[i], p_.angular_velocity[i], p_.radius[i] - 0.5 * overlap};
+    const ContactBody b2{p_.velocity[j], p_.angular_velocity[j], p_.radius[j] - 0.5 * overlap};
+    out = touching_contact(n, overlap, pc.effective_radius_m, pc.k, b1, b2, dt_s, history);
+  } else {
+    history = ContactHistory{};  // apart: the springs are released
+    out = ContactForce{};
+  }
+  out.force_on_2 -= vdw_force(contact_, pc.vdw_n_m2, overlap) * n;  // attractive
+  return true;
+}
+
+// Particle-wall contacts: body 1 is the wall (infinite mass, no spin), body 2 the particle.
+void World::wall_forces_of(std::size_t i, double dt_s, Vec& force, double& torque) {
+  const Vec xi = p_.position[i];
+  for (std::uint32_t e = wall_pairs_.offsets[i]; e < wall_pairs_.offsets[i + 1]; ++e) {
+    const Wall& wall = walls_[wall_pairs_.partner[e]];
+    const PairConstants& pc = wall_k_[e];
+    ContactHistory& history = wall_pairs_.history[e];
+    const Vec d = xi - wall.closest_point(xi);
+    const double range = pc.radius_sum_m + reach_m_;
+    const double dist_sq = d.squaredNorm();
+    wall_active_[e] = 0;
+    if (dist_sq >= range * range) {
+      history = ContactHistory{};
+      continue;
+    }
+    const double dist = std::sqrt(dist_sq);
+    const Vec n = dist > 0 ? Vec(d / dist) : wall.unit_normal();
+    const double overlap = pc.radius_sum_m - dist;
+    ContactForce out;
+    if (overlap > 0) {
+      const ContactBody b1{wall.velocity, 0.0, 0.0};
+      // The contact point is on the wall.
+      const ContactBody b2{p_.velocity[i], p_.angular_velocity[i], dist};
+      out = touching_contact(n, overlap, pc.effective_radius_m, pc.k, b1, b2, dt_s, history);
+    } else {
+      history = ContactHistory{};
+    }
+    out.force_on_2 -= vdw_force(contact_, pc.vdw_n_m2, overlap) * n;
+    force += out.force_on_2;
+    torque += out.torque_2;
+    wall_out_[e] = out;
+    wall_active_[e] = 1;
+  }
+}
+
+// Body forces and damping of the motion (eq. 3 and local damping), then the second half kick.
+inline void World::finish_particle(std::size_t i, Vec contact_force, double torque, double dt_s,
+                                   bool kick) {
   const double alpha = damping_.local;
   const double rate = damping_.global_rate_per_s;
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec f = p_.contact_force[i] + p_.mass[i] * gravity_;
-    double torque = p_.torque[i];
-    if (alpha > 0) {
-      const Vec& v = p_.velocity[i];
-      f.x() -= alpha * std::abs(f.x()) * (v.x() > 0 ? 1.0 : (v.x() < 0 ? -1.0 : 0.0));
-      f.y() -= alpha * std::abs(f.y()) * (v.y() > 0 ? 1.0 : (v.y() < 0 ? -1.0 : 0.0));
-      const double w = p_.angular_velocity[i];
-      torque -= alpha * std::abs(torque) * (w > 0 ? 1.0 : (w < 0 ? -1.0 : 0.0));
-    }
-    if (rate > 0) {
-      f -= rate * p_.mass[i] * p_.velocity[i];
-      torque -= rate * p_.inertia[i] * p_.angular_velocity[i];
-    }
-    p_.force[i] = f;
-    p_.torque[i] = torque;
+  p_.contact_force[i] = contact_force;
+  Vec f = contact_force + p_.mass[i] * gravity_;
+  if (alpha > 0) {
+    const Vec& v = p_.velocity[i];
+    f.x() -= alpha * std::abs(f.x()) * (v.x() > 0 ? 1.0 : (v.x() < 0 ? -1.0 : 0.0));
+    f.y() -= alpha * std::abs(f.y()) * (v.y() > 0 ? 1.0 : (v.y() < 0 ? -1.0 : 0.0));
+    const double w = p_.angular_velocity[i];
+    torque -= alpha * std::abs(torque) * (w > 0 ? 1.0 : (w < 0 ? -1.0 : 0.0));
   }
+  if (rate > 0) {
+    f -= rate * p_.mass[i] * p_.velocity[i];
+    torque -= rate * p_.inertia[i] * p_.angular_velocity[i];
+  }
+  p_.force[i] = f;
+  p_.torque[i] = torque;
+  if (kick) {
+    const double half = 0.5 * dt_s;
+    p_.velocity[i] += (half * p_.inverse_mass[i]) * f;
+    p_.angular_velocity[i] += half * p_.inverse_inertia[i] * torque;
+  }
+}
+
+// Threads, first pass: the pairs of member m whose partner belongs to a later member.
+void World::cross_pairs(int member, double dt_s) {
+  for (const auto& [i, e] : cross_[static_cast<std::size_t>(member)]) {
+    PairOutput& o = pair_out_[e];
+    o.active = pair_force(i, e, dt_s, o.force);
+  }
+}
+
+// The force pass over particles begin..end (one thread's range; the whole world on one thread).
+// Each particle's force is summed in list order: the pairs where it is the partner (first those
+// of earlier ranges, evaluated by cross_pairs, then those of its own range as they come), then its
+// own pairs, then its walls; then it is finished (body forces, damping, second half kick), which
+// no later row reads.
+void World::force_range(std::size_t begin, std::size_t end, double dt_s, bool kick) {
+  for (std::size_t i = begin; i < end; ++i) {
+    p_.contact_force[i].setZero();
+    p_.torque[i] = 0;
+  }
+  if (!cross_in_entry_.empty()) {
+    for (std::size_t j = begin; j < end; ++j) {
+      for (std::uint32_t k = cross_in_offsets_[j]; k < cross_in_offsets_[j + 1]; ++k) {
+        const PairOutput& o = pair_out_[cross_in_entry_[k]];
+        if (!o.active) continue;
+        p_.contact_force[j] += o.force.force_on_2;
+        p_.torque[j] += o.force.torque_2;
+      }
+    }
+  }
+  for (std::size_t i = begin; i < end; ++i) {
+    for (std::uint32_t e = pairs_.offsets[i]; e < pairs_.offsets[i + 1]; ++e) {
+      const std::uint32_t j = pairs_.partner[e];
+      ContactForce o;
+      if (j >= end) {  // evaluated by cross_pairs
+        if (!pair_out_[e].active) continue;
+        o = pair_out_[e].force;
+      } else {
+        if (!pair_force(i, e, dt_s, o)) continue;
+        p_.contact_force[j] += o.force_on_2;
+        p_.torque[j] += o.torque_2;
+      }
+      p_.contact_force[i] -= o.force_on_2;
+      p_.torque[i] += o.torque_1;
+    }
+    Vec f = p_.contact_force[i];
+    double torque = p_.torque[i];
+    wall_forces_of(i, dt_s, f, torque);
+    finish_particle(i, f, torque, dt_s, kick);
+  }
+}
+
+void World::sum_wall_forces() {
+  for (Vec& f : wall_force_) f.setZero();
+  for (std::uint32_t e = 0; e < wall_pairs_.partner.size(); ++e) {
+    if (wall_active_[e]) wall_force_[wall_pairs_.partner[e]] -= wall_out_[e].force_on_2;
+  }
+}
+
+void World::compute_forces(double dt_s, bool kick) {
+  if (team_) {
+    team_->run([&](int m) { cross_pairs(m, dt_s); });
+    team_->run([&](int m) {
+      const auto k = static_cast<std::size_t>(m);
+      force_range(range_begin_[k], range_begin_[k + 1], dt_s, kick);
+    });
+  } else {
+    force_range(0, p_.size(), dt_s, kick);
+  }
+  sum_wall_forces();
 }
 
 Observables World::observe() const {
   Observables o;
   o.particle_count = p_.size();
-  o.elastic_energy_j = elastic_energy_;
-  o.contact_count = touching_;
+  // The springs as the last force pass left them (positions have not moved since), summed in list
+  // order.
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    for (std::uint32_t e = pairs_.offsets[i]; e < pairs_.offsets[i + 1]; ++e) {
+      const double overlap =
+          pair_k_[e].radius_sum_m - (p_.position[pairs_.partner[e]] - p_.position[i]).norm();
+      if (overlap <= 0) continue;
+      o.elastic_energy_j += contact_elastic_energy(overlap, pair_k_[e].k, pairs_.history[e]);
+      ++o.contact_count;
+    }
+  }
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    for (std::uint32_t e = wall_pairs_.offsets[i]; e < wall_pairs_.offsets[i + 1]; ++e) {
+      const Wall& wall = walls_[wall_pairs_.partner[e]];
+      const double overlap =
+          wall_k_[e].radius_sum_m - (p_.position[i] - wall.closest_point(p_.position[i])).norm();
+      if (overlap <= 0) continue;
+      o.elastic_energy_j += contact_elastic_energy(overlap, wall_k_[e].k, wall_pairs_.history[e]);
+      ++o.contact_count;
+    }
+  }
   double speed_sum = 0;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const double v2 = p_.velocity[i].squaredNorm();

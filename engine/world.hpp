@@ -4,21 +4,31 @@
 // then only stepped: the definition is not kept in sync with the state. One step is
 //   1. half kick and drift: v += F/m dt/2, x += v dt (and the same for spin), walls move;
 //   2. particles below the deletion height are removed;
-//   3. the Verlet lists are rebuilt if anything moved half a skin;
-//   4. forces: contacts (contact_model.hpp) in list order, gravity, motion damping;
+//   3. the Verlet lists are rebuilt if anything moved half a skin; at each rebuild the particles
+//      are renumbered in the order of their grid cells (a Morton curve), so that neighbours are
+//      neighbours in memory too;
+//   4. forces: contacts (contact_model.hpp), gravity, motion damping;
 //   5. second half kick: v += F/m dt/2.
 // Contacts see the mid-step velocity, which is also the velocity over the step for the
-// incremental shear and rolling springs. Everything runs in a fixed order on one thread, so the
-// same definition gives bit-identical trajectories.
+// incremental shear and rolling springs.
+//
+// Threads (set_threads): steps 1, 4 and 5 run on a team of threads, each taking a contiguous range
+// of particles. Each pair is evaluated once (by the thread of its lower-numbered particle) and each
+// particle's force and torque is then summed by its own thread in one fixed order: the pairs where
+// it is the higher-numbered particle (in list order), then its own pairs, then its walls, exactly
+// the order in which one thread adds them. So the trajectory is bit-identical for every number of
+// threads, and the same definition always gives the same trajectory.
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "engine/definitions.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/particles.hpp"
+#include "engine/thread_team.hpp"
 #include "engine/wall.hpp"
 
 namespace repose::engine {
@@ -46,6 +56,14 @@ struct ContactRecord {
 class World {
  public:
   explicit World(const WorldDef& def);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  // Threads for the time step (1: the calling thread alone). Changes nothing in the results;
+  // may be changed between steps.
+  void set_threads(int threads);
+  int threads() const { return team_ ? team_->size() : 1; }
 
   void step();
   void run(std::int64_t steps) {
@@ -58,7 +76,8 @@ class World {
   double time_s() const { return time_; }
   std::int64_t step_count() const { return steps_; }
 
-  // Particles (indices change when particles are deleted; Particles::id does not).
+  // Particles (indices change when particles are deleted or renumbered at a neighbour-list
+  // rebuild; Particles::id does not).
   const Particles& particles() const { return p_; }
   std::size_t particle_count() const { return p_.size(); }
   MassModel mass_model() const { return mass_model_; }
@@ -81,7 +100,32 @@ class World {
   const ContactModelDef& contact_model() const { return contact_; }
 
  private:
-  void compute_forces(double dt_s);
+  // Per listed pair: the contact coefficients and constants of the pair (from radii and masses),
+  // refreshed at each rebuild so that the time step computes none of them.
+  struct PairConstants {
+    ContactCoefficients k;          // valid when touching
+    double radius_sum_m = 0;        // R1 + R2 (R for a wall)
+    double effective_radius_m = 0;  // Rbar, eq. 11 (R for a wall)
+    double vdw_n_m2 = 0;            // Q d1 d2 / (12 (d1 + d2)) (eq. 6), Q d / 12 for a wall (eq. 7)
+  };
+  // The result of one pair over a step, kept for the threads' ordered sums.
+  struct PairOutput {
+    ContactForce force;
+    bool active = false;  // within range (a force was computed)
+  };
+
+  void kick_and_drift(std::size_t begin, std::size_t end, double& max_move_sq, bool& fell);
+  void compute_forces(double dt_s, bool kick);
+  void cross_pairs(int member, double dt_s);
+  void force_range(std::size_t begin, std::size_t end, double dt_s, bool kick);
+  void finish_particle(std::size_t i, Vec contact_force, double torque, double dt_s, bool kick);
+  bool pair_force(std::size_t i, std::uint32_t e, double dt_s, ContactForce& out);
+  void wall_forces_of(std::size_t i, double dt_s, Vec& force, double& torque);
+  void sum_wall_forces();
+  void rebuild_lists();
+  void sort_by_cell();
+  void refresh_pair_constants();
+  void prepare_thread_buffers();
   void delete_fallen_particles();
   void compact(const std::vector<char>& keep);
 
@@ -99,13 +143,22 @@ class World {
   NeighborSearch search_;
   NeighborList pairs_;
   NeighborList wall_pairs_;
+  std::vector<PairConstants> pair_k_, wall_k_;  // aligned with the lists' entries
+  std::vector<ContactForce> wall_out_;          // per wall entry, for the walls' ordered sums
+  std::vector<std::uint8_t> wall_active_;
+  // Threads: member m takes particles range_begin_[m] .. range_begin_[m+1]; cross_[m] lists its
+  // pairs (row, entry) whose partner is in a later range, evaluated into pair_out_ first;
+  // cross_in_ lists them by partner (compressed rows, in entry order).
+  std::unique_ptr<ThreadTeam> team_;
+  std::vector<std::size_t> range_begin_{0, 0};
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> cross_;
+  std::vector<PairOutput> pair_out_;
+  std::vector<std::uint32_t> cross_in_offsets_, cross_in_entry_;
 
   double dt_ = 0;
   double stability_limit_ = 0;
   double time_ = 0;
   std::int64_t steps_ = 0;
-  double elastic_energy_ = 0;
-  std::size_t touching_ = 0;
 };
 
 }  // namespace repose::engine

@@ -51,10 +51,13 @@ TEST(AorScenario, FrictionlessDisksMakeALowHeap) {
 TEST(AorScenario, RollingResistanceRaisesTheAngleAndBothFlanksAgree) {
   // A heap of a few hundred disks is rounded and irregular, so single flanks differ by up to
   // ~20 deg from run to run (measured: 33 vs 53 deg once at mu_r = 0.6); the procedure is
-  // symmetric, so the flanks must agree on average over the seeds.
+  // symmetric, so the flanks must agree on average over the seeds. The difference of a run's two
+  // flanks has a standard deviation of about 7 deg (measured over these 18 runs), so the mean over
+  // 18 runs has about 1.7 deg and the 5 deg tolerance is about 3 of those; with 3 seeds (6 runs)
+  // it was 1.7 of them, and a change of summation order alone (cell sorting) once gave 8.7 deg.
   double low_sum = 0, high_sum = 0, left_sum = 0, right_sum = 0;
   int runs = 0;
-  for (const char* seed : {"1", "2", "3"}) {
+  for (const char* seed : {"1", "2", "3", "4", "5", "6", "7", "8", "9"}) {
     const study::AorResult low = study::run_aor_test(
         scaled({{"material.rolling_resistance", "0.1"}, {"solver.seed", seed}}));
     const study::AorResult high = study::run_aor_test(
