@@ -9,9 +9,12 @@ namespace repose::engine {
 
 namespace {
 
-// Iterations of busy waiting before sleeping: about 10-50 us, longer than the gap between the
-// phases of one step, far shorter than the gap between steps of an idle world.
+// Busy waiting before sleeping: a pause is ~50 ns on current x86 server cores, so about 1 ms,
+// longer than the gap between the phases of one step (waking a sleeping thread costs more than
+// the phase); every kYieldEvery spins the thread yields, so that a team larger than the free cores
+// hands the core to the thread that has work. Then it sleeps on the atomic (a futex).
 constexpr int kSpins = 20000;
+constexpr int kYieldEvery = 64;
 
 inline void relax() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -27,7 +30,11 @@ T wait_for_change(const std::atomic<T>& value, T old) {
   for (int s = 0; s < kSpins; ++s) {
     const T now = value.load(std::memory_order_acquire);
     if (now != old) return now;
-    relax();
+    if (s % kYieldEvery == kYieldEvery - 1) {
+      std::this_thread::yield();
+    } else {
+      relax();
+    }
   }
   for (;;) {
     value.wait(old, std::memory_order_acquire);

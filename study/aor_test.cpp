@@ -115,6 +115,11 @@ class PhaseRunner {
     const auto steps_per_check = std::max<std::int64_t>(
         1, static_cast<std::int64_t>(config_.solver.check_interval_s / world_.time_step_s()));
     for (;;) {
+      if (options_.threads) {
+        const auto useful = static_cast<int>(
+            std::max<std::size_t>(1, world_.particle_count() / kParticlesPerThread));
+        world_.set_threads(std::clamp(options_.threads(), 1, useful));
+      }
       const auto wall_start = Clock::now();
       for (std::int64_t s = 0; s < steps_per_check; ++s) {
         world_.step();

@@ -46,7 +46,13 @@ struct AorOptions {
   std::ostream* log = nullptr;  // the run's header: mass model, Bond numbers, PSD, time step
   // Polled every check interval; when it returns true the run stops by throwing RunCancelled.
   std::function<bool()> cancelled;
+  // Polled every check interval: the threads the run may use now (unset: 1). The engine's results
+  // do not depend on it; a world gets at most one thread per kParticlesPerThread disks.
+  std::function<int()> threads;
 };
+
+// Below this many disks per thread, the per-step synchronisation costs more than it saves.
+inline constexpr std::size_t kParticlesPerThread = 1000;
 
 struct RunCancelled : std::runtime_error {
   RunCancelled() : std::runtime_error("the run was cancelled") {}

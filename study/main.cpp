@@ -6,6 +6,7 @@
 #include <functional>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include "study/analysis.hpp"
 #include "study/aor_output.hpp"
@@ -339,7 +340,7 @@ void print_array(const OrthogonalArray& a) {
 
 int run_aor(const std::string& config_path, const std::vector<std::string>& sets,
             std::optional<unsigned long> seed, std::string out_dir, std::int64_t vtk_every,
-            bool quiet) {
+            unsigned threads, bool quiet) {
   std::vector<Override> overrides;
   for (const std::string& s : sets) overrides.push_back(parse_override(s));
   if (seed) overrides.push_back({"solver.seed", std::to_string(*seed)});
@@ -365,6 +366,9 @@ int run_aor(const std::string& config_path, const std::vector<std::string>& sets
   std::ostream log(&tee);
   AorOptions options;
   options.log = &log;
+  const int run_threads =
+      static_cast<int>(threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency()));
+  options.threads = [run_threads] { return run_threads; };
   ProgressPrinter printer;
   if (!quiet) options.progress = [&printer](const AorProgress& p) { printer(p); };
   std::optional<VtkSeries> vtk;
@@ -435,6 +439,7 @@ int main(int argc, char** argv) {
   std::optional<unsigned long> seed;
   std::string out_dir;
   std::int64_t vtk_every = 0;
+  unsigned aor_threads = 0;
   bool quiet = false, defaults = false;
   aor->add_option("config", config_path, "test configuration (TOML), e.g. designs/quick.toml");
   aor->add_option("--set", sets, "override a key: --set material.friction=0.4 (repeatable)")
@@ -445,6 +450,9 @@ int main(int argc, char** argv) {
                   "write a VTK frame every N steps (ParaView: "
                   "DIR/vtk/series.pvd)")
       ->check(CLI::NonNegativeNumber);
+  aor->add_option("--threads", aor_threads,
+                  "threads for the run (default: all cores; at most one per 1000 disks); the "
+                  "result does not depend on it");
   aor->add_flag("--quiet", quiet, "no progress lines");
   aor->add_flag("--defaults", defaults, "print every configuration key with its default and exit");
 
@@ -457,7 +465,9 @@ int main(int argc, char** argv) {
   bool dry_run = false, study_quiet = false;
   run->add_option("design", design_path, "study design (TOML), e.g. designs/quickstart.toml")
       ->required();
-  run->add_option("--jobs", jobs, "parallel jobs (default: all cores)");
+  run->add_option("--jobs", jobs,
+                  "cores: parallel jobs, and threads for the last jobs once fewer are left "
+                  "(default: all cores)");
   run->add_option("--replicates", replicates, "replicates per run (overrides study.replicates)")
       ->check(CLI::PositiveNumber);
   run->add_option("--out", study_out, "output directory (default results/<study name>)");
@@ -559,7 +569,7 @@ int main(int argc, char** argv) {
         std::cerr << "error: give a test configuration, e.g. repose aor designs/quick.toml\n";
         return kExitBadInput;
       }
-      return run_aor(config_path, sets, seed, out_dir, vtk_every, quiet);
+      return run_aor(config_path, sets, seed, out_dir, vtk_every, aor_threads, quiet);
     }
     if (run->parsed()) {
       return run_design({design_path, jobs, replicates, study_out, dry_run, study_quiet, shard});

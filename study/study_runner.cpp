@@ -134,10 +134,12 @@ std::vector<std::size_t> shard_assignment(const StudyDesign& d, std::size_t shar
 
 JobOutcome run_job(const StudyDesign& d, std::size_t run, std::size_t replicate,
                    const std::function<bool()>& cancelled,
-                   const std::function<void(const std::string&)>& on_phase) {
+                   const std::function<void(const std::string&)>& on_phase,
+                   const std::function<int()>& threads) {
   const TestConfig config = d.run_config(run, replicate);
   AorOptions aor;
   aor.cancelled = cancelled;
+  aor.threads = threads;
   if (on_phase) aor.progress = [&on_phase](const AorProgress& p) { on_phase(to_string(p.phase)); };
   const auto job_start = Clock::now();
   JobOutcome outcome;
@@ -252,10 +254,10 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
                    });
   for (std::size_t k = 0; k < pending.size(); ++k) pending[k].index = k;
   const std::string header = runs_csv_header(d);
-  unsigned workers =
+  const unsigned cores =
       options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
-  workers = static_cast<unsigned>(
-      std::min<std::size_t>(workers, std::max<std::size_t>(1, pending.size())));
+  unsigned workers =
+      static_cast<unsigned>(std::min<std::size_t>(cores, std::max<std::size_t>(1, pending.size())));
   RemoteWorkers* const remote = options.remote;
   const unsigned slots = workers + (remote ? remote->slots() : 0u);
 
@@ -310,14 +312,26 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
     return pending[k];
   };
 
+  // Cores for each running job: one while jobs are waiting; once the queue is empty, the cores
+  // of the workers that have stopped go to the jobs still running (polled at each check), which
+  // changes their speed, not their results.
+  std::atomic<int> jobs_running{0};
+  auto threads_per_job = [&]() -> int {
+    if (next.load() < pending.size()) return 1;
+    return std::max(1, static_cast<int>(cores) / std::max(1, jobs_running.load()));
+  };
   auto worker = [&] {
     while (const std::optional<JobQueue::Job> job = take()) {
       const std::size_t k = job->index;
-      const JobOutcome outcome =
-          run_job(d, job->run, job->replicate, interrupted, [&, k](const std::string& phase) {
+      ++jobs_running;
+      const JobOutcome outcome = run_job(
+          d, job->run, job->replicate, interrupted,
+          [&, k](const std::string& phase) {
             std::lock_guard<std::mutex> lock(status_mutex);
             status[k].phase = phase;
-          });
+          },
+          remote ? std::function<int()>{} : threads_per_job);
+      --jobs_running;
       record(k, outcome, 0);
       if (outcome.cancelled) return;
     }

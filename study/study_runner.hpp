@@ -26,10 +26,12 @@ struct JobOutcome {
 };
 
 // Runs job (run, replicate) of the design. A simulation that fails gives a row with status
-// "failed" and the reason; on_phase (may be empty) hears the AOR test's phases.
+// "failed" and the reason; on_phase (may be empty) hears the AOR test's phases; threads (may be
+// empty: one) says how many threads the run may use now (AorOptions::threads).
 JobOutcome run_job(const StudyDesign& design, std::size_t run, std::size_t replicate,
                    const std::function<bool()>& cancelled,
-                   const std::function<void(const std::string& phase)>& on_phase);
+                   const std::function<void(const std::string& phase)>& on_phase,
+                   const std::function<int()>& threads = {});
 
 // The runner's queue as remote workers see it; used on the runner's main thread only.
 class JobQueue {
@@ -58,9 +60,9 @@ class RemoteWorkers {
 };
 
 struct StudyRunOptions {
-  std::string out_dir;                           // default results/<study name>
-  unsigned jobs = 0;                             // workers; 0: all cores
-  bool quiet = false;                            // no progress lines
+  std::string out_dir;  // default results/<study name>
+  unsigned jobs = 0;    // cores to use: parallel jobs, and threads for the last ones; 0: all
+  bool quiet = false;   // no progress lines
   const std::atomic<bool>* interrupt = nullptr;  // set by a signal handler
   // --shard K/N: run only shard K (1-based) of N, into its own directory (shard.txt says which).
   std::size_t shard = 0, shards = 0;  // 0: the whole study
