@@ -100,6 +100,7 @@ void measure(benchmark::State& state, repose::engine::WorldDef def, std::int64_t
   world.set_threads(threads);
   def = {};  // the definition's memory is not the world's
   const double bytes = resident_bytes() - before;
+  const std::int64_t rebuilds_before = world.neighbor_rebuilds();
   double contacts = 0, seconds = 0;  // wall time of the steps alone (not of observe())
   std::int64_t iterations = 0;
   for (auto _ : state) {
@@ -119,6 +120,8 @@ void measure(benchmark::State& state, repose::engine::WorldDef def, std::int64_t
   state.counters["contacts_per_particle"] = contacts_per_step / n;
   state.counters["ns_per_contact"] = seconds * 1e9 / (steps * contacts_per_step);
   state.counters["bytes_per_particle"] = bytes / n;
+  state.counters["rebuilds_per_1000_steps"] =
+      1000.0 * static_cast<double>(world.neighbor_rebuilds() - rebuilds_before) / steps;
 }
 
 void BM_AorLift_20_100um(benchmark::State& state) {
@@ -129,7 +132,9 @@ void BM_AorLift_20_40um(benchmark::State& state) {
 }
 void BM_SettlingBox(benchmark::State& state) {
   const auto count = static_cast<std::size_t>(state.range(0));
-  measure(state, settling_box(count), count >= 1000000 ? 20 : count >= 100000 ? 100 : 500);
+  // The same 200 steps from the deposit for every size (one iteration per repetition, each from
+  // a new deposit), so that the sizes are compared in the same state.
+  measure(state, settling_box(count), 200);
 }
 
 BENCHMARK(BM_AorLift_20_100um)->Unit(benchmark::kMillisecond)->MinTime(2.0);
@@ -145,7 +150,7 @@ BENCHMARK(BM_SettlingBox)
     ->Arg(100000)
     ->Arg(1000000)
     ->Unit(benchmark::kMillisecond)
-    ->MinTime(2.0);
+    ->Iterations(1);
 
 }  // namespace
 

@@ -2,7 +2,8 @@
 # Sanitizer builds (CI stages):
 #   bash scripts/sanitize.sh address   # ASan + UBSan (build-asan/): every ctest test but the
 #                                      # long physics scenarios, and the runner's scenarios
-#   bash scripts/sanitize.sh thread    # TSan (build-tsan/): the runner's thread-pool tests
+#   bash scripts/sanitize.sh thread    # TSan (build-tsan/): the runner's thread-pool tests and
+#                                      # the engine's threads (Threads.*)
 # Any report fails (no recovery; leaks too). The sanitizers make the engine about 7 times
 # slower, so the AOR physics scenarios (AorScenario.*, Calibration.*: 190 s of test time
 # normally) are left to the regular build; SANITIZE_ALL=1 runs the whole suite (about 13 min of
@@ -33,7 +34,8 @@ case "$kind" in
     cmake -S . -B build-tsan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DREPOSE_SANITIZE=thread -DREPOSE_BUILD_BENCH=OFF \
       -DREPOSE_WERROR="${REPOSE_WERROR:-OFF}" > /dev/null
-    cmake --build build-tsan --parallel "$(nproc)" --target scenario_tests
+    cmake --build build-tsan --parallel "$(nproc)" --target scenario_tests engine_tests
+    build-tsan/tests/engine_tests --gtest_filter='Threads.*'
     build-tsan/tests/scenario_tests \
       --gtest_filter='StudyRunner.ManyShortJobs*'
     ;;
