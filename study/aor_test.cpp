@@ -204,7 +204,7 @@ AorCostEstimate estimate_cost(const TestConfig& config) {
   e.simulated_time_s =
       0.01 + 0.6 * h_over_v + std::min(config.solver.rest_time_limit_s, 0.8 * h_over_v);
   e.steps = e.simulated_time_s / e.time_step_s;
-  e.wall_time_s = e.particles * e.steps / 1.3e7;
+  e.wall_time_s = e.particles * e.steps / 2.0e7;
   return e;
 }
 

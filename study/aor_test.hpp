@@ -88,8 +88,8 @@ double bond_number(const MaterialConfig& material, double gravity_m_s2, double d
 
 // A rough cost of a run before it starts: the particle count of the fill (packing fraction 0.8),
 // the time step, and the simulated time scaled from the quick test's phases (settle 0.01 s, lift
-// 0.6 H/V, rest up to its limit or 0.8 H/V); wall time at 1.3e7 particle-steps per second, the
-// measured rate of one core (README, "Cost").
+// 0.6 H/V, rest up to its limit or 0.8 H/V); wall time at 2.0e7 particle-steps per second, the
+// measured rate of one thread on the paper's 20-40 um lift (README, "Cost").
 struct AorCostEstimate {
   double particles;
   double time_step_s;
