@@ -234,6 +234,7 @@ void World::refresh_pair_constants() {
       const double rj = p_.radius[j];
       PairConstants& pc = pair_k_[e];
       pc.radius_sum_m = ri + rj;
+      pc.range_sq_m2 = (pc.radius_sum_m + reach_m_) * (pc.radius_sum_m + reach_m_);
       pc.effective_radius_m = ri * rj / (ri + rj);  // eq. 11
       const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, rj);
       const double m_eff = 1.0 / (p_.inverse_mass[i] + p_.inverse_mass[j]);
@@ -255,6 +256,7 @@ void World::refresh_pair_constants() {
     for (std::uint32_t e = wall_pairs_.offsets[i]; e < wall_pairs_.offsets[i + 1]; ++e) {
       PairConstants& pc = wall_k_[e];
       pc.radius_sum_m = ri;
+      pc.range_sq_m2 = (ri + reach_m_) * (ri + reach_m_);
       pc.effective_radius_m = ri;  // Rbar = R for a wall
       const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, kInfinity);
       // eq. 16 with a wall of infinite inertia: I_r = I + m r^2.
@@ -313,18 +315,13 @@ inline double vdw_force(const ContactModelDef& c, double vdw_n_m2, double overla
 }
 }  // namespace
 
-bool World::pair_force(std::size_t i, std::uint32_t e, double dt_s, ContactForce& out) {
+// The force of pair e (row i, partner j) known to be within range.
+inline void World::pair_contact(std::size_t i, std::uint32_t e, double dt_s, ContactForce& out) {
   const std::uint32_t j = pairs_.partner[e];
   const PairConstants& pc = pair_k_[e];
   ContactHistory& history = pairs_.history[e];
   const Vec d = p_.position[j] - p_.position[i];
-  const double range = pc.radius_sum_m + reach_m_;
-  const double dist_sq = d.squaredNorm();
-  if (dist_sq >= range * range) {
-    history = ContactHistory{};
-    return false;
-  }
-  const double dist = std::sqrt(dist_sq);
+  const double dist = std::sqrt(d.squaredNorm());
   const Vec n = dist > 0 ? Vec(d / dist) : Vec(1, 0);
   const double overlap = pc.radius_sum_m - dist;
   if (overlap > 0) {
@@ -336,7 +333,20 @@ bool World::pair_force(std::size_t i, std::uint32_t e, double dt_s, ContactForce
     history = ContactHistory{};  // apart: the springs are released
     out = ContactForce{};
   }
-  out.force_on_2 -= vdw_force(contact_, pc.vdw_n_m2, overlap) * n;  // attractive
+  if (pc.vdw_n_m2 > 0) out.force_on_2 -= vdw_force(contact_, pc.vdw_n_m2, overlap) * n;
+}
+
+// Whether pair e (row i) is within range; one that is not has its history reset.
+inline bool World::pair_in_range(std::size_t i, std::uint32_t e) {
+  const Vec d = p_.position[pairs_.partner[e]] - p_.position[i];
+  if (d.squaredNorm() < pair_k_[e].range_sq_m2) return true;
+  pairs_.history[e] = ContactHistory{};
+  return false;
+}
+
+bool World::pair_force(std::size_t i, std::uint32_t e, double dt_s, ContactForce& out) {
+  if (!pair_in_range(i, e)) return false;
+  pair_contact(i, e, dt_s, out);
   return true;
 }
 
@@ -431,6 +441,8 @@ void World::force_range(std::size_t begin, std::size_t end, double dt_s, bool ki
     }
   }
   for (std::size_t i = begin; i < end; ++i) {
+    Vec f_i = p_.contact_force[i];
+    double torque_i = p_.torque[i];
     for (std::uint32_t e = pairs_.offsets[i]; e < pairs_.offsets[i + 1]; ++e) {
       const std::uint32_t j = pairs_.partner[e];
       ContactForce o;
@@ -442,13 +454,11 @@ void World::force_range(std::size_t begin, std::size_t end, double dt_s, bool ki
         p_.contact_force[j] += o.force_on_2;
         p_.torque[j] += o.torque_2;
       }
-      p_.contact_force[i] -= o.force_on_2;
-      p_.torque[i] += o.torque_1;
+      f_i -= o.force_on_2;
+      torque_i += o.torque_1;
     }
-    Vec f = p_.contact_force[i];
-    double torque = p_.torque[i];
-    wall_forces_of(i, dt_s, f, torque);
-    finish_particle(i, f, torque, dt_s, kick);
+    wall_forces_of(i, dt_s, f_i, torque_i);
+    finish_particle(i, f_i, torque_i, dt_s, kick);
   }
 }
 

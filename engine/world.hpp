@@ -105,6 +105,7 @@ class World {
   struct PairConstants {
     ContactCoefficients k;          // valid when touching
     double radius_sum_m = 0;        // R1 + R2 (R for a wall)
+    double range_sq_m2 = 0;         // (R1 + R2 + reach)^2: the pair interacts when closer
     double effective_radius_m = 0;  // Rbar, eq. 11 (R for a wall)
     double vdw_n_m2 = 0;            // Q d1 d2 / (12 (d1 + d2)) (eq. 6), Q d / 12 for a wall (eq. 7)
   };
@@ -120,6 +121,8 @@ class World {
   void force_range(std::size_t begin, std::size_t end, double dt_s, bool kick);
   void finish_particle(std::size_t i, Vec contact_force, double torque, double dt_s, bool kick);
   bool pair_force(std::size_t i, std::uint32_t e, double dt_s, ContactForce& out);
+  bool pair_in_range(std::size_t i, std::uint32_t e);
+  void pair_contact(std::size_t i, std::uint32_t e, double dt_s, ContactForce& out);
   void wall_forces_of(std::size_t i, double dt_s, Vec& force, double& torque);
   void sum_wall_forces();
   void rebuild_lists();
