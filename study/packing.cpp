@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -100,9 +101,14 @@ std::vector<DepositedDisk> drop_and_roll_deposition(const std::vector<double>& r
       double best = path;
       enum { fall_off, on_disk, on_wall, on_floor } event = fall_off;
       std::size_t other = 0;
+      // Angles below the rounding of the positions are the contacts the disk already has: the
+      // angle of c - centre is known to ~eps |x| / arm, which far from the origin (a box 0.67 m
+      // wide) exceeds a fixed 1e-12 rad.
+      const double tiny = std::max(1e-12, 64 * std::numeric_limits<double>::epsilon() *
+                                              (std::abs(centre.x()) + std::abs(centre.y())) / arm);
       auto consider = [&](double angle, auto kind, std::size_t k) {
         const double s = sweep(start, angle, sign);
-        if (s > 1e-12 && s < best) {
+        if (s > tiny && s < best) {
           best = s;
           event = kind;
           other = k;
@@ -146,9 +152,9 @@ std::vector<DepositedDisk> drop_and_roll_deposition(const std::vector<double>& r
     if (!placed || c.y() + r > top_y) continue;
     // A hair outward, so that rounding leaves no overlap.
     c.y() += 1e-9 * r;
-    // The rolling geometry has rare corner cases (a disk that starts its fall already beside a
-    // disk): with 1e6 disks in a box 0.67 m wide, 984 overlapped others by up to a diameter (none
-    // with 1e5 or fewer). Such a disk is not placed, so that the packing keeps its promise.
+    // A last check against the neighbours: rounding can still fool the rolling geometry in rare
+    // cases (with 1e6 disks in a box 0.67 m wide, 3 disks; 984 before the tolerance above scaled
+    // with the coordinates). Such a disk is not placed, so that the packing keeps its promise.
     bool overlaps = false;
     index.for_each_near(c.x() - r - r_max, c.x() + r + r_max, [&](std::size_t k) {
       const double reach = r + out[k].radius_m;

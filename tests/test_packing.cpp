@@ -1,6 +1,7 @@
 // The drop-and-roll fill: no overlaps, inside the walls, dense, and every disk supported.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -48,6 +49,36 @@ TEST(Packing, DropAndRollGivesADenseDepositWithoutOverlaps) {
     }
     EXPECT_TRUE(supported) << "disk " << i << " floats";
   }
+}
+
+TEST(Packing, FarFromTheOriginEveryDiskIsPlacedWithoutOverlap) {
+  // The same sizes in a 20 mm box 10 m from the origin: the angles of the rolling geometry are
+  // rounded ~1e4 times more coarsely there. With a fixed angular tolerance 13 % of 1e5 such disks
+  // could not be placed without overlap (and before the overlap check they were placed anyway).
+  study::PsdDef psd;
+  study::PsdSampler sampler(psd, 5);
+  std::vector<double> radii(20000);
+  for (double& r : radii) r = 0.5 * sampler.next_diameter_m();
+  const double x_min = 10.0, x_max = 10.02;
+  const std::vector<study::DepositedDisk> d = study::drop_and_roll_deposition(
+      radii, x_min, x_max, 0.0, 1.0, [&sampler] { return sampler.uniform01(); });
+  EXPECT_GE(d.size(), radii.size() - 2);  // measured: all 20,000
+  // No overlap: each disk against those within reach (sorted by x).
+  std::vector<std::size_t> order(d.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(),
+            [&d](std::size_t a, std::size_t b) { return d[a].position.x() < d[b].position.x(); });
+  std::size_t overlaps = 0;
+  for (std::size_t a = 0; a < order.size(); ++a) {
+    const study::DepositedDisk& p = d[order[a]];
+    for (std::size_t b = a + 1; b < order.size(); ++b) {
+      const study::DepositedDisk& q = d[order[b]];
+      if (q.position.x() - p.position.x() > 200e-6) break;  // beyond two largest radii
+      const double reach = p.radius_m + q.radius_m;
+      if ((q.position - p.position).norm() < reach * (1 - 1e-9)) ++overlaps;
+    }
+  }
+  EXPECT_EQ(overlaps, 0u);
 }
 
 }  // namespace
