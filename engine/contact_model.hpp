@@ -93,14 +93,27 @@ double normal_stiffness_from_modulus(const ContactModelDef& def, MassModel mass_
 // van der Waals attraction between two spheres of diameters d1, d2 with surface gap Z (eq. 6):
 // F = Q / (12 Z^2) d1 d2 / (d1 + d2), Z = max(gap, Z0), zero beyond the cutoff gap.
 // For a particle and a wall, d2 -> infinity (eq. 7): F = Q d / (12 Z^2); pass d2 = infinity.
+// The size part is constant for a pair: van_der_waals_prefactor (N m^2) is computed once, and
+// van_der_waals_force_at applies the gap.
+inline double van_der_waals_prefactor(const ContactModelDef& def, double diameter_1_m,
+                                      double diameter_2_m) {
+  if (def.hamaker_j <= 0) return 0;
+  return std::isinf(diameter_2_m)
+             ? def.hamaker_j / 12.0 * diameter_1_m
+             : def.hamaker_j / 12.0 * diameter_1_m * diameter_2_m / (diameter_1_m + diameter_2_m);
+}
+
+inline double van_der_waals_force_at(const ContactModelDef& def, double prefactor_n_m2,
+                                     double gap_m) {
+  if (prefactor_n_m2 <= 0 || gap_m >= def.vdw_cutoff_m) return 0;
+  const double z = std::max(gap_m, def.min_separation_m);
+  return prefactor_n_m2 / (z * z);
+}
+
 inline double van_der_waals_force(const ContactModelDef& def, double diameter_1_m,
                                   double diameter_2_m, double gap_m) {
-  if (def.hamaker_j <= 0 || gap_m >= def.vdw_cutoff_m) return 0;
-  const double z = std::max(gap_m, def.min_separation_m);
-  const double size = std::isinf(diameter_2_m)
-                          ? diameter_1_m
-                          : diameter_1_m * diameter_2_m / (diameter_1_m + diameter_2_m);
-  return def.hamaker_j / (12.0 * z * z) * size;
+  return van_der_waals_force_at(def, van_der_waals_prefactor(def, diameter_1_m, diameter_2_m),
+                                gap_m);
 }
 
 namespace detail {

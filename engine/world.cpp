@@ -111,8 +111,8 @@ void World::step() {
   }
   if (team_) {
     const int members = team_->size();
-    std::vector<double> move(static_cast<std::size_t>(members), 0.0);
-    std::vector<char> below(static_cast<std::size_t>(members), 0);
+    std::vector<double>& move = member_move_sq_;
+    std::vector<char>& below = member_fell_;
     team_->run([&](int m) {
       const auto [b, e] = share(n, m, members);
       bool f = false;
@@ -246,8 +246,7 @@ void World::refresh_pair_constants() {
       pc.k = touching_coefficients(c, s.kn, s.ks, m_eff, pc.effective_radius_m, inertia_r,
                                    c.friction, c.rolling_resistance);
       // eq. 6 at unit gap: F = Q / (12 Z^2) d1 d2 / (d1 + d2)
-      pc.vdw_n_m2 =
-          c.hamaker_j > 0 ? c.hamaker_j / 12.0 * (2 * ri) * (2 * rj) / (2 * ri + 2 * rj) : 0.0;
+      pc.vdw_n_m2 = van_der_waals_prefactor(c, 2 * ri, 2 * rj);
     }
   }
   wall_k_.resize(wall_pairs_.partner.size());
@@ -263,7 +262,7 @@ void World::refresh_pair_constants() {
       pc.k =
           touching_coefficients(c, s.kn, s.ks, p_.mass[i], ri, p_.inertia[i] + p_.mass[i] * ri * ri,
                                 c.wall_friction, c.wall_rolling_resistance);
-      pc.vdw_n_m2 = c.hamaker_j > 0 ? c.hamaker_j / 12.0 * (2 * ri) : 0.0;  // eq. 7
+      pc.vdw_n_m2 = van_der_waals_prefactor(c, 2 * ri, kInfinity);
     }
   }
   wall_out_.resize(wall_pairs_.partner.size());
@@ -274,6 +273,8 @@ void World::refresh_pair_constants() {
 void World::prepare_thread_buffers() {
   const std::size_t n = p_.size();
   const int members = threads();
+  member_move_sq_.assign(static_cast<std::size_t>(members), 0.0);
+  member_fell_.assign(static_cast<std::size_t>(members), 0);
   range_begin_.resize(static_cast<std::size_t>(members) + 1);
   for (int m = 0; m < members; ++m)
     range_begin_[static_cast<std::size_t>(m)] = share(n, m, members).first;
@@ -304,17 +305,6 @@ void World::prepare_thread_buffers() {
   }
 }
 
-// van der Waals magnitude (N) of a pair with constants pc at overlap delta (eq. 6-7): zero beyond
-// the cutoff gap, the gap floored at Z0.
-namespace {
-inline double vdw_force(const ContactModelDef& c, double vdw_n_m2, double overlap_m) {
-  const double gap = -overlap_m;
-  if (vdw_n_m2 <= 0 || gap >= c.vdw_cutoff_m) return 0;
-  const double z = std::max(gap, c.min_separation_m);
-  return vdw_n_m2 / (z * z);
-}
-}  // namespace
-
 // The force of pair e (row i, partner j) known to be within range.
 inline void World::pair_contact(std::size_t i, std::uint32_t e, double dt_s, ContactForce& out) {
   const std::uint32_t j = pairs_.partner[e];
@@ -333,7 +323,8 @@ inline void World::pair_contact(std::size_t i, std::uint32_t e, double dt_s, Con
     history = ContactHistory{};  // apart: the springs are released
     out = ContactForce{};
   }
-  if (pc.vdw_n_m2 > 0) out.force_on_2 -= vdw_force(contact_, pc.vdw_n_m2, overlap) * n;
+  if (pc.vdw_n_m2 > 0)
+    out.force_on_2 -= van_der_waals_force_at(contact_, pc.vdw_n_m2, -overlap) * n;
 }
 
 // Whether pair e (row i) is within range; one that is not has its history reset.
@@ -377,7 +368,7 @@ void World::wall_forces_of(std::size_t i, double dt_s, Vec& force, double& torqu
     } else {
       history = ContactHistory{};
     }
-    out.force_on_2 -= vdw_force(contact_, pc.vdw_n_m2, overlap) * n;
+    out.force_on_2 -= van_der_waals_force_at(contact_, pc.vdw_n_m2, -overlap) * n;
     force += out.force_on_2;
     torque += out.torque_2;
     wall_out_[e] = out;

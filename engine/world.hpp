@@ -157,6 +157,8 @@ class World {
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> cross_;
   std::vector<PairOutput> pair_out_;
   std::vector<std::uint32_t> cross_in_offsets_, cross_in_entry_;
+  std::vector<double> member_move_sq_;  // per member, in the drift: max |dx|^2 since the rebuild
+  std::vector<char> member_fell_;       // per member, in the drift: a particle fell below
 
   double dt_ = 0;
   double stability_limit_ = 0;

@@ -3,7 +3,6 @@
 // renumbering at each rebuild carries the contact histories over with the bodies swapped.
 #include <gtest/gtest.h>
 
-
 #include "engine/neighbor_list.hpp"
 #include "engine_scenes.hpp"
 
