@@ -19,6 +19,7 @@
 //    and likewise a contact rolling at the limit carries exactly mu_r Rbar F_n.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/definitions.hpp"
@@ -117,11 +118,13 @@ inline double van_der_waals_force(const ContactModelDef& def, double diameter_1_
 }
 
 namespace detail {
-// Caps |value| at limit; returns whether it was capped (the contact slips).
+// Caps |value| at limit (>= 0); returns whether it was capped (the contact slips). Written as a
+// clamp and a select, without a branch: whether a contact slips changes from pair to pair, so a
+// branch would be mispredicted often. Same value as copysign(limit, value) when capped.
 inline bool cap_magnitude(double& value, double limit) {
-  if (std::abs(value) <= limit) return false;
-  value = std::copysign(limit, value);
-  return true;
+  const bool capped = !(std::abs(value) <= limit);
+  value = std::min(std::max(value, -limit), limit);
+  return capped;
 }
 }  // namespace detail
 
@@ -149,7 +152,8 @@ inline ContactForce touching_contact(const Vec& n, double overlap_m, double rbar
   //    |F_s| <= mu F_n. A sliding contact carries exactly mu F_n (spring at the limit, no dashpot).
   double shear_spring = history.shear_force_n - k.ks * slip_velocity * dt_s;
   double shear_total = shear_spring - k.shear_dashpot * slip_velocity;
-  if (detail::cap_magnitude(shear_total, k.friction * normal_spring)) shear_spring = shear_total;
+  const bool sliding = detail::cap_magnitude(shear_total, k.friction * normal_spring);
+  shear_spring = sliding ? shear_total : shear_spring;
   history.shear_force_n = shear_spring;
 
   // 3. Rolling resistance, eqs. 9-13: M_r^k <- M_r^k - k_r dtheta_r, dtheta_r = (w1 - w2) dt, plus
@@ -158,9 +162,9 @@ inline ContactForce touching_contact(const Vec& n, double overlap_m, double rbar
   const double relative_omega = body_1.omega - body_2.omega;
   double rolling_spring = history.rolling_moment_n_m - k.kr * relative_omega * dt_s;
   double rolling_total = rolling_spring - k.rolling_dashpot * relative_omega;
-  if (detail::cap_magnitude(rolling_total, k.rolling_resistance * rbar * normal_spring)) {
-    rolling_spring = rolling_total;
-  }
+  const bool rolling =
+      detail::cap_magnitude(rolling_total, k.rolling_resistance * rbar * normal_spring);
+  rolling_spring = rolling ? rolling_total : rolling_spring;
   history.rolling_moment_n_m = rolling_spring;
 
   ContactForce out;

@@ -118,5 +118,7 @@ int main(int argc, char** argv) {
   std::printf("repose: %zu disks, %ld steps of %.4g s in %.3f s: %.4g particle-steps/s\n",
               world.particle_count(), steps, dt, seconds,
               static_cast<double>(steps) * static_cast<double>(disks.size()) / seconds);
+  // The trajectory's fingerprint (stderr), to check that a faster build moves the same disks.
+  std::fprintf(stderr, "state hash %016llx\n", static_cast<unsigned long long>(world.state_hash()));
   return 0;
 }
