@@ -36,6 +36,21 @@ if(NOT REPOSE_FUZZ)
   endif()
 endif()
 
+# Off by default: a portable x86-64 build moves the disks bit-identically on every machine. On,
+# the compiler may use this CPU's instructions, fused multiply-adds among them, which round
+# differently: results are still bit-identical for any thread count on that build, but differ in
+# the last bits from a portable build (and AORs by the run-to-run spread). About 10-15 % faster
+# (README, Cost).
+option(REPOSE_NATIVE "Build for this machine's CPU (-march=native): faster, rounds differently" OFF)
+if(REPOSE_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native repose_has_march_native)
+  if(NOT repose_has_march_native)
+    message(FATAL_ERROR "REPOSE_NATIVE: the compiler does not accept -march=native")
+  endif()
+  add_compile_options(-march=native)
+endif()
+
 option(REPOSE_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(REPOSE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(REPOSE_BUILD_BENCH "Build the Google Benchmark targets" ON)

@@ -135,7 +135,7 @@ class PhaseRunner {
         const double sim_left = std::min(limit_s - elapsed, eta_sim_s());
         const double sim_per_wall = steps_per_second * world_.time_step_s();
         options_.progress({phase, world_.time_s(), world_.particle_count(), steps_per_second,
-                           std::max(0.0, sim_left) / sim_per_wall});
+                           std::max(0.0, sim_left) / sim_per_wall, world_.threads()});
       }
       if (options_.cancelled && options_.cancelled()) throw RunCancelled();
       guard_.check(world_);

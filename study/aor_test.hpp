@@ -37,6 +37,7 @@ struct AorProgress {
   std::size_t particles;
   double steps_per_second;
   double phase_eta_s;  // wall seconds left in this phase (an upper bound for settle and rest)
+  int threads = 1;     // threads the world steps on now
 };
 
 struct AorOptions {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -66,7 +67,9 @@ std::string fingerprint(const StudyDesign& d) {
 }
 
 struct JobStatus {
-  std::string phase = "queued";
+  std::string phase = "queued";  // queued, done, failed, stopped, or what the running job says
+  Clock::time_point started{};   // when a local worker took it
+  bool local = false;
 };
 
 // A Markdown table of the runs and their response, from runs.csv.
@@ -132,6 +135,20 @@ std::vector<std::size_t> shard_assignment(const StudyDesign& d, std::size_t shar
   return shard;
 }
 
+// A running job's status in the progress line: its phase, the wall time left in the phase (an
+// upper bound for settle and rest, which end when the disks come to rest) and its threads.
+std::string job_progress(const AorProgress& p) {
+  std::string text = to_string(p.phase);
+  if (std::isfinite(p.phase_eta_s) && p.phase_eta_s > 0) {
+    char eta[48];
+    std::snprintf(eta, sizeof eta, " %s%.0f s", p.phase == AorPhase::lift ? "~" : "<",
+                  p.phase_eta_s);
+    text += eta;
+  }
+  if (p.threads > 1) text += ", " + std::to_string(p.threads) + " threads";
+  return text;
+}
+
 JobOutcome run_job(const StudyDesign& d, std::size_t run, std::size_t replicate,
                    const std::function<bool()>& cancelled,
                    const std::function<void(const std::string&)>& on_phase,
@@ -140,7 +157,7 @@ JobOutcome run_job(const StudyDesign& d, std::size_t run, std::size_t replicate,
   AorOptions aor;
   aor.cancelled = cancelled;
   aor.threads = threads;
-  if (on_phase) aor.progress = [&on_phase](const AorProgress& p) { on_phase(to_string(p.phase)); };
+  if (on_phase) aor.progress = [&on_phase](const AorProgress& p) { on_phase(job_progress(p)); };
   const auto job_start = Clock::now();
   JobOutcome outcome;
   std::string failure;
@@ -323,6 +340,11 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
   auto worker = [&] {
     while (const std::optional<JobQueue::Job> job = take()) {
       const std::size_t k = job->index;
+      {
+        std::lock_guard<std::mutex> lock(status_mutex);
+        status[k].started = Clock::now();
+        status[k].local = true;
+      }
       ++jobs_running;
       const JobOutcome outcome = run_job(
           d, job->run, job->replicate, interrupted,
@@ -395,28 +417,38 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
     if (options.quiet || now - last_print < std::chrono::seconds(terminal ? 1 : 10)) continue;
     last_print = now;
     // Time left: the cost estimates of the unfinished jobs, scaled by how the finished ones
-    // compared with their estimates.
+    // compared with their estimates, less what the running local jobs have already run (each
+    // counted at least a tenth of its estimate, since a job may run longer than estimated).
     std::string running;
-    double actual = 0, estimated_done = 0, estimated_left = 0;
+    double actual = 0, estimated_done = 0, queued_left = 0, running_left = 0;
+    std::vector<std::pair<double, double>> running_jobs;  // (estimate, seconds run)
     {
       std::lock_guard<std::mutex> lock(status_mutex);
       for (std::size_t k = 0; k < status.size(); ++k) {
         const std::string& p = status[k].phase;
         const double estimate = cost[pending[k].run];
+        const bool is_running = p != "queued" && p != "done" && p != "failed" && p != "stopped";
         if (p == "done" || p == "failed") {
           actual += job_wall[k];
           estimated_done += estimate;
+        } else if (is_running && status[k].local) {
+          running_jobs.emplace_back(estimate,
+                                    std::chrono::duration<double>(now - status[k].started).count());
         } else {
-          estimated_left += estimate;
+          queued_left += estimate;
         }
-        if (p != "queued" && p != "done" && p != "failed" && p != "stopped") {
+        if (is_running) {
           running += " " + job_name(pending[k].run, pending[k].replicate) + "[" + p + "]";
         }
       }
     }
-    char eta[64];
     const double ratio = estimated_done > 0 ? actual / estimated_done : 1.0;
-    std::snprintf(eta, sizeof eta, ", about %.0f s left", ratio * estimated_left / slots);
+    for (const auto& [estimate, run_s] : running_jobs) {
+      running_left += std::max(0.1 * ratio * estimate, ratio * estimate - run_s);
+    }
+    char eta[64];
+    std::snprintf(eta, sizeof eta, ", about %.0f s left",
+                  (ratio * queued_left + running_left) / slots);
     std::fprintf(stderr, "%sjobs %zu/%zu done%s; running:%s%s", terminal ? "\r\033[K" : "",
                  already + done_now.load(), summary.total, eta, running.c_str(),
                  terminal ? "" : "\n");
