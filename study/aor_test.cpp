@@ -100,6 +100,10 @@ std::string engine_key(const std::string& field) {
   return field;
 }
 
+// Steps between two looks at AorOptions::cancelled within a check interval (a fraction of a
+// second on 13,000 disks).
+constexpr std::int64_t kStepsPerCancelPoll = 1024;
+
 class PhaseRunner {
  public:
   PhaseRunner(engine::World& world, const TestConfig& config, const AorOptions& options,
@@ -122,6 +126,11 @@ class PhaseRunner {
       }
       const auto wall_start = Clock::now();
       for (std::int64_t s = 0; s < steps_per_check; ++s) {
+        // A check can take a minute of wall time on the finest runs: Ctrl-C is heeded sooner.
+        if (s % kStepsPerCancelPoll == kStepsPerCancelPoll - 1 && options_.cancelled &&
+            options_.cancelled()) {
+          throw RunCancelled();
+        }
         world_.step();
         if (options_.frame && options_.frame_every > 0 &&
             world_.step_count() % options_.frame_every == 0) {
