@@ -135,8 +135,6 @@ std::vector<std::size_t> shard_assignment(const StudyDesign& d, std::size_t shar
   return shard;
 }
 
-// A running job's status in the progress line: its phase, the wall time left in the phase (an
-// upper bound for settle and rest, which end when the disks come to rest) and its threads.
 std::string job_progress(const AorProgress& p) {
   std::string text = to_string(p.phase);
   if (std::isfinite(p.phase_eta_s) && p.phase_eta_s > 0) {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "study/aor_test.hpp"
 #include "study/design.hpp"
 
 namespace repose::study {
@@ -32,6 +33,11 @@ JobOutcome run_job(const StudyDesign& design, std::size_t run, std::size_t repli
                    const std::function<bool()>& cancelled,
                    const std::function<void(const std::string& phase)>& on_phase,
                    const std::function<int()>& threads = {});
+
+// A running job's status in the progress line: its phase, the wall time left in the phase (~ for
+// the lift, < an upper bound for settle and rest) and its threads when more than one, e.g.
+// "lift ~25 s, 2 threads".
+std::string job_progress(const AorProgress& progress);
 
 // The runner's queue as remote workers see it; used on the runner's main thread only.
 class JobQueue {

@@ -97,6 +97,32 @@ TEST(AorScenario, SameSeedSameResultBitForBit) {
   EXPECT_NE(other.heap.aor_mean_deg, a.heap.aor_mean_deg);
 }
 
+// Ctrl-C must not wait for the next rest check, which can be a minute of wall time on the
+// paper's finest runs: a check interval of 0.05 s here is thousands of steps, the run stops
+// within 1,024.
+TEST(AorScenario, ACancelledRunStopsWithinAThousandStepsWhateverTheCheckInterval) {
+  const study::TestConfig c = scaled({{"solver.check_interval", "0.05"}});
+  study::AorOptions o;
+  std::int64_t steps = 0;
+  o.frame_every = 1;
+  o.frame = [&steps](const engine::World&) { ++steps; };
+  o.cancelled = [] { return true; };  // interrupted before the first step
+  EXPECT_THROW(study::run_aor_test(c, o), study::RunCancelled);
+  EXPECT_GT(steps, 0);
+  EXPECT_LE(steps, 1024);
+  study::AorOptions plain;
+  std::int64_t check_steps = 0;
+  plain.frame_every = 1;
+  plain.frame = [&check_steps](const engine::World&) { ++check_steps; };
+  bool asked = false;
+  plain.progress = [&asked](const study::AorProgress& p) {
+    if (p.phase != study::AorPhase::fill) asked = true;
+  };
+  plain.cancelled = [&asked] { return asked; };  // interrupted at the first check
+  EXPECT_THROW(study::run_aor_test(c, plain), study::RunCancelled);
+  EXPECT_GT(check_steps, 4 * 1024) << "a check interval should hold many polls";
+}
+
 TEST(AorScenario, ATimeStepAboveTheLimitIsRefusedBeforeTheRun) {
   const study::TestConfig c = scaled({{"solver.time_step", "1e-3"}});
   try {

@@ -330,5 +330,12 @@ TEST(StudyRunner, ManyShortJobsGiveTheSameRunsCsvWhateverTheWorkersAndInterrupts
   EXPECT_EQ(read(dir / "four" / "runs.csv"), read(dir / "one" / "runs.csv"));
 }
 
+TEST(StudyRunner, ProgressShowsThePhaseItsTimeLeftAndTheThreads) {
+  EXPECT_EQ(study::job_progress({study::AorPhase::lift, 0.1, 100, 1000, 25.4, 2}),
+            "lift ~25 s, 2 threads");
+  EXPECT_EQ(study::job_progress({study::AorPhase::rest, 0.2, 100, 1000, 7.6, 1}), "rest <8 s");
+  EXPECT_EQ(study::job_progress({study::AorPhase::fill, 0, 0, 0, 0, 1}), "fill");
+}
+
 }  // namespace
 }  // namespace repose::test
