@@ -68,8 +68,7 @@ std::string fingerprint(const StudyDesign& d) {
 
 struct JobStatus {
   std::string phase = "queued";  // queued, done, failed, stopped, or what the running job says
-  Clock::time_point started{};   // when a local worker took it
-  bool local = false;
+  Clock::time_point started{};   // when a local worker took it (unset for a remote rank's job)
 };
 
 // A Markdown table of the runs and their response, from runs.csv.
@@ -341,7 +340,6 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
       {
         std::lock_guard<std::mutex> lock(status_mutex);
         status[k].started = Clock::now();
-        status[k].local = true;
       }
       ++jobs_running;
       const JobOutcome outcome = run_job(
@@ -429,7 +427,7 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
         if (p == "done" || p == "failed") {
           actual += job_wall[k];
           estimated_done += estimate;
-        } else if (is_running && status[k].local) {
+        } else if (is_running && status[k].started != Clock::time_point{}) {
           running_jobs.emplace_back(estimate,
                                     std::chrono::duration<double>(now - status[k].started).count());
         } else {
