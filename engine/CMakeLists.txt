@@ -6,7 +6,8 @@ add_library(repose_engine
   particles.cpp
   thread_team.cpp
   time_step.cpp
-  world.cpp)
+  world.cpp
+  world_state.cpp)
 target_include_directories(repose_engine PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(repose_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE repose_warnings)

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "engine/contact_model.hpp"
@@ -59,6 +60,15 @@ class NeighborSearch {
   void remap(const std::vector<std::int64_t>& new_index, std::size_t new_count);
 
   std::int64_t rebuild_count() const { return rebuilds_; }
+  // Wall end points a at the last rebuild.
+  const std::vector<Vec>& reference_wall_a() const { return reference_wall_a_; }
+  // Sets what the last rebuild left (a checkpoint's, World::restore_state).
+  void restore(std::vector<Vec> reference_position, std::vector<Vec> reference_wall_a,
+               std::int64_t rebuilds) {
+    reference_position_ = std::move(reference_position);
+    reference_wall_a_ = std::move(reference_wall_a);
+    rebuilds_ = rebuilds;
+  }
 
  private:
   void build_pairs(const std::vector<Vec>& position, const std::vector<double>& radius,

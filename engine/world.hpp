@@ -23,6 +23,8 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/definitions.hpp"
@@ -94,6 +96,16 @@ class World {
   Observables observe() const;
   std::vector<ContactRecord> contacts() const;
   std::uint64_t state_hash() const;
+
+  // Checkpoints (world_state.cpp). save_state gives the evolving state bit for bit: particles,
+  // walls, both neighbour lists with their contact springs, the rebuild reference and the time.
+  // restore_state puts it into a World created from the same definition (same walls, contact
+  // model and time step), which then continues the saved trajectory bit-identically, for any
+  // thread count. Throws DefinitionError("state", ...) for bytes of another format or world.
+  // The bytes are this build's memory layout (doubles as stored), for checkpoint files that the
+  // same program reads back, not an exchange format.
+  std::string save_state() const;
+  void restore_state(std::string_view bytes);
   std::int64_t neighbor_rebuilds() const { return search_.rebuild_count(); }
   const NeighborList& neighbor_pairs() const { return pairs_; }  // particle-particle Verlet list
   double interaction_reach_m() const { return reach_m_; }  // range beyond touching (vdW cutoff)

@@ -7,6 +7,7 @@ add_executable(engine_tests
   test_energy.cpp
   test_friction_rolling.cpp
   test_threads.cpp
+  test_world_state.cpp
   test_van_der_waals.cpp
   test_world.cpp)
 target_link_libraries(engine_tests PRIVATE repose_engine GTest::gtest_main repose_warnings)

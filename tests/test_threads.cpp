@@ -9,54 +9,6 @@
 namespace repose::test {
 namespace {
 
-// 1,200 polydisperse disks falling onto a floor is open at one end (some fall off its
-// end and are deleted), with a wall sweeping through the pile: rebuilds, renumbering, deletions,
-// wall contacts, van der Waals and rolling resistance all happen within the run.
-engine::WorldDef busy_box() {
-  engine::WorldDef def = bare_world();
-  // Strong gravity and soft contacts (a longer step), so that the pile forms within a few
-  // thousand steps.
-  def.gravity = Vec(0, -300);
-  def.contact.effective_modulus_pa = 1e5;
-  def.contact.normal_damping_ratio = 0.3;
-  def.contact.friction = 0.5;
-  def.contact.wall_friction = 0.4;
-  def.contact.rolling_resistance = 0.2;
-  def.contact.wall_rolling_resistance = 0.1;
-  def.contact.rolling_damping_ratio = 0.3;
-  def.contact.hamaker_j = 6.5e-20;
-  def.walls.push_back({"floor", Vec(0, 0), Vec(0.03, 0), Vec(0, 0)});
-  def.walls.push_back({"left", Vec(0, 0.06), Vec(0, 0), Vec(0, 0)});
-  def.walls.push_back({"sweeper", Vec(0.04, 0.0), Vec(0.04, 0.06), Vec(-0.3, 0)});
-  def.deletion_height_m = -2e-3;
-  def.particles = random_disks(1200, 0.3e-3, 0.6e-3, 0.035, 0.06, 0.2, 17);
-  return def;
-}
-
-struct Snapshot {
-  std::uint64_t hash;
-  double elastic_j;
-  std::size_t contacts, particles;
-  std::vector<Vec> wall_force;
-};
-
-Snapshot snapshot(const engine::World& w) {
-  const engine::Observables o = w.observe();
-  return {w.state_hash(), o.elastic_energy_j, o.contact_count, o.particle_count, w.wall_forces()};
-}
-
-void expect_same(const Snapshot& a, const Snapshot& b, const std::string& what) {
-  EXPECT_EQ(a.hash, b.hash) << what;
-  EXPECT_EQ(a.elastic_j, b.elastic_j) << what;  // exact: same sums in the same order
-  EXPECT_EQ(a.contacts, b.contacts) << what;
-  EXPECT_EQ(a.particles, b.particles) << what;
-  ASSERT_EQ(a.wall_force.size(), b.wall_force.size());
-  for (std::size_t k = 0; k < a.wall_force.size(); ++k) {
-    EXPECT_EQ(a.wall_force[k].x(), b.wall_force[k].x()) << what << " wall " << k;
-    EXPECT_EQ(a.wall_force[k].y(), b.wall_force[k].y()) << what << " wall " << k;
-  }
-}
-
 TEST(Threads, TrajectoryIsBitIdenticalForAnyNumberOfThreads) {
   const engine::WorldDef def = busy_box();
   constexpr std::int64_t kSteps = 1500;

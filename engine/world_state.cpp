@@ -1,0 +1,243 @@
+// World checkpoints: the evolving state as bytes, and back (world.hpp, save_state).
+//
+// Layout: a magic line and a format number, then the fields in a fixed order, each array preceded
+// by its length. Doubles are copied as stored, so a restored world continues bit for bit. What the
+// state determines (the per-pair constants, the thread buffers) is recomputed on restore, exactly
+// as the last rebuild computed it.
+#include <cstring>
+#include <type_traits>
+
+#include "engine/world.hpp"
+
+namespace repose::engine {
+
+namespace {
+
+constexpr std::string_view kMagic = "repose world state\n";
+constexpr std::uint32_t kFormat = 1;
+constexpr std::uint32_t kByteOrderMark = 0x01020304;
+
+class StateWriter {
+ public:
+  template <class T>
+  void value(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const auto* c = reinterpret_cast<const char*>(&v);
+    bytes_.append(c, sizeof(T));
+  }
+  void vec(const Vec& v) {
+    value(v.x());
+    value(v.y());
+  }
+  template <class T>
+  void array(const std::vector<T>& values) {
+    value(static_cast<std::uint64_t>(values.size()));
+    if constexpr (std::is_same_v<T, Vec>) {
+      for (const Vec& v : values) vec(v);
+    } else if constexpr (std::is_same_v<T, ContactHistory>) {
+      for (const ContactHistory& h : values) {
+        value(h.shear_force_n);
+        value(h.rolling_moment_n_m);
+      }
+    } else {
+      static_assert(std::is_arithmetic_v<T>);
+      bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+    }
+  }
+  std::string& bytes() { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+class StateReader {
+ public:
+  explicit StateReader(std::string_view bytes) : bytes_(bytes) {}
+  template <class T>
+  T value() {
+    static_assert(std::is_trivially_copyable_v<T>);
+    T v;
+    std::memcpy(&v, take(sizeof(T)), sizeof(T));
+    return v;
+  }
+  Vec vec() {
+    const double x = value<double>();
+    return Vec(x, value<double>());
+  }
+  // An array, its length checked against the bytes left before anything is allocated.
+  template <class T>
+  std::vector<T> array(const char* what) {
+    const auto count = value<std::uint64_t>();
+    std::size_t element = sizeof(T);
+    if constexpr (std::is_same_v<T, Vec> || std::is_same_v<T, ContactHistory>) element = 16;
+    if (count > (bytes_.size() - at_) / element) fail(std::string(what) + ": truncated");
+    std::vector<T> values(static_cast<std::size_t>(count));
+    for (T& v : values) {
+      if constexpr (std::is_same_v<T, Vec>) {
+        v = vec();
+      } else if constexpr (std::is_same_v<T, ContactHistory>) {
+        v.shear_force_n = value<double>();
+        v.rolling_moment_n_m = value<double>();
+      } else {
+        v = value<T>();
+      }
+    }
+    return values;
+  }
+  void expect(std::string_view text) {
+    if (bytes_.size() - at_ < text.size() || bytes_.substr(at_, text.size()) != text) {
+      fail("not a Repose world state");
+    }
+    at_ += text.size();
+  }
+  bool at_end() const { return at_ == bytes_.size(); }
+  [[noreturn]] static void fail(const std::string& why) { throw DefinitionError("state", why); }
+
+ private:
+  const char* take(std::size_t n) {
+    if (bytes_.size() - at_ < n) fail("truncated");
+    const char* p = bytes_.data() + at_;
+    at_ += n;
+    return p;
+  }
+  std::string_view bytes_;
+  std::size_t at_ = 0;
+};
+
+void write_list(StateWriter& w, const NeighborList& list) {
+  w.array(list.offsets);
+  w.array(list.partner);
+  w.array(list.history);
+}
+
+// A list of `rows` rows whose partners are below partner_end (and, for particle pairs, above the
+// row, sorted): anything else is a corrupt or foreign state.
+NeighborList read_list(StateReader& r, const char* what, std::size_t rows, std::size_t partner_end,
+                       bool partners_are_particles) {
+  NeighborList list;
+  list.offsets = r.array<std::uint32_t>(what);
+  list.partner = r.array<std::uint32_t>(what);
+  list.history = r.array<ContactHistory>(what);
+  const std::string name(what);
+  if (list.offsets.size() != rows + 1 || list.offsets.front() != 0 ||
+      list.offsets.back() != list.partner.size() || list.history.size() != list.partner.size()) {
+    StateReader::fail(name + ": rows do not match the particles");
+  }
+  for (std::size_t i = 0; i < rows; ++i) {
+    if (list.offsets[i] > list.offsets[i + 1]) StateReader::fail(name + ": rows out of order");
+    for (std::uint32_t e = list.offsets[i]; e < list.offsets[i + 1]; ++e) {
+      const std::uint32_t j = list.partner[e];
+      const bool sorted = e == list.offsets[i] || list.partner[e - 1] < j;
+      if (j >= partner_end || !sorted || (partners_are_particles && j <= i)) {
+        StateReader::fail(name + ": a partner out of range");
+      }
+    }
+  }
+  return list;
+}
+
+}  // namespace
+
+std::string World::save_state() const {
+  StateWriter w;
+  w.bytes().append(kMagic);
+  w.value(kFormat);
+  w.value(kByteOrderMark);
+  w.value(dt_);
+  w.value(time_);
+  w.value(steps_);
+  w.array(p_.position);
+  w.array(p_.velocity);
+  w.array(p_.angle);
+  w.array(p_.angular_velocity);
+  w.array(p_.radius);
+  w.array(p_.mass);
+  w.array(p_.inertia);
+  w.array(p_.inverse_mass);
+  w.array(p_.inverse_inertia);
+  w.array(p_.id);
+  w.array(p_.force);
+  w.array(p_.torque);
+  w.array(p_.contact_force);
+  w.value(static_cast<std::uint64_t>(walls_.size()));
+  for (const Wall& wall : walls_) {
+    w.vec(wall.a);
+    w.vec(wall.b);
+    w.vec(wall.velocity);
+  }
+  w.array(wall_force_);
+  w.value(search_.rebuild_count());
+  w.array(search_.reference_position());
+  w.array(search_.reference_wall_a());
+  write_list(w, pairs_);
+  write_list(w, wall_pairs_);
+  return std::move(w.bytes());
+}
+
+void World::restore_state(std::string_view bytes) {
+  StateReader r(bytes);
+  r.expect(kMagic);
+  if (r.value<std::uint32_t>() != kFormat) StateReader::fail("another format version");
+  if (r.value<std::uint32_t>() != kByteOrderMark) StateReader::fail("another byte order");
+  const auto dt = r.value<double>();
+  if (std::memcmp(&dt, &dt_, sizeof dt) != 0) {
+    StateReader::fail("saved with a time step of " + std::to_string(dt) + " s, this world steps " +
+                      std::to_string(dt_) + " s: another definition");
+  }
+  const auto time = r.value<double>();
+  const auto steps = r.value<std::int64_t>();
+  Particles p;
+  p.position = r.array<Vec>("position");
+  const std::size_t n = p.position.size();
+  p.velocity = r.array<Vec>("velocity");
+  p.angle = r.array<Rotation>("angle");
+  p.angular_velocity = r.array<Rotation>("angular velocity");
+  p.radius = r.array<double>("radius");
+  p.mass = r.array<double>("mass");
+  p.inertia = r.array<double>("inertia");
+  p.inverse_mass = r.array<double>("inverse mass");
+  p.inverse_inertia = r.array<double>("inverse inertia");
+  p.id = r.array<std::uint32_t>("id");
+  p.force = r.array<Vec>("force");
+  p.torque = r.array<Rotation>("torque");
+  p.contact_force = r.array<Vec>("contact force");
+  for (std::size_t size :
+       {p.velocity.size(), p.angle.size(), p.angular_velocity.size(), p.radius.size(),
+        p.mass.size(), p.inertia.size(), p.inverse_mass.size(), p.inverse_inertia.size(),
+        p.id.size(), p.force.size(), p.torque.size(), p.contact_force.size()}) {
+    if (size != n) StateReader::fail("particle arrays of different lengths");
+  }
+  if (r.value<std::uint64_t>() != walls_.size()) {
+    StateReader::fail("saved with another number of walls: another definition");
+  }
+  std::vector<Wall> walls = walls_;
+  for (Wall& wall : walls) {
+    wall.a = r.vec();
+    wall.b = r.vec();
+    wall.velocity = r.vec();
+  }
+  std::vector<Vec> wall_force = r.array<Vec>("wall force");
+  const auto rebuilds = r.value<std::int64_t>();
+  std::vector<Vec> reference = r.array<Vec>("reference position");
+  std::vector<Vec> reference_wall = r.array<Vec>("reference wall position");
+  NeighborList pairs = read_list(r, "pair list", n, n, true);
+  NeighborList wall_pairs = read_list(r, "wall list", n, walls.size(), false);
+  if (wall_force.size() != walls.size() || reference.size() != n ||
+      reference_wall.size() != walls.size()) {
+    StateReader::fail("the rebuild reference does not match the particles and walls");
+  }
+  if (!r.at_end()) StateReader::fail("bytes after the end of the state");
+
+  // Everything read and checked: only now is this world changed.
+  time_ = time;
+  steps_ = steps;
+  p_ = std::move(p);
+  walls_ = std::move(walls);
+  wall_force_ = std::move(wall_force);
+  search_.restore(std::move(reference), std::move(reference_wall), rebuilds);
+  pairs_ = std::move(pairs);
+  wall_pairs_ = std::move(wall_pairs);
+  refresh_pair_constants();  // and the thread buffers, as at the rebuild that made these lists
+}
+
+}  // namespace repose::engine
