@@ -4,6 +4,7 @@ add_library(repose_study
   aor_measure.cpp
   orthogonal_array.cpp
   aor_output.cpp
+  aor_checkpoint.cpp
   aor_test.cpp
   analysis.cpp
   analysis_report.cpp

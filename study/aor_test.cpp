@@ -6,6 +6,7 @@
 
 #include "engine/mass_model.hpp"
 #include "engine/time_step.hpp"
+#include "study/aor_checkpoint.hpp"
 #include "study/blowup_guard.hpp"
 #include "study/packing.hpp"
 
@@ -106,30 +107,48 @@ constexpr std::int64_t kStepsPerCancelPoll = 1024;
 
 class PhaseRunner {
  public:
+  // result: the run's findings so far, which a checkpoint records; wall_before_s: the wall time
+  // the run had taken before this process (a resumed run's), wall_start: when this process began.
   PhaseRunner(engine::World& world, const TestConfig& config, const AorOptions& options,
-              const BlowUpLimits& limits)
-      : world_(world), config_(config), options_(options), guard_(limits) {}
+              const BlowUpLimits& limits, const AorResult& result, double wall_before_s,
+              Clock::time_point wall_start)
+      : world_(world),
+        config_(config),
+        options_(options),
+        guard_(limits),
+        result_(result),
+        wall_before_s_(wall_before_s),
+        wall_start_(wall_start),
+        last_checkpoint_(wall_start),
+        resume_(options.resume) {}
 
   // Steps until done() holds at a check, or the phase has lasted limit_s of simulated time.
-  // Returns whether done() held.
+  // Returns whether done() held. A phase that options.resume stopped in continues from there.
   template <class Done, class Eta>
   bool run(AorPhase phase, double limit_s, Done done, Eta eta_sim_s) {
-    const double start = world_.time_s();
-    guard_.start_phase(world_, to_string(phase), phase != AorPhase::lift);  // lift: walls move
+    double start = world_.time_s();
+    std::int64_t first_step = 0;  // of the first check interval
+    if (resume_ && resume_->phase == phase) {
+      start = resume_->phase_start_s;
+      first_step = resume_->steps_into_check;
+      guard_.resume_phase(to_string(phase), resume_->guard);
+      resume_ = nullptr;
+    } else {
+      guard_.start_phase(world_, to_string(phase), phase != AorPhase::lift);  // lift: walls move
+    }
     const auto steps_per_check = std::max<std::int64_t>(
         1, static_cast<std::int64_t>(config_.solver.check_interval_s / world_.time_step_s()));
-    for (;;) {
+    for (;; first_step = 0) {
       if (options_.threads) {
         const auto useful = static_cast<int>(
             std::max<std::size_t>(1, world_.particle_count() / kParticlesPerThread));
         world_.set_threads(std::clamp(options_.threads(), 1, useful));
       }
       const auto wall_start = Clock::now();
-      for (std::int64_t s = 0; s < steps_per_check; ++s) {
+      for (std::int64_t s = first_step; s < steps_per_check; ++s) {
         // A check can take a minute of wall time on the finest runs: Ctrl-C is heeded sooner.
-        if (s % kStepsPerCancelPoll == kStepsPerCancelPoll - 1 && options_.cancelled &&
-            options_.cancelled()) {
-          throw RunCancelled();
+        if (s % kStepsPerCancelPoll == kStepsPerCancelPoll - 1 && cancelled()) {
+          stop(phase, start, s);
         }
         world_.step();
         if (options_.frame && options_.frame_every > 0 &&
@@ -138,7 +157,8 @@ class PhaseRunner {
         }
       }
       const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
-      const double steps_per_second = static_cast<double>(steps_per_check) / std::max(wall, 1e-9);
+      const double steps_per_second =
+          static_cast<double>(steps_per_check - first_step) / std::max(wall, 1e-9);
       const double elapsed = world_.time_s() - start;
       if (options_.progress) {
         const double sim_left = std::min(limit_s - elapsed, eta_sim_s());
@@ -146,18 +166,60 @@ class PhaseRunner {
         options_.progress({phase, world_.time_s(), world_.particle_count(), steps_per_second,
                            std::max(0.0, sim_left) / sim_per_wall, world_.threads()});
       }
-      if (options_.cancelled && options_.cancelled()) throw RunCancelled();
+      if (cancelled()) stop(phase, start, steps_per_check);
       guard_.check(world_);
       if (done()) return true;
       if (elapsed >= limit_s) return false;
+      if (options_.checkpoint && options_.checkpoint_every_s > 0 &&
+          seconds_since(last_checkpoint_) >= options_.checkpoint_every_s) {
+        options_.checkpoint(checkpoint(phase, start, 0));
+        last_checkpoint_ = Clock::now();
+      }
     }
   }
 
  private:
+  static double seconds_since(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  }
+  bool cancelled() const { return options_.cancelled && options_.cancelled(); }
+
+  // Where the run stands, steps_into_check steps into a check interval of the phase.
+  AorCheckpoint checkpoint(AorPhase phase, double phase_start_s,
+                           std::int64_t steps_into_check) const {
+    AorCheckpoint c;
+    c.seed = result_.seed;
+    c.phase = phase;
+    c.phase_start_s = phase_start_s;
+    c.steps_into_check = steps_into_check;
+    c.guard = guard_.phase_state();
+    c.settled = result_.settled;
+    c.lifted = result_.lifted;
+    c.settle_time_s = result_.settle_time_s;
+    c.lift_time_s = result_.lift_time_s;
+    c.sampled = result_.sampled;
+    c.particles_generated = result_.particles_generated;
+    c.wall_time_s = wall_before_s_ + seconds_since(wall_start_);
+    c.world_state = world_.save_state();
+    return c;
+  }
+
+  // The run is cancelled: its checkpoint, then RunCancelled.
+  [[noreturn]] void stop(AorPhase phase, double phase_start_s, std::int64_t steps_into_check) {
+    if (options_.checkpoint)
+      options_.checkpoint(checkpoint(phase, phase_start_s, steps_into_check));
+    throw RunCancelled();
+  }
+
   engine::World& world_;
   const TestConfig& config_;
   const AorOptions& options_;
   BlowUpGuard guard_;
+  const AorResult& result_;
+  double wall_before_s_;
+  Clock::time_point wall_start_;
+  Clock::time_point last_checkpoint_;
+  const AorCheckpoint* resume_;  // until its phase is reached
 };
 
 // The smallest disk of the size distribution on a plate, with the configuration's contact law
@@ -222,6 +284,12 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   check_time_step(config);
   AorResult result;
   result.seed = config.solver.seed;
+  const AorCheckpoint* resume = options.resume;
+  if (resume && resume->seed != result.seed) {
+    throw std::runtime_error("the checkpoint is of another run (seed " +
+                             std::to_string(resume->seed) + ", this run's is " +
+                             std::to_string(result.seed) + ")");
+  }
   if (options.progress) options.progress({AorPhase::fill, 0, 0, 0, 0});
 
   const double fill = config.test.fill_height();
@@ -245,7 +313,21 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   }
   engine::World& world = *maybe_world;
   result.time_step_s = world.time_step_s();
-  if (options.frame) options.frame(world);  // the filled cylinder, step 0
+  if (resume) {
+    try {
+      world.restore_state(resume->world_state);
+    } catch (const engine::DefinitionError& e) {
+      throw std::runtime_error(std::string("the checkpoint does not fit this run: ") + e.what());
+    }
+    result.settled = resume->settled;
+    result.lifted = resume->lifted;
+    result.settle_time_s = resume->settle_time_s;
+    result.lift_time_s = resume->lift_time_s;
+    result.sampled = resume->sampled;
+    result.particles_generated = resume->particles_generated;
+  } else if (options.frame) {
+    options.frame(world);  // the filled cylinder, step 0
+  }
 
   // The run's header: mass model and Bond numbers (at the PSD's ends and its target D50).
   for (double d : {config.psd.min_m, result.target.d50_m, config.psd.max_m}) {
@@ -266,6 +348,11 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
         << world.stability_limit_s() << " s; the shortest contact, " << t_c.duration_s
         << " s, takes " << t_c.duration_s / world.time_step_s() << " steps); " << deposit.size()
         << " disks deposited\n";
+    if (resume) {
+      log << "resumed from a checkpoint in the " << to_string(resume->phase)
+          << " phase at t = " << world.time_s() << " s (step " << world.step_count() << ", "
+          << resume->wall_time_s << " s of wall time before)\n";
+    }
   }
 
   // Blow-up limits: solver.blowup_speed, or 10 x the free-fall speed from the walls' top (at
@@ -281,30 +368,35 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   limits.max_height_m = 3 * wall_height + config.test.plate_width_m;
   limits.floor_height_m = -d_max;
   limits.gravity_m_s2 = g;
-  PhaseRunner runner(world, config, options, limits);
+  PhaseRunner runner(world, config, options, limits, result, resume ? resume->wall_time_s : 0.0,
+                     wall_start);
   const double rest_speed = config.solver.rest_speed_m_s;
   auto at_rest = [&world, rest_speed] { return world.observe().max_speed_m_s < rest_speed; };
   auto unknown = [] { return std::numeric_limits<double>::infinity(); };
-  result.settled =
-      runner.run(AorPhase::settle, config.solver.settle_time_limit_s, at_rest, unknown);
-  result.settle_time_s = world.time_s();
-  // Trim the settled fill to its height.
-  {
-    const engine::Particles& p = world.particles();
-    double top = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].y() + p.radius[i]);
-    if (top < fill) {
-      throw std::runtime_error("the settled deposit reaches only " + std::to_string(top * 1e3) +
-                               " mm, below the fill height of " + std::to_string(fill * 1e3) +
-                               " mm");
+  const AorPhase first = resume ? resume->phase : AorPhase::settle;
+  if (first == AorPhase::settle) {
+    result.settled =
+        runner.run(AorPhase::settle, config.solver.settle_time_limit_s, at_rest, unknown);
+    result.settle_time_s = world.time_s();
+    // Trim the settled fill to its height.
+    {
+      const engine::Particles& p = world.particles();
+      double top = 0;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        top = std::max(top, p.position[i].y() + p.radius[i]);
+      if (top < fill) {
+        throw std::runtime_error("the settled deposit reaches only " + std::to_string(top * 1e3) +
+                                 " mm, below the fill height of " + std::to_string(fill * 1e3) +
+                                 " mm");
+      }
+      world.remove_particles(
+          [&p, fill](std::size_t i) { return p.position[i].y() + p.radius[i] > fill; });
     }
-    world.remove_particles(
-        [&p, fill](std::size_t i) { return p.position[i].y() + p.radius[i] > fill; });
+    std::vector<double> diameters;
+    for (double r : world.particles().radius) diameters.push_back(2 * r);
+    result.sampled = summarize(diameters);
+    result.particles_generated = diameters.size();
   }
-  std::vector<double> diameters;
-  for (double r : world.particles().radius) diameters.push_back(2 * r);
-  result.sampled = summarize(diameters);
-  result.particles_generated = diameters.size();
   if (options.log) {
     *options.log << "PSD " << to_string(config.psd.kind) << " ("
                  << to_string(config.psd.effective_basis()) << " basis) " << config.psd.min_m * 1e6
@@ -318,25 +410,28 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   }
 
   // Lift both cylinder walls (walls 1 and 2).
-  const double speed = config.test.lift_speed_m_s;
-  world.set_wall_velocity(1, engine::Vec(0, speed));
-  world.set_wall_velocity(2, engine::Vec(0, speed));
-  auto powder_top = [&world] {
-    double top = 0;
-    const auto& p = world.particles();
-    for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].y() + p.radius[i]);
-    return top;
-  };
-  auto clearance_left = [&] { return powder_top() + d_max - world.walls()[1].a.y(); };
-  const double lift_limit = config.solver.lift_time_limit_s > 0
-                                ? config.solver.lift_time_limit_s
-                                : 2 * config.test.cylinder_height_m / speed;
-  result.lifted = runner.run(
-      AorPhase::lift, lift_limit, [&] { return clearance_left() < 0; },
-      [&] { return std::max(0.0, clearance_left()) / speed; });
-  world.set_wall_velocity(1, engine::Vec(0, 0));
-  world.set_wall_velocity(2, engine::Vec(0, 0));
-  result.lift_time_s = world.time_s() - result.settle_time_s;
+  if (first != AorPhase::rest) {
+    const double speed = config.test.lift_speed_m_s;
+    world.set_wall_velocity(1, engine::Vec(0, speed));
+    world.set_wall_velocity(2, engine::Vec(0, speed));
+    auto powder_top = [&world] {
+      double top = 0;
+      const auto& p = world.particles();
+      for (std::size_t i = 0; i < p.size(); ++i)
+        top = std::max(top, p.position[i].y() + p.radius[i]);
+      return top;
+    };
+    auto clearance_left = [&] { return powder_top() + d_max - world.walls()[1].a.y(); };
+    const double lift_limit = config.solver.lift_time_limit_s > 0
+                                  ? config.solver.lift_time_limit_s
+                                  : 2 * config.test.cylinder_height_m / speed;
+    result.lifted = runner.run(
+        AorPhase::lift, lift_limit, [&] { return clearance_left() < 0; },
+        [&] { return std::max(0.0, clearance_left()) / speed; });
+    world.set_wall_velocity(1, engine::Vec(0, 0));
+    world.set_wall_velocity(2, engine::Vec(0, 0));
+    result.lift_time_s = world.time_s() - result.settle_time_s;
+  }
 
   result.at_rest = runner.run(AorPhase::rest, config.solver.rest_time_limit_s, at_rest, unknown);
   result.rest_time_s = world.time_s() - result.settle_time_s - result.lift_time_s;
@@ -354,7 +449,8 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   result.particles_retained = p.size();
   result.steps = world.step_count();
   result.simulated_time_s = world.time_s();
-  result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  result.wall_time_s = (resume ? resume->wall_time_s : 0.0) +
+                       std::chrono::duration<double>(Clock::now() - wall_start).count();
   return result;
 }
 

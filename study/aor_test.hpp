@@ -40,6 +40,8 @@ struct AorProgress {
   int threads = 1;     // threads the world steps on now
 };
 
+struct AorCheckpoint;  // aor_checkpoint.hpp
+
 struct AorOptions {
   std::function<void(const AorProgress&)> progress;  // called every check interval
   std::function<void(const engine::World&)> frame;   // called every frame_every steps
@@ -50,6 +52,13 @@ struct AorOptions {
   // Polled every check interval: the threads the run may use now (unset: 1). The engine's results
   // do not depend on it; a world gets at most one thread per kParticlesPerThread disks.
   std::function<int()> threads;
+  // Checkpoints (aor_checkpoint.hpp): checkpoint hears where the run stands every
+  // checkpoint_every_s of wall time (at a check interval's end; 0: never) and when the run is
+  // cancelled, just before RunCancelled. A run given resume, a checkpoint of the same
+  // configuration, continues from it: its result is bit-identical to the uninterrupted run's.
+  std::function<void(const AorCheckpoint&)> checkpoint;
+  double checkpoint_every_s = 0;
+  const AorCheckpoint* resume = nullptr;
 };
 
 // Below this many disks per thread, the per-step synchronisation costs more than it saves.
@@ -106,8 +115,9 @@ AorCostEstimate estimate_cost(const TestConfig& config);
 // by fewer than solver.min_steps_per_contact steps: ConfigError naming the key to change.
 void check_time_step(const TestConfig& config);
 
-// Runs the whole test. Throws ConfigError for a configuration the engine refuses (for example a
-// time step above the stability limit).
+// Runs the whole test (or its rest, from options.resume). Throws ConfigError for a configuration
+// the engine refuses (for example a time step above the stability limit), std::runtime_error for
+// a checkpoint of another run.
 AorResult run_aor_test(const TestConfig& config, const AorOptions& options = {});
 
 }  // namespace repose::study

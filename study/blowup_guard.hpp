@@ -40,6 +40,17 @@ class BlowUpGuard {
 
   // Starts a phase; with no_input the energy test applies until the next phase.
   void start_phase(const engine::World& world, const char* phase, bool no_input);
+  // What start_phase set, for a checkpoint, and a phase resumed from one.
+  struct PhaseState {
+    bool energy_test = false;
+    double budget_j = 0;  // J: the energy available when the phase started
+  };
+  PhaseState phase_state() const { return {energy_test_, budget_j_}; }
+  void resume_phase(const char* phase, const PhaseState& state) {
+    phase_ = phase;
+    energy_test_ = state.energy_test;
+    budget_j_ = state.budget_j;
+  }
 
   // Throws SimulationBlowUp naming the phase, the step, the time and the particle (by id).
   void check(const engine::World& world) const;

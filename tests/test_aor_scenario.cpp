@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "study/aor_checkpoint.hpp"
 #include "study/aor_test.hpp"
 
 namespace repose::test {
@@ -95,6 +96,96 @@ TEST(AorScenario, SameSeedSameResultBitForBit) {
   const study::AorResult other =
       study::run_aor_test(scaled({{"solver.seed", "6"}, {"solver.rest_time_limit", "0.2"}}));
   EXPECT_NE(other.heap.aor_mean_deg, a.heap.aor_mean_deg);
+}
+
+void expect_same_run(const study::AorResult& a, const study::AorResult& b,
+                     const std::string& what) {
+  ASSERT_EQ(a.position.size(), b.position.size()) << what;
+  for (std::size_t i = 0; i < a.position.size(); ++i) {
+    ASSERT_EQ(a.position[i].x(), b.position[i].x()) << what << ", disk " << i;
+    ASSERT_EQ(a.position[i].y(), b.position[i].y()) << what << ", disk " << i;
+  }
+  EXPECT_EQ(a.heap.aor_mean_deg, b.heap.aor_mean_deg) << what;
+  EXPECT_EQ(a.steps, b.steps) << what;
+  EXPECT_EQ(a.settle_time_s, b.settle_time_s) << what;
+  EXPECT_EQ(a.lift_time_s, b.lift_time_s) << what;
+  EXPECT_EQ(a.rest_time_s, b.rest_time_s) << what;
+  EXPECT_EQ(a.settled, b.settled) << what;
+  EXPECT_EQ(a.lifted, b.lifted) << what;
+  EXPECT_EQ(a.at_rest, b.at_rest) << what;
+  EXPECT_EQ(a.particles_generated, b.particles_generated) << what;
+  EXPECT_EQ(a.particles_retained, b.particles_retained) << what;
+  EXPECT_EQ(a.sampled.d50_m, b.sampled.d50_m) << what;
+}
+
+// A run stopped by Ctrl-C leaves a checkpoint; resumed from it (through its bytes, as a file
+// would carry it) the run ends exactly as the uninterrupted run: stopped in each phase, within a
+// check interval (at a poll of the cancel flag) and at a check, and from a periodic checkpoint.
+TEST(AorScenario, ARunResumedFromItsCheckpointEndsBitForBitAsTheUninterruptedRun) {
+  // Check intervals of 0.01 s: about 3,800 steps, so that a stop can fall within one.
+  const study::TestConfig c = scaled(
+      {{"solver.seed", "5"}, {"solver.rest_time_limit", "0.2"}, {"solver.check_interval", "0.01"}});
+  const study::AorResult reference = study::run_aor_test(c);
+  ASSERT_TRUE(reference.heap.ok) << reference.heap.problem;
+  const auto steps_per_check = static_cast<std::int64_t>(0.01 / reference.time_step_s);
+  ASSERT_GT(steps_per_check, 2048);
+
+  auto resumed_from = [&c](const std::string& bytes) {
+    const study::AorCheckpoint checkpoint = study::parse_checkpoint(bytes);
+    study::AorOptions o;
+    o.resume = &checkpoint;
+    return study::run_aor_test(c, o);
+  };
+  // Stopped once `steps` steps have passed since the phase was first reported (or the run began).
+  struct Stop {
+    study::AorPhase phase;
+    std::int64_t steps;
+  };
+  for (const Stop stop : {Stop{study::AorPhase::settle, 1500}, Stop{study::AorPhase::lift, 100},
+                          Stop{study::AorPhase::lift, 3000}, Stop{study::AorPhase::rest, 1500}}) {
+    const std::string what = std::string("stopped in ") + study::to_string(stop.phase) + " after " +
+                             std::to_string(stop.steps) + " steps";
+    study::AorOptions o;
+    std::int64_t steps = 0;
+    bool in_phase = stop.phase == study::AorPhase::settle;
+    o.frame_every = 1;
+    o.frame = [&](const engine::World&) { steps += in_phase ? 1 : 0; };
+    o.progress = [&](const study::AorProgress& p) { in_phase = in_phase || p.phase == stop.phase; };
+    o.cancelled = [&] { return steps >= stop.steps; };
+    std::string bytes;
+    o.checkpoint = [&bytes](const study::AorCheckpoint& k) { bytes = study::checkpoint_bytes(k); };
+    EXPECT_THROW(study::run_aor_test(c, o), study::RunCancelled) << what;
+    ASSERT_FALSE(bytes.empty()) << what << ": no checkpoint";
+    const study::AorCheckpoint k = study::parse_checkpoint(bytes);
+    EXPECT_EQ(k.phase, stop.phase) << what;
+    if (stop.steps > 0) {
+      EXPECT_GT(k.steps_into_check, 0) << what << ": stopped within a check interval";
+    } else {
+      EXPECT_EQ(k.steps_into_check, steps_per_check) << what << ": stopped at a check";
+    }
+    EXPECT_GT(k.wall_time_s, 0) << what;
+    EXPECT_EQ(study::checkpoint_bytes(k), bytes) << what << ": the bytes read back differ";
+    expect_same_run(reference, resumed_from(bytes), what);
+  }
+
+  // Periodic checkpoints (here at every check): the sixth one taken in the lift.
+  study::AorOptions o;
+  o.checkpoint_every_s = 1e-9;
+  std::vector<std::string> lift_checkpoints;
+  o.checkpoint = [&](const study::AorCheckpoint& k) {
+    if (k.phase == study::AorPhase::lift) lift_checkpoints.push_back(study::checkpoint_bytes(k));
+  };
+  expect_same_run(reference, study::run_aor_test(c, o), "taking checkpoints");
+  ASSERT_GT(lift_checkpoints.size(), 6u);
+  EXPECT_EQ(study::parse_checkpoint(lift_checkpoints[5]).steps_into_check, 0);
+  expect_same_run(reference, resumed_from(lift_checkpoints[5]), "from a periodic checkpoint");
+
+  // Another run's checkpoint is refused.
+  const study::TestConfig other = scaled({{"solver.seed", "6"}, {"solver.rest_time_limit", "0.2"}});
+  const study::AorCheckpoint foreign = study::parse_checkpoint(lift_checkpoints[5]);
+  study::AorOptions wrong;
+  wrong.resume = &foreign;
+  EXPECT_THROW(study::run_aor_test(other, wrong), std::runtime_error);
 }
 
 // Ctrl-C must not wait for the next rest check, which can be a minute of wall time on the
