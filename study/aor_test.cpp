@@ -286,7 +286,7 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   result.seed = config.solver.seed;
   const AorCheckpoint* resume = options.resume;
   if (resume && resume->seed != result.seed) {
-    throw std::runtime_error("the checkpoint is of another run (seed " +
+    throw CheckpointMismatch("the checkpoint is of another run (seed " +
                              std::to_string(resume->seed) + ", this run's is " +
                              std::to_string(result.seed) + ")");
   }
@@ -317,7 +317,7 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
     try {
       world.restore_state(resume->world_state);
     } catch (const engine::DefinitionError& e) {
-      throw std::runtime_error(std::string("the checkpoint does not fit this run: ") + e.what());
+      throw CheckpointMismatch(std::string("the checkpoint does not fit this run: ") + e.what());
     }
     result.settled = resume->settled;
     result.lifted = resume->lifted;

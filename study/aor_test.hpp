@@ -68,6 +68,11 @@ struct RunCancelled : std::runtime_error {
   RunCancelled() : std::runtime_error("the run was cancelled") {}
 };
 
+// AorOptions::resume is a checkpoint of another run (another seed or world).
+struct CheckpointMismatch : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 struct BondNumber {
   double diameter_m;
   double bond;  // van der Waals at contact between two equal particles / weight
@@ -116,7 +121,7 @@ AorCostEstimate estimate_cost(const TestConfig& config);
 void check_time_step(const TestConfig& config);
 
 // Runs the whole test (or its rest, from options.resume). Throws ConfigError for a configuration
-// the engine refuses (for example a time step above the stability limit), std::runtime_error for
+// the engine refuses (for example a time step above the stability limit), CheckpointMismatch for
 // a checkpoint of another run.
 AorResult run_aor_test(const TestConfig& config, const AorOptions& options = {});
 

@@ -111,6 +111,7 @@ struct RunRequest {
   std::string out_dir;
   bool dry_run = false, quiet = false;
   std::string shard;
+  double checkpoint_every_s = kDefaultCheckpointEvery_s;
 };
 
 using StudyRunner = std::function<StudyRunSummary(const StudyDesign&, const StudyRunOptions&)>;
@@ -129,6 +130,7 @@ int run_loaded_design(StudyDesign design, const RunRequest& request, const Study
   options.out_dir = request.out_dir;
   options.jobs = request.jobs;
   options.quiet = request.quiet;
+  options.checkpoint_every_s = request.checkpoint_every_s;
   options.interrupt = &g_interrupt;
   options.shard = shard_k;
   options.shards = shard_n;
@@ -430,7 +432,7 @@ int main(int argc, char** argv) {
   app.footer(
       "Exit codes: 0 success, 1 a run failed (nothing that looks like a result is written) or "
       "results could not be written, "
-      "2 bad input (file, key or option), 130 interrupted (finished jobs are kept).");
+      "2 bad input (file, key or option), 130 interrupted (finished jobs are kept, running ones checkpointed).");
   app.require_subcommand(1);
 
   CLI::App* aor = app.add_subcommand("aor", "Run one cylinder-lift angle-of-repose test");
@@ -476,6 +478,12 @@ int main(int argc, char** argv) {
   run->add_option("--shard", shard,
                   "K/N: run only shard K of N (jobs balanced by estimated cost) into its own "
                   "directory (default results/<name>_shard_K_of_N); combine with repose merge");
+  double checkpoint_every = kDefaultCheckpointEvery_s;
+  run->add_option("--checkpoint-every", checkpoint_every,
+                  "seconds of wall time between checkpoints of a running job (runs/<job>"
+                  ".checkpoint, also written on Ctrl-C; running again resumes from it); 0: none")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
 
   CLI::App* merge = app.add_subcommand(
       "merge", "Assemble the shards of a study (repose run --shard K/N) and analyse it");
@@ -572,7 +580,8 @@ int main(int argc, char** argv) {
       return run_aor(config_path, sets, seed, out_dir, vtk_every, aor_threads, quiet);
     }
     if (run->parsed()) {
-      return run_design({design_path, jobs, replicates, study_out, dry_run, study_quiet, shard});
+      return run_design({design_path, jobs, replicates, study_out, dry_run, study_quiet, shard,
+                         checkpoint_every});
     }
     if (merge->parsed()) {
       return run_merge(merge_design, merge_dirs, merge_out);

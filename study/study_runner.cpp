@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "study/aor_checkpoint.hpp"
 #include "study/aor_output.hpp"
 #include "study/aor_test.hpp"
 #include "study/atomic_file.hpp"
@@ -149,27 +150,41 @@ std::string job_progress(const AorProgress& p) {
 JobOutcome run_job(const StudyDesign& d, std::size_t run, std::size_t replicate,
                    const std::function<bool()>& cancelled,
                    const std::function<void(const std::string&)>& on_phase,
-                   const std::function<int()>& threads) {
+                   const std::function<int()>& threads, const JobCheckpoints& checkpoints) {
   const TestConfig config = d.run_config(run, replicate);
   AorOptions aor;
   aor.cancelled = cancelled;
   aor.threads = threads;
+  aor.checkpoint = checkpoints.save;
+  aor.checkpoint_every_s = checkpoints.every_s;
+  aor.resume = checkpoints.resume;
   if (on_phase) aor.progress = [&on_phase](const AorProgress& p) { on_phase(job_progress(p)); };
   const auto job_start = Clock::now();
   JobOutcome outcome;
   std::string failure;
   std::vector<std::pair<std::string, std::string>> fields;
+  double wall_before_s = aor.resume ? aor.resume->wall_time_s : 0.0;
   try {
-    const AorResult result = run_aor_test(config, aor);
-    if (!result.heap.ok) failure = "the heap could not be measured: " + result.heap.problem;
-    fields = result_fields(result, config);
+    std::optional<AorResult> result;
+    try {
+      result = run_aor_test(config, aor);
+    } catch (const CheckpointMismatch& e) {
+      std::fprintf(stderr, "warning: %s: ignoring its checkpoint (%s); the run starts again\n",
+                   job_name(run, replicate).c_str(), e.what());
+      aor.resume = nullptr;
+      wall_before_s = 0;
+      result = run_aor_test(config, aor);
+    }
+    if (!result->heap.ok) failure = "the heap could not be measured: " + result->heap.problem;
+    fields = result_fields(*result, config);
   } catch (const RunCancelled&) {
     outcome.cancelled = true;
     return outcome;
   } catch (const std::exception& e) {
     failure = e.what();
   }
-  outcome.wall_time_s = std::chrono::duration<double>(Clock::now() - job_start).count();
+  outcome.wall_time_s =
+      wall_before_s + std::chrono::duration<double>(Clock::now() - job_start).count();
   std::string row = std::to_string(run + 1) + "," + std::to_string(replicate + 1) + "," +
                     std::to_string(config.solver.seed);
   const std::vector<std::size_t> levels = d.run_levels(run);
@@ -231,9 +246,14 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
     }
   }
   if (sharded) write_file_atomically((dir / "shard.txt").string(), shard_text);
-  // Temporary files of jobs interrupted while being written.
+  // Temporary files of jobs interrupted while being written, and checkpoints of finished jobs
+  // (killed between writing the result and removing the checkpoint).
   for (const auto& entry : fs::directory_iterator(runs_dir)) {
-    if (entry.path().filename().string().find(".tmp") != std::string::npos) fs::remove(entry);
+    const fs::path& path = entry.path();
+    if (path.filename().string().find(".tmp") != std::string::npos) fs::remove(entry);
+    if (path.extension() == ".checkpoint" && fs::exists(fs::path(path).replace_extension(".csv"))) {
+      fs::remove(entry);
+    }
   }
   // The study's description, written when it is new or changed (a resume writes nothing here).
   auto describe = [](const fs::path& path, const std::string& text) {
@@ -334,12 +354,49 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
     if (next.load() < pending.size()) return 1;
     return std::max(1, static_cast<int>(cores) / std::max(1, jobs_running.load()));
   };
+  // A job's checkpoint: read when the job starts (one that cannot be read is reported and the job
+  // starts again), written atomically while it runs, removed once its result is written.
+  auto checkpoint_path = [&runs_dir](const JobQueue::Job& job) {
+    return (runs_dir / (job_name(job.run, job.replicate) + ".checkpoint")).string();
+  };
+  auto read_checkpoint = [&](const JobQueue::Job& job) -> std::optional<AorCheckpoint> {
+    const std::string path = checkpoint_path(job);
+    if (!fs::exists(path)) return std::nullopt;
+    try {
+      AorCheckpoint c = parse_checkpoint(read_file(path));
+      if (!options.quiet) {
+        std::fprintf(stderr, "%s resumes from its checkpoint: %s phase, %.0f s of wall time done\n",
+                     job_name(job.run, job.replicate).c_str(), to_string(c.phase), c.wall_time_s);
+      }
+      return c;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "warning: ignoring %s (%s); the run starts again\n", path.c_str(),
+                   e.what());
+      return std::nullopt;
+    }
+  };
   auto worker = [&] {
     while (const std::optional<JobQueue::Job> job = take()) {
       const std::size_t k = job->index;
+      const std::optional<AorCheckpoint> resume = read_checkpoint(*job);
       {
         std::lock_guard<std::mutex> lock(status_mutex);
-        status[k].started = Clock::now();
+        // A resumed job counts the wall time it had run before (for the time left).
+        status[k].started =
+            Clock::now() - std::chrono::duration_cast<Clock::duration>(
+                               std::chrono::duration<double>(resume ? resume->wall_time_s : 0.0));
+      }
+      JobCheckpoints checkpoints;
+      checkpoints.resume = resume ? &*resume : nullptr;
+      if (options.checkpoint_every_s > 0) {
+        checkpoints.every_s = options.checkpoint_every_s;
+        checkpoints.save = [&, path = checkpoint_path(*job)](const AorCheckpoint& c) {
+          try {
+            write_file_atomically(path, checkpoint_bytes(c));
+          } catch (const std::exception& e) {  // the run goes on; only its checkpoint is lost
+            std::fprintf(stderr, "warning: %s\n", e.what());
+          }
+        };
       }
       ++jobs_running;
       const JobOutcome outcome = run_job(
@@ -348,10 +405,12 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
             std::lock_guard<std::mutex> lock(status_mutex);
             status[k].phase = phase;
           },
-          remote ? std::function<int()>{} : threads_per_job);
+          remote ? std::function<int()>{} : threads_per_job, checkpoints);
       --jobs_running;
       record(k, outcome, 0);
       if (outcome.cancelled) return;
+      std::error_code ignored;
+      fs::remove(checkpoint_path(*job), ignored);
     }
   };
 

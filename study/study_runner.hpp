@@ -19,20 +19,31 @@
 
 namespace repose::study {
 
-// One job's outcome: its runs.csv row (without the header, ending in a newline) and wall time.
+// One job's outcome: its runs.csv row (without the header, ending in a newline) and wall time
+// (including the wall time before the checkpoint it resumed from).
 struct JobOutcome {
   std::string row;
   double wall_time_s = 0;
   bool cancelled = false;  // stopped by the interrupt: nothing to record
 };
 
+// A job's checkpoints (aor_checkpoint.hpp): the one it resumes from (null: none), where new ones
+// go (empty: nowhere) and how often (wall seconds; 0: only when the job is cancelled).
+struct JobCheckpoints {
+  const AorCheckpoint* resume = nullptr;
+  std::function<void(const AorCheckpoint&)> save;
+  double every_s = 0;
+};
+
 // Runs job (run, replicate) of the design. A simulation that fails gives a row with status
 // "failed" and the reason; on_phase (may be empty) hears the AOR test's phases; threads (may be
-// empty: one) says how many threads the run may use now (AorOptions::threads).
+// empty: one) says how many threads the run may use now (AorOptions::threads). A checkpoint that
+// does not fit the job is ignored (with a warning on stderr) and the job starts again.
 JobOutcome run_job(const StudyDesign& design, std::size_t run, std::size_t replicate,
                    const std::function<bool()>& cancelled,
                    const std::function<void(const std::string& phase)>& on_phase,
-                   const std::function<int()>& threads = {});
+                   const std::function<int()>& threads = {},
+                   const JobCheckpoints& checkpoints = {});
 
 // A running job's status in the progress line: its phase, the wall time left in the phase (~ for
 // the lift, < an upper bound for settle and rest) and its threads when more than one, e.g.
@@ -65,6 +76,8 @@ class RemoteWorkers {
   virtual bool done() const = 0;  // every remote worker has stopped asking for jobs
 };
 
+inline constexpr double kDefaultCheckpointEvery_s = 600;
+
 struct StudyRunOptions {
   std::string out_dir;  // default results/<study name>
   unsigned jobs = 0;    // cores to use: parallel jobs, and threads for the last ones; 0: all
@@ -73,6 +86,10 @@ struct StudyRunOptions {
   // --shard K/N: run only shard K (1-based) of N, into its own directory (shard.txt says which).
   std::size_t shard = 0, shards = 0;  // 0: the whole study
   RemoteWorkers* remote = nullptr;    // MPI ranks sharing the jobs; null: this process only
+  // A running job's checkpoint, DIR/runs/<job>.checkpoint, is written every this many seconds of
+  // wall time and when the study is interrupted (0: never); a job that has one resumes from it.
+  // Local jobs only (not those of MPI ranks).
+  double checkpoint_every_s = kDefaultCheckpointEvery_s;
 };
 
 struct StudyRunSummary {

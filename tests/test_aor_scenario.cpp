@@ -185,7 +185,7 @@ TEST(AorScenario, ARunResumedFromItsCheckpointEndsBitForBitAsTheUninterruptedRun
   const study::AorCheckpoint foreign = study::parse_checkpoint(lift_checkpoints[5]);
   study::AorOptions wrong;
   wrong.resume = &foreign;
-  EXPECT_THROW(study::run_aor_test(other, wrong), std::runtime_error);
+  EXPECT_THROW(study::run_aor_test(other, wrong), study::CheckpointMismatch);
 }
 
 // Ctrl-C must not wait for the next rest check, which can be a minute of wall time on the
