@@ -4,6 +4,8 @@
 // by its length. Doubles are copied as stored, so a restored world continues bit for bit. What the
 // state determines (the per-pair constants, the thread buffers) is recomputed on restore, exactly
 // as the last rebuild computed it.
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <type_traits>
 
@@ -123,8 +125,11 @@ NeighborList read_list(StateReader& r, const char* what, std::size_t rows, std::
       list.offsets.back() != list.partner.size() || list.history.size() != list.partner.size()) {
     StateReader::fail(name + ": rows do not match the particles");
   }
+  // Rising offsets, ending at the entry count: every row lies within the entries.
+  if (!std::is_sorted(list.offsets.begin(), list.offsets.end())) {
+    StateReader::fail(name + ": rows out of order");
+  }
   for (std::size_t i = 0; i < rows; ++i) {
-    if (list.offsets[i] > list.offsets[i + 1]) StateReader::fail(name + ": rows out of order");
     for (std::uint32_t e = list.offsets[i]; e < list.offsets[i + 1]; ++e) {
       const std::uint32_t j = list.partner[e];
       const bool sorted = e == list.offsets[i] || list.partner[e - 1] < j;
@@ -207,6 +212,20 @@ void World::restore_state(std::string_view bytes) {
         p.id.size(), p.force.size(), p.torque.size(), p.contact_force.size()}) {
     if (size != n) StateReader::fail("particle arrays of different lengths");
   }
+  // Values no world can hold (a damaged file): refused rather than stepped.
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool finite = p.position[i].allFinite() && p.velocity[i].allFinite() &&
+                        std::isfinite(p.angle[i]) && std::isfinite(p.angular_velocity[i]) &&
+                        p.force[i].allFinite() && std::isfinite(p.torque[i]);
+    const bool positive = p.radius[i] > 0 && p.mass[i] > 0 && p.inertia[i] > 0 &&
+                          p.inverse_mass[i] > 0 && p.inverse_inertia[i] > 0 &&
+                          std::isfinite(p.radius[i]) && std::isfinite(p.inverse_mass[i]) &&
+                          std::isfinite(p.inverse_inertia[i]);
+    if (!finite || !positive) {
+      StateReader::fail("particle " + std::to_string(i) +
+                        " has a non-finite or non-positive value");
+    }
+  }
   if (r.value<std::uint64_t>() != walls_.size()) {
     StateReader::fail("saved with another number of walls: another definition");
   }
@@ -215,6 +234,10 @@ void World::restore_state(std::string_view bytes) {
     wall.a = r.vec();
     wall.b = r.vec();
     wall.velocity = r.vec();
+    if (!wall.a.allFinite() || !wall.b.allFinite() || !wall.velocity.allFinite() ||
+        wall.a == wall.b) {
+      StateReader::fail("wall '" + wall.name + "' has non-finite or coincident end points");
+    }
   }
   std::vector<Vec> wall_force = r.array<Vec>("wall force");
   const auto rebuilds = r.value<std::int64_t>();

@@ -1,4 +1,4 @@
-# Fuzz targets for the input readers (one per file kind). With -DREPOSE_FUZZ=ON (clang) they are
+# Fuzz targets for the input readers (one per file kind, checkpoints included). With -DREPOSE_FUZZ=ON (clang) they are
 # libFuzzer binaries, run by scripts/fuzz.sh; otherwise each is built with a replay driver and
 # ctest replays the seeds and the regression corpus (tests/fuzz_corpus/<target>/) through it.
 set(corpus ${PROJECT_SOURCE_DIR}/tests/fuzz_corpus)
@@ -9,8 +9,9 @@ set(seeds_design ${corpus}/design ${PROJECT_SOURCE_DIR}/designs/pa3200_l8.toml
     ${PROJECT_SOURCE_DIR}/designs/quickstart.toml)
 set(seeds_array_csv ${corpus}/array_csv)
 set(seeds_responses ${corpus}/responses ${PROJECT_SOURCE_DIR}/designs/pa3200_table8.csv)
+set(seeds_checkpoint ${corpus}/checkpoint)
 
-foreach(target config design array_csv responses)
+foreach(target config design array_csv responses checkpoint)
   if(REPOSE_FUZZ)
     add_executable(fuzz_${target} fuzz_${target}.cpp)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

@@ -15,9 +15,10 @@ declare -A seeds=(
   [design]="designs/pa3200_l8.toml designs/quickstart.toml"
   [array_csv]=""
   [responses]="designs/pa3200_table8.csv"
+  [checkpoint]=""
 )
 status=0
-for target in config design array_csv responses; do
+for target in config design array_csv responses checkpoint; do
   corpus=build-fuzz/corpus/$target
   mkdir -p "$corpus"
   cp tests/fuzz_corpus/$target/* "$corpus"/
