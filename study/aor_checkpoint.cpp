@@ -77,6 +77,17 @@ class HeaderReader {
 
 }  // namespace
 
+std::string configuration_fingerprint(const TestConfig& config) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : to_toml(config, "")) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char hex[32];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
 std::string checkpoint_bytes(const AorCheckpoint& c) {
   std::string out(kFirstLine);
   auto line = [&out](const char* key, const std::string& value) {
@@ -85,6 +96,7 @@ std::string checkpoint_bytes(const AorCheckpoint& c) {
     out += value;
     out += '\n';
   };
+  line("configuration", c.configuration);
   line("seed", std::to_string(c.seed));
   line("phase", to_string(c.phase));
   line("phase_start_s", exact(c.phase_start_s));
@@ -113,6 +125,7 @@ AorCheckpoint parse_checkpoint(std::string_view bytes) {
   }
   HeaderReader r(bytes.substr(kFirstLine.size()));
   AorCheckpoint c;
+  c.configuration = r.text("configuration");
   c.seed = static_cast<unsigned long>(r.whole("seed"));
   c.phase = phase_named(r.text("phase"));
   c.phase_start_s = r.real("phase_start_s");

@@ -20,7 +20,8 @@
 namespace repose::study {
 
 struct AorCheckpoint {
-  unsigned long seed = 0;             // the run's seed (a check that it is this run's)
+  std::string configuration;          // configuration_fingerprint of the run's configuration
+  unsigned long seed = 0;             // the run's seed
   AorPhase phase = AorPhase::settle;  // settle, lift or rest
   double phase_start_s = 0;           // simulated time at which the phase began
   std::int64_t steps_into_check = 0;  // steps of the current check interval already taken
@@ -34,6 +35,10 @@ struct AorCheckpoint {
   double wall_time_s = 0;   // wall time the run had taken when the checkpoint was taken
   std::string world_state;  // engine::World::save_state
 };
+
+// Identifies a run's configuration (every key, resolved): a checkpoint resumes only the run of the
+// same configuration. 16 hexadecimal digits (FNV-1a of to_toml).
+std::string configuration_fingerprint(const TestConfig& config);
 
 std::string checkpoint_bytes(const AorCheckpoint& checkpoint);
 // Throws std::runtime_error saying what is wrong (not a checkpoint, another version, truncated).

@@ -110,13 +110,14 @@ class PhaseRunner {
   // result: the run's findings so far, which a checkpoint records; wall_before_s: the wall time
   // the run had taken before this process (a resumed run's), wall_start: when this process began.
   PhaseRunner(engine::World& world, const TestConfig& config, const AorOptions& options,
-              const BlowUpLimits& limits, const AorResult& result, double wall_before_s,
-              Clock::time_point wall_start)
+              const BlowUpLimits& limits, const AorResult& result, std::string configuration,
+              double wall_before_s, Clock::time_point wall_start)
       : world_(world),
         config_(config),
         options_(options),
         guard_(limits),
         result_(result),
+        configuration_(std::move(configuration)),
         wall_before_s_(wall_before_s),
         wall_start_(wall_start),
         last_checkpoint_(wall_start),
@@ -188,6 +189,7 @@ class PhaseRunner {
   AorCheckpoint checkpoint(AorPhase phase, double phase_start_s,
                            std::int64_t steps_into_check) const {
     AorCheckpoint c;
+    c.configuration = configuration_;
     c.seed = result_.seed;
     c.phase = phase;
     c.phase_start_s = phase_start_s;
@@ -216,6 +218,7 @@ class PhaseRunner {
   const AorOptions& options_;
   BlowUpGuard guard_;
   const AorResult& result_;
+  std::string configuration_;
   double wall_before_s_;
   Clock::time_point wall_start_;
   Clock::time_point last_checkpoint_;
@@ -285,6 +288,11 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   AorResult result;
   result.seed = config.solver.seed;
   const AorCheckpoint* resume = options.resume;
+  const std::string configuration = configuration_fingerprint(config);
+  if (resume && resume->configuration != configuration) {
+    throw CheckpointMismatch("the checkpoint is of another configuration (fingerprint " +
+                             resume->configuration + ", this run's is " + configuration + ")");
+  }
   if (resume && resume->seed != result.seed) {
     throw CheckpointMismatch("the checkpoint is of another run (seed " +
                              std::to_string(resume->seed) + ", this run's is " +
@@ -368,8 +376,8 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   limits.max_height_m = 3 * wall_height + config.test.plate_width_m;
   limits.floor_height_m = -d_max;
   limits.gravity_m_s2 = g;
-  PhaseRunner runner(world, config, options, limits, result, resume ? resume->wall_time_s : 0.0,
-                     wall_start);
+  PhaseRunner runner(world, config, options, limits, result, configuration,
+                     resume ? resume->wall_time_s : 0.0, wall_start);
   const double rest_speed = config.solver.rest_speed_m_s;
   auto at_rest = [&world, rest_speed] { return world.observe().max_speed_m_s < rest_speed; };
   auto unknown = [] { return std::numeric_limits<double>::infinity(); };

@@ -432,7 +432,8 @@ int main(int argc, char** argv) {
   app.footer(
       "Exit codes: 0 success, 1 a run failed (nothing that looks like a result is written) or "
       "results could not be written, "
-      "2 bad input (file, key or option), 130 interrupted (finished jobs are kept, running ones checkpointed).");
+      "2 bad input (file, key or option), 130 interrupted (finished jobs are kept, running ones "
+      "checkpointed).");
   app.require_subcommand(1);
 
   CLI::App* aor = app.add_subcommand("aor", "Run one cylinder-lift angle-of-repose test");

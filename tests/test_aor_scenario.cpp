@@ -186,6 +186,12 @@ TEST(AorScenario, ARunResumedFromItsCheckpointEndsBitForBitAsTheUninterruptedRun
   study::AorOptions wrong;
   wrong.resume = &foreign;
   EXPECT_THROW(study::run_aor_test(other, wrong), study::CheckpointMismatch);
+  const study::TestConfig other_friction = scaled({{"solver.seed", "5"},
+                                                   {"solver.rest_time_limit", "0.2"},
+                                                   {"solver.check_interval", "0.01"},
+                                                   {"material.friction", "0.41"}});
+  EXPECT_THROW(study::run_aor_test(other_friction, wrong), study::CheckpointMismatch)
+      << "same seed, another friction";
 }
 
 // Ctrl-C must not wait for the next rest check, which can be a minute of wall time on the
