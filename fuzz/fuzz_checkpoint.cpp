@@ -45,6 +45,8 @@ void write_seed(const char* path) {
   repose::study::AorCheckpoint c;
   c.configuration = "0123456789abcdef";
   c.seed = 1;
+  c.step = world.step_count();
+  c.time_s = world.time_s();
   c.phase = repose::study::AorPhase::lift;
   c.phase_start_s = 0.001;
   c.steps_into_check = 17;

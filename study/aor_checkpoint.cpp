@@ -98,6 +98,8 @@ std::string checkpoint_bytes(const AorCheckpoint& c) {
   };
   line("configuration", c.configuration);
   line("seed", std::to_string(c.seed));
+  line("step", std::to_string(c.step));
+  line("time_s", exact(c.time_s));
   line("phase", to_string(c.phase));
   line("phase_start_s", exact(c.phase_start_s));
   line("steps_into_check", std::to_string(c.steps_into_check));
@@ -127,6 +129,8 @@ AorCheckpoint parse_checkpoint(std::string_view bytes) {
   AorCheckpoint c;
   c.configuration = r.text("configuration");
   c.seed = static_cast<unsigned long>(r.whole("seed"));
+  c.step = static_cast<std::int64_t>(r.whole("step"));
+  c.time_s = r.real("time_s");
   c.phase = phase_named(r.text("phase"));
   c.phase_start_s = r.real("phase_start_s");
   c.steps_into_check = static_cast<std::int64_t>(r.whole("steps_into_check"));

@@ -20,8 +20,10 @@
 namespace repose::study {
 
 struct AorCheckpoint {
-  std::string configuration;          // configuration_fingerprint of the run's configuration
-  unsigned long seed = 0;             // the run's seed
+  std::string configuration;  // configuration_fingerprint of the run's configuration
+  unsigned long seed = 0;     // the run's seed
+  std::int64_t step = 0;      // the world's step count and simulated time (s), as saved
+  double time_s = 0;
   AorPhase phase = AorPhase::settle;  // settle, lift or rest
   double phase_start_s = 0;           // simulated time at which the phase began
   std::int64_t steps_into_check = 0;  // steps of the current check interval already taken

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "study/atomic_file.hpp"
@@ -119,8 +120,25 @@ std::string pile_svg(const AorResult& r, const TestConfig& config) {
   return s.str();
 }
 
-VtkSeries::VtkSeries(std::string directory) : directory_(std::move(directory)) {
+VtkSeries::VtkSeries(std::string directory, std::int64_t resumed_at_step)
+    : directory_(std::move(directory)) {
   std::filesystem::create_directories(directory_);
+  if (resumed_at_step < 0) return;
+  last_step_ = resumed_at_step;  // that frame, if it is one, was written before
+  std::ifstream in(directory_ + "/series.pvd");
+  std::string line;
+  while (std::getline(in, line)) {
+    // <DataSet timestep='T' file='frame_SSSSSSSS.vtp'/>, as write_frame writes it.
+    double t = 0;
+    long long step = 0;
+    if (std::sscanf(line.c_str(), "<DataSet timestep='%lf' file='frame_%lld.vtp'/>", &t, &step) ==
+            2 &&
+        step <= resumed_at_step) {
+      char name[64];
+      std::snprintf(name, sizeof name, "frame_%08lld.vtp", step);
+      frames_.emplace_back(t, name);
+    }
+  }
 }
 
 void VtkSeries::write_frame(const engine::World& world) {

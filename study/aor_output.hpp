@@ -24,7 +24,9 @@ std::string pile_svg(const AorResult& result, const TestConfig& config);
 // and DIR/vtk/series.pvd listing them with their times.
 class VtkSeries {
  public:
-  explicit VtkSeries(std::string directory);
+  // resumed_at_step >= 0: a run resumed from a checkpoint at that step; the frames the directory's
+  // series.pvd lists up to that step are kept in the series (later ones are written again).
+  explicit VtkSeries(std::string directory, std::int64_t resumed_at_step = -1);
   void write_frame(const engine::World& world);
 
  private:

@@ -191,6 +191,8 @@ class PhaseRunner {
     AorCheckpoint c;
     c.configuration = configuration_;
     c.seed = result_.seed;
+    c.step = world_.step_count();
+    c.time_s = world_.time_s();
     c.phase = phase;
     c.phase_start_s = phase_start_s;
     c.steps_into_check = steps_into_check;

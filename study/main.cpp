@@ -3,12 +3,14 @@
 #include <atomic>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <sstream>
 #include <thread>
 
 #include "study/analysis.hpp"
+#include "study/aor_checkpoint.hpp"
 #include "study/aor_output.hpp"
 #include "study/aor_test.hpp"
 #include "study/atomic_file.hpp"
@@ -342,7 +344,7 @@ void print_array(const OrthogonalArray& a) {
 
 int run_aor(const std::string& config_path, const std::vector<std::string>& sets,
             std::optional<unsigned long> seed, std::string out_dir, std::int64_t vtk_every,
-            unsigned threads, bool quiet) {
+            unsigned threads, double checkpoint_every_s, bool quiet) {
   std::vector<Override> overrides;
   for (const std::string& s : sets) overrides.push_back(parse_override(s));
   if (seed) overrides.push_back({"solver.seed", std::to_string(*seed)});
@@ -351,7 +353,21 @@ int run_aor(const std::string& config_path, const std::vector<std::string>& sets
     out_dir = "results/" + std::filesystem::path(config_path).stem().string();
   }
   // Nothing in DIR is touched before the run has finished (a refused configuration leaves an
-  // earlier result as it was), except the VTK frames, which are written as the run goes.
+  // earlier result as it was), except the VTK frames and the checkpoint, written as the run goes.
+
+  // DIR/checkpoint: a run interrupted before resumes from it (one of another configuration is
+  // reported and the run starts again).
+  const std::string checkpoint_path = out_dir + "/checkpoint";
+  std::optional<AorCheckpoint> resume;
+  if (std::filesystem::exists(checkpoint_path)) {
+    try {
+      std::ifstream in(checkpoint_path, std::ios::binary);
+      resume = parse_checkpoint(std::string(std::istreambuf_iterator<char>(in), {}));
+    } catch (const std::exception& e) {
+      std::cerr << "warning: ignoring " << checkpoint_path << " (" << e.what()
+                << "); the run starts again\n";
+    }
+  }
 
   // The run's header (mass model, Bond numbers, PSD, time step) goes to stderr as soon as the
   // world is built, and into DIR/log.txt.
@@ -373,16 +389,52 @@ int run_aor(const std::string& config_path, const std::vector<std::string>& sets
   options.threads = [run_threads] { return run_threads; };
   ProgressPrinter printer;
   if (!quiet) options.progress = [&printer](const AorProgress& p) { printer(p); };
+  if (checkpoint_every_s > 0) {
+    std::filesystem::create_directories(out_dir);
+    options.checkpoint_every_s = checkpoint_every_s;
+    options.checkpoint = [&checkpoint_path](const AorCheckpoint& c) {
+      try {
+        write_file_atomically(checkpoint_path, checkpoint_bytes(c));
+      } catch (const std::exception& e) {  // the run goes on; only its checkpoint is lost
+        std::cerr << "warning: " << e.what() << "\n";
+      }
+    };
+  }
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  options.cancelled = [] { return g_interrupt.load(); };
   std::optional<VtkSeries> vtk;
   if (vtk_every > 0) {
-    vtk.emplace(out_dir + "/vtk");
+    vtk.emplace(out_dir + "/vtk", resume ? resume->step : -1);
     options.frame_every = vtk_every;
     options.frame = [&vtk](const repose::engine::World& w) { vtk->write_frame(w); };
   }
   std::cerr << "repose aor " << config_path << " (seed " << config.solver.seed << ") -> " << out_dir
             << "\n";
 
-  const AorResult result = run_aor_test(config, options);
+  AorResult result;
+  try {
+    try {
+      options.resume = resume ? &*resume : nullptr;
+      if (resume) {
+        std::cerr << "resuming from " << checkpoint_path << ": " << to_string(resume->phase)
+                  << " phase, t = " << resume->time_s << " s (step " << resume->step << "), "
+                  << resume->wall_time_s << " s of wall time done\n";
+      }
+      result = run_aor_test(config, options);
+    } catch (const CheckpointMismatch& e) {
+      std::cerr << "warning: ignoring " << checkpoint_path << " (" << e.what()
+                << "); the run starts again\n";
+      options.resume = nullptr;
+      result = run_aor_test(config, options);
+    }
+  } catch (const RunCancelled&) {
+    std::cerr << "interrupted"
+              << (options.checkpoint ? "; the same command continues from " + checkpoint_path
+                                     : std::string(" (no checkpoint: --checkpoint-every 0)"))
+              << "\n";
+    return kExitInterrupted;
+  }
   std::filesystem::create_directories(out_dir);
 
   write_file_atomically(out_dir + "/config.toml",
@@ -396,6 +448,7 @@ int run_aor(const std::string& config_path, const std::vector<std::string>& sets
     std::cerr << "error: the heap could not be measured: " << result.heap.problem << "\n"
               << "no result.csv was written.\n";
     write_file_atomically(out_dir + "/profile.csv", profile_csv(result.heap));
+    std::filesystem::remove(checkpoint_path);  // the run has ended
     return kExitRunFailed;
   }
   write_file_atomically(out_dir + "/profile.csv", profile_csv(result.heap));
@@ -421,6 +474,7 @@ int run_aor(const std::string& config_path, const std::vector<std::string>& sets
               << (result.at_rest ? "" : " the heap was not at rest at solver.rest_time_limit;")
               << " see the settled/lifted/at_rest columns of result.csv\n";
   }
+  std::filesystem::remove(checkpoint_path);  // the result is written: nothing to resume
   std::printf("wrote %s/result.csv, profile.csv, pile.svg\n", out_dir.c_str());
   return kExitOk;
 }
@@ -456,6 +510,12 @@ int main(int argc, char** argv) {
   aor->add_option("--threads", aor_threads,
                   "threads for the run (default: all cores; at most one per 1000 disks); the "
                   "result does not depend on it");
+  double aor_checkpoint_every = kDefaultCheckpointEvery_s;
+  aor->add_option("--checkpoint-every", aor_checkpoint_every,
+                  "seconds of wall time between checkpoints (DIR/checkpoint, also written on "
+                  "Ctrl-C; the same command again resumes from it); 0: none")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   aor->add_flag("--quiet", quiet, "no progress lines");
   aor->add_flag("--defaults", defaults, "print every configuration key with its default and exit");
 
@@ -578,7 +638,8 @@ int main(int argc, char** argv) {
         std::cerr << "error: give a test configuration, e.g. repose aor designs/quick.toml\n";
         return kExitBadInput;
       }
-      return run_aor(config_path, sets, seed, out_dir, vtk_every, aor_threads, quiet);
+      return run_aor(config_path, sets, seed, out_dir, vtk_every, aor_threads, aor_checkpoint_every,
+                     quiet);
     }
     if (run->parsed()) {
       return run_design({design_path, jobs, replicates, study_out, dry_run, study_quiet, shard,

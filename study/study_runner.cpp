@@ -365,8 +365,11 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
     try {
       AorCheckpoint c = parse_checkpoint(read_file(path));
       if (!options.quiet) {
-        std::fprintf(stderr, "%s resumes from its checkpoint: %s phase, %.0f s of wall time done\n",
-                     job_name(job.run, job.replicate).c_str(), to_string(c.phase), c.wall_time_s);
+        std::fprintf(stderr,
+                     "%s resumes from its checkpoint: %s phase, t = %.4g s, %.0f s of wall time "
+                     "done\n",
+                     job_name(job.run, job.replicate).c_str(), to_string(c.phase), c.time_s,
+                     c.wall_time_s);
       }
       return c;
     } catch (const std::exception& e) {

@@ -54,11 +54,14 @@ add_test(NAME cli.measure_and_calibrate
 add_test(NAME cli.kill_and_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:repose>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
+add_test(NAME cli.aor_interrupt_and_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/aor_resume.sh $<TARGET_FILE:repose>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/aor_resume)
 add_test(NAME cli.disk_errors
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_errors.sh $<TARGET_FILE:repose>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/disk_errors)
 set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run cli.bad_design_exits_2
-                     cli.analyze_table8 cli.measure_and_calibrate cli.kill_and_resume
+                     cli.analyze_table8 cli.measure_and_calibrate cli.kill_and_resume cli.aor_interrupt_and_resume
                      cli.disk_errors PROPERTIES LABELS cli)
 
 # The MPI build: mpirun -np 2 on the tiny study equals the local run (tests/cli_mpi.cmake).
