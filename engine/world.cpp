@@ -247,6 +247,7 @@ void World::refresh_pair_constants() {
                                    c.friction, c.rolling_resistance);
       // eq. 6 at unit gap: F = Q / (12 Z^2) d1 d2 / (d1 + d2)
       pc.vdw_n_m2 = van_der_waals_prefactor(c, 2 * ri, 2 * rj);
+      pc.vdw_touching_n = van_der_waals_force_at(c, pc.vdw_n_m2, 0.0);
     }
   }
   wall_k_.resize(wall_pairs_.partner.size());
@@ -263,6 +264,7 @@ void World::refresh_pair_constants() {
           touching_coefficients(c, s.kn, s.ks, p_.mass[i], ri, p_.inertia[i] + p_.mass[i] * ri * ri,
                                 c.wall_friction, c.wall_rolling_resistance);
       pc.vdw_n_m2 = van_der_waals_prefactor(c, 2 * ri, kInfinity);
+      pc.vdw_touching_n = van_der_waals_force_at(c, pc.vdw_n_m2, 0.0);
     }
   }
   wall_out_.resize(wall_pairs_.partner.size());
@@ -319,12 +321,14 @@ inline void World::pair_contact(std::size_t i, std::uint32_t e, double dt_s, Con
     const ContactBody b1{p_.velocity[i], p_.angular_velocity[i], p_.radius[i] - 0.5 * overlap};
     const ContactBody b2{p_.velocity[j], p_.angular_velocity[j], p_.radius[j] - 0.5 * overlap};
     out = touching_contact(n, overlap, pc.effective_radius_m, pc.k, b1, b2, dt_s, history);
+    // Touching, the gap is below Z0: eq. 6 at Z = Z0, computed at the rebuild.
+    if (pc.vdw_n_m2 > 0) out.force_on_2 -= pc.vdw_touching_n * n;
   } else {
     history = ContactHistory{};  // apart: the springs are released
     out = ContactForce{};
+    if (pc.vdw_n_m2 > 0)
+      out.force_on_2 -= van_der_waals_force_at(contact_, pc.vdw_n_m2, -overlap) * n;
   }
-  if (pc.vdw_n_m2 > 0)
-    out.force_on_2 -= van_der_waals_force_at(contact_, pc.vdw_n_m2, -overlap) * n;
 }
 
 // Whether pair e (row i) is within range; one that is not has its history reset.

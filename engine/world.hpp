@@ -120,6 +120,7 @@ class World {
     double range_sq_m2 = 0;         // (R1 + R2 + reach)^2: the pair interacts when closer
     double effective_radius_m = 0;  // Rbar, eq. 11 (R for a wall)
     double vdw_n_m2 = 0;            // Q d1 d2 / (12 (d1 + d2)) (eq. 6), Q d / 12 for a wall (eq. 7)
+    double vdw_touching_n = 0;      // N: the same at Z = Z0, the force of every touching contact
   };
   // The result of one pair over a step, kept for the threads' ordered sums.
   struct PairOutput {
