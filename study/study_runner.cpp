@@ -317,6 +317,8 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
       std::snprintf(text, sizeof text, "%.3f\n", outcome.wall_time_s);
       write_file_atomically(base + ".time", text);
       write_file_atomically(base + ".csv", header + "\n" + outcome.row);  // marks it finished
+      std::error_code ignored;
+      fs::remove(base + ".checkpoint", ignored);  // nothing left to resume
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(status_mutex);
       write_error = e.what();
@@ -355,7 +357,7 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
     return std::max(1, static_cast<int>(cores) / std::max(1, jobs_running.load()));
   };
   // A job's checkpoint: read when the job starts (one that cannot be read is reported and the job
-  // starts again), written atomically while it runs, removed once its result is written.
+  // starts again), written atomically while it runs, removed once its result is written (record).
   auto checkpoint_path = [&runs_dir](const JobQueue::Job& job) {
     return (runs_dir / (job_name(job.run, job.replicate) + ".checkpoint")).string();
   };
@@ -412,8 +414,6 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
       --jobs_running;
       record(k, outcome, 0);
       if (outcome.cancelled) return;
-      std::error_code ignored;
-      fs::remove(checkpoint_path(*job), ignored);
     }
   };
 
