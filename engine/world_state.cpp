@@ -106,6 +106,25 @@ class StateReader {
   std::size_t at_ = 0;
 };
 
+// Calls f(name, array) for every array of the particle store, in the order of the bytes: the one
+// list of what a state holds of the particles, for writing and reading alike.
+template <class Store, class F>
+void each_particle_array(Store& p, F&& f) {
+  f("position", p.position);
+  f("velocity", p.velocity);
+  f("angle", p.angle);
+  f("angular velocity", p.angular_velocity);
+  f("radius", p.radius);
+  f("mass", p.mass);
+  f("inertia", p.inertia);
+  f("inverse mass", p.inverse_mass);
+  f("inverse inertia", p.inverse_inertia);
+  f("id", p.id);
+  f("force", p.force);
+  f("torque", p.torque);
+  f("contact force", p.contact_force);
+}
+
 void write_list(StateWriter& w, const NeighborList& list) {
   w.array(list.offsets);
   w.array(list.partner);
@@ -151,19 +170,7 @@ std::string World::save_state() const {
   w.value(dt_);
   w.value(time_);
   w.value(steps_);
-  w.array(p_.position);
-  w.array(p_.velocity);
-  w.array(p_.angle);
-  w.array(p_.angular_velocity);
-  w.array(p_.radius);
-  w.array(p_.mass);
-  w.array(p_.inertia);
-  w.array(p_.inverse_mass);
-  w.array(p_.inverse_inertia);
-  w.array(p_.id);
-  w.array(p_.force);
-  w.array(p_.torque);
-  w.array(p_.contact_force);
+  each_particle_array(p_, [&w](const char*, const auto& values) { w.array(values); });
   w.value(static_cast<std::uint64_t>(walls_.size()));
   for (const Wall& wall : walls_) {
     w.vec(wall.a);
@@ -192,26 +199,13 @@ void World::restore_state(std::string_view bytes) {
   const auto time = r.value<double>();
   const auto steps = r.value<std::int64_t>();
   Particles p;
-  p.position = r.array<Vec>("position");
+  each_particle_array(p, [&r](const char* name, auto& values) {
+    values = r.array<typename std::decay_t<decltype(values)>::value_type>(name);
+  });
   const std::size_t n = p.position.size();
-  p.velocity = r.array<Vec>("velocity");
-  p.angle = r.array<Rotation>("angle");
-  p.angular_velocity = r.array<Rotation>("angular velocity");
-  p.radius = r.array<double>("radius");
-  p.mass = r.array<double>("mass");
-  p.inertia = r.array<double>("inertia");
-  p.inverse_mass = r.array<double>("inverse mass");
-  p.inverse_inertia = r.array<double>("inverse inertia");
-  p.id = r.array<std::uint32_t>("id");
-  p.force = r.array<Vec>("force");
-  p.torque = r.array<Rotation>("torque");
-  p.contact_force = r.array<Vec>("contact force");
-  for (std::size_t size :
-       {p.velocity.size(), p.angle.size(), p.angular_velocity.size(), p.radius.size(),
-        p.mass.size(), p.inertia.size(), p.inverse_mass.size(), p.inverse_inertia.size(),
-        p.id.size(), p.force.size(), p.torque.size(), p.contact_force.size()}) {
-    if (size != n) StateReader::fail("particle arrays of different lengths");
-  }
+  each_particle_array(p, [n](const char*, const auto& values) {
+    if (values.size() != n) StateReader::fail("particle arrays of different lengths");
+  });
   // Values no world can hold (a damaged file): refused rather than stepped.
   for (std::size_t i = 0; i < n; ++i) {
     const bool finite = p.position[i].allFinite() && p.velocity[i].allFinite() &&

@@ -479,6 +479,17 @@ int run_aor(const std::string& config_path, const std::vector<std::string>& sets
   return kExitOk;
 }
 
+// --checkpoint-every of repose aor and repose run (study/aor_checkpoint.hpp).
+void add_checkpoint_option(CLI::App* command, double& seconds, const std::string& where) {
+  command
+      ->add_option("--checkpoint-every", seconds,
+                   "seconds of wall time between checkpoints (" + where +
+                       ", also written on Ctrl-C; the same command again resumes from it); "
+                       "0: none")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -511,11 +522,7 @@ int main(int argc, char** argv) {
                   "threads for the run (default: all cores; at most one per 1000 disks); the "
                   "result does not depend on it");
   double aor_checkpoint_every = kDefaultCheckpointEvery_s;
-  aor->add_option("--checkpoint-every", aor_checkpoint_every,
-                  "seconds of wall time between checkpoints (DIR/checkpoint, also written on "
-                  "Ctrl-C; the same command again resumes from it); 0: none")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  add_checkpoint_option(aor, aor_checkpoint_every, "DIR/checkpoint");
   aor->add_flag("--quiet", quiet, "no progress lines");
   aor->add_flag("--defaults", defaults, "print every configuration key with its default and exit");
 
@@ -540,11 +547,7 @@ int main(int argc, char** argv) {
                   "K/N: run only shard K of N (jobs balanced by estimated cost) into its own "
                   "directory (default results/<name>_shard_K_of_N); combine with repose merge");
   double checkpoint_every = kDefaultCheckpointEvery_s;
-  run->add_option("--checkpoint-every", checkpoint_every,
-                  "seconds of wall time between checkpoints of a running job (runs/<job>"
-                  ".checkpoint, also written on Ctrl-C; running again resumes from it); 0: none")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  add_checkpoint_option(run, checkpoint_every, "DIR/runs/<job>.checkpoint, one per running job");
 
   CLI::App* merge = app.add_subcommand(
       "merge", "Assemble the shards of a study (repose run --shard K/N) and analyse it");
