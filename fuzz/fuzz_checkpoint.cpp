@@ -43,6 +43,7 @@ void write_seed(const char* path) {
   repose::engine::World world(box());
   world.run(300);
   repose::study::AorCheckpoint c;
+  c.build = "fedcba9876543210";
   c.configuration = "0123456789abcdef";
   c.seed = 1;
   c.step = world.step_count();

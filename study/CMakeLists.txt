@@ -22,6 +22,29 @@ add_library(repose_study
   study_runner.cpp
   test_config.cpp)
 target_include_directories(repose_study PUBLIC ${PROJECT_SOURCE_DIR})
+
+# The build fingerprint (study/build_fingerprint.hpp): checkpoints continue only in a build of the
+# same sources, compiler and options, the only builds that continue a trajectory bit for bit.
+file(GLOB_RECURSE repose_trajectory_sources CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/engine/*.cpp ${PROJECT_SOURCE_DIR}/engine/*.hpp
+     ${PROJECT_SOURCE_DIR}/study/*.cpp ${PROJECT_SOURCE_DIR}/study/*.hpp)
+string(REPLACE ";" "|" repose_fingerprint_sources "${repose_trajectory_sources}")
+get_directory_property(repose_options DIRECTORY ${PROJECT_SOURCE_DIR} COMPILE_OPTIONS)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" repose_build_type)
+string(REPLACE ";" " " repose_options "${repose_options}")
+set(repose_compiler "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} | ${CMAKE_BUILD_TYPE} \
+| ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${repose_build_type}} | ${repose_options} \
+| IPO ${CMAKE_INTERPROCEDURAL_OPTIMIZATION}")
+string(REPLACE "|" "/" repose_compiler "${repose_compiler}")
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/build_fingerprint.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/build_fingerprint.cpp
+          -DROOT=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION} "-DCOMPILER=${repose_compiler}"
+          "-DSOURCES=${repose_fingerprint_sources}" -P ${PROJECT_SOURCE_DIR}/cmake/build_fingerprint.cmake
+  DEPENDS ${repose_trajectory_sources} ${PROJECT_SOURCE_DIR}/cmake/build_fingerprint.cmake
+  COMMENT "Fingerprinting the build (checkpoints)"
+  VERBATIM)
+target_sources(repose_study PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/build_fingerprint.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(repose_study PUBLIC repose_engine GSL::gsl tomlplusplus::tomlplusplus
                       Threads::Threads PRIVATE repose_warnings)

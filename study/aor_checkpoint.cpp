@@ -1,6 +1,7 @@
 // Checkpoint bytes: "key value" lines, then the world's bytes (aor_checkpoint.hpp).
 #include "study/aor_checkpoint.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -11,7 +12,9 @@ namespace repose::study {
 
 namespace {
 
-constexpr std::string_view kFirstLine = "repose aor checkpoint 1\n";
+// Version 2 added the build line.
+constexpr std::string_view kMagic = "repose aor checkpoint ";
+constexpr std::string_view kFirstLine = "repose aor checkpoint 2\n";
 
 std::string exact(double v) {
   char text[64];
@@ -96,6 +99,7 @@ std::string checkpoint_bytes(const AorCheckpoint& c) {
     out += value;
     out += '\n';
   };
+  line("build", c.build);
   line("configuration", c.configuration);
   line("seed", std::to_string(c.seed));
   line("step", std::to_string(c.step));
@@ -123,10 +127,17 @@ std::string checkpoint_bytes(const AorCheckpoint& c) {
 
 AorCheckpoint parse_checkpoint(std::string_view bytes) {
   if (bytes.substr(0, kFirstLine.size()) != kFirstLine) {
-    throw std::runtime_error("not a Repose AOR checkpoint (or of another version)");
+    if (bytes.substr(0, kMagic.size()) != kMagic)
+      throw std::runtime_error("not a Repose AOR checkpoint");
+    const std::string_view rest = bytes.substr(kMagic.size());
+    throw std::runtime_error(
+        "a checkpoint of format version " +
+        std::string(rest.substr(0, std::min<std::size_t>(rest.find('\n'), 8))) +
+        "; this build reads version " + std::string(kFirstLine.substr(kMagic.size(), 1)));
   }
   HeaderReader r(bytes.substr(kFirstLine.size()));
   AorCheckpoint c;
+  c.build = r.text("build");
   c.configuration = r.text("configuration");
   c.seed = static_cast<unsigned long>(r.whole("seed"));
   c.step = static_cast<std::int64_t>(r.whole("step"));

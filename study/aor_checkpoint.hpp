@@ -7,7 +7,8 @@
 // AorOptions::checkpoint every AorOptions::checkpoint_every_s of wall time and when the run is
 // cancelled, and continues from AorOptions::resume. The bytes are a short text header (doubles in
 // hexadecimal, exact) followed by engine::World::save_state's bytes: a file for the same build of
-// Repose to read back, not an exchange format.
+// Repose to read back (run_aor_test refuses another build's, study/build_fingerprint.hpp), not an
+// exchange format.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +21,7 @@
 namespace repose::study {
 
 struct AorCheckpoint {
+  std::string build;          // build_fingerprint() of the build that wrote it
   std::string configuration;  // configuration_fingerprint of the run's configuration
   unsigned long seed = 0;     // the run's seed
   std::int64_t step = 0;      // the world's step count and simulated time (s), as saved
@@ -43,7 +45,8 @@ struct AorCheckpoint {
 std::string configuration_fingerprint(const TestConfig& config);
 
 std::string checkpoint_bytes(const AorCheckpoint& checkpoint);
-// Throws std::runtime_error saying what is wrong (not a checkpoint, another version, truncated).
+// Throws std::runtime_error saying what is wrong (not a checkpoint, another format version,
+// truncated).
 AorCheckpoint parse_checkpoint(std::string_view bytes);
 
 }  // namespace repose::study

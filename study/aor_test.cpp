@@ -8,6 +8,7 @@
 #include "engine/time_step.hpp"
 #include "study/aor_checkpoint.hpp"
 #include "study/blowup_guard.hpp"
+#include "study/build_fingerprint.hpp"
 #include "study/packing.hpp"
 
 namespace repose::study {
@@ -189,6 +190,7 @@ class PhaseRunner {
   AorCheckpoint checkpoint(AorPhase phase, double phase_start_s,
                            std::int64_t steps_into_check) const {
     AorCheckpoint c;
+    c.build = std::string(build_fingerprint());
     c.configuration = configuration_;
     c.seed = result_.seed;
     c.step = world_.step_count();
@@ -291,6 +293,11 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   result.seed = config.solver.seed;
   const AorCheckpoint* resume = options.resume;
   const std::string configuration = configuration_fingerprint(config);
+  if (resume && resume->build != build_fingerprint()) {
+    throw CheckpointMismatch("the checkpoint was written by another build of Repose (build " +
+                             resume->build + ", this one is " + std::string(build_fingerprint()) +
+                             "), which would not continue it bit for bit");
+  }
   if (resume && resume->configuration != configuration) {
     throw CheckpointMismatch("the checkpoint is of another configuration (fingerprint " +
                              resume->configuration + ", this run's is " + configuration + ")");

@@ -14,6 +14,7 @@
 #include "study/aor_output.hpp"
 #include "study/aor_test.hpp"
 #include "study/atomic_file.hpp"
+#include "study/build_fingerprint.hpp"
 #include "study/calibration.hpp"
 #include "study/design.hpp"
 #include "study/measurements.hpp"
@@ -499,6 +500,11 @@ int main(int argc, char** argv) {
       "results could not be written, "
       "2 bad input (file, key or option), 130 interrupted (finished jobs are kept, running ones "
       "checkpointed).");
+  // The build fingerprint says which checkpoints this binary continues
+  // (study/build_fingerprint.hpp).
+  app.set_version_flag("--version", "repose " + std::string(repose::study::repose_version()) +
+                                        " (build " +
+                                        std::string(repose::study::build_fingerprint()) + ")");
   app.require_subcommand(1);
 
   CLI::App* aor = app.add_subcommand("aor", "Run one cylinder-lift angle-of-repose test");

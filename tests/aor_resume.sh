@@ -2,7 +2,8 @@
 # repose aor interrupted by Ctrl-C (SIGINT) and run again with the same command continues from
 # DIR/checkpoint: exit code 130 with the checkpoint left, then a result.csv equal to an
 # uninterrupted run's (but for the wall time), the same VTK frames and series, and no checkpoint
-# left behind. A damaged checkpoint is reported and the run starts again.
+# left behind. A damaged checkpoint, or one written by another build, is reported and the run
+# starts again.
 set -euo pipefail
 repose=$1 source=$2 work=$3
 config=$source/tests/data/tiny_base.toml
@@ -49,4 +50,19 @@ truncate -s $(($(stat -c %s "$work/damaged/checkpoint") / 2)) "$work/damaged/che
 grep -q "warning: ignoring .*checkpoint" "$work/damaged.err2" ||
   { echo "a damaged checkpoint was not reported"; exit 1; }
 cmp <(without_wall_time "$work/reference/result.csv") <(without_wall_time "$work/damaged/result.csv")
-echo "repose aor interrupted and resumed (and from a damaged checkpoint) equals the uninterrupted run"
+# Another build's checkpoint (its build line, which is --version's, changed): reported, and the
+# run starts again to the same result.
+mkdir -p "$work/other_build"
+interrupt_once "$work/other_build"
+build=$("$repose" --version | sed -E 's/.*\(build ([0-9a-f]+)\)/\1/')
+LC_ALL=C grep -aq "^build $build\$" "$work/other_build/checkpoint" ||
+  { echo "the checkpoint does not carry the build of --version ($build)"; exit 1; }
+LC_ALL=C sed -i "s/^build $build\$/build 0000000000000000/" "$work/other_build/checkpoint"
+"$repose" aor "$config" "${sets[@]}" --out "$work/other_build" --quiet > /dev/null \
+  2> "$work/other_build.err2"
+grep -q "warning: ignoring .*another build of Repose (build 0000000000000000" \
+  "$work/other_build.err2" || { echo "another build's checkpoint was not reported"; exit 1; }
+cmp <(without_wall_time "$work/reference/result.csv") \
+  <(without_wall_time "$work/other_build/result.csv")
+echo "repose aor interrupted and resumed (and from a damaged checkpoint or another build's)" \
+  "equals the uninterrupted run"

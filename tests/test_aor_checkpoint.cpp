@@ -12,6 +12,7 @@ namespace {
 
 study::AorCheckpoint sample() {
   study::AorCheckpoint c;
+  c.build = "fedcba9876543210";
   c.configuration = "0123456789abcdef";
   c.seed = 4294967296ul + 7;
   c.step = 123456789012;
@@ -34,6 +35,7 @@ study::AorCheckpoint sample() {
 TEST(AorCheckpoint, EveryFieldSurvivesTheBytesExactly) {
   const study::AorCheckpoint a = sample();
   const study::AorCheckpoint b = study::parse_checkpoint(study::checkpoint_bytes(a));
+  EXPECT_EQ(b.build, a.build);
   EXPECT_EQ(b.configuration, a.configuration);
   EXPECT_EQ(b.seed, a.seed);
   EXPECT_EQ(b.step, a.step);
@@ -74,8 +76,10 @@ TEST(AorCheckpoint, ADamagedHeaderIsRefusedSayingWhatIsWrong) {
     return b.replace(at, from.size(), to);
   };
   EXPECT_NE(refusal("").find("not a Repose AOR checkpoint"), std::string::npos);
-  EXPECT_NE(refusal(replaced("checkpoint 1", "checkpoint 2")).find("another version"),
+  EXPECT_NE(refusal("repose aor checkpoint 1\nconfiguration 0123456789abcdef\n")
+                .find("a checkpoint of format version 1; this build reads version 2"),
             std::string::npos);
+  EXPECT_NE(refusal(replaced("build ", "bulid ")).find("expected 'build'"), std::string::npos);
   EXPECT_NE(refusal(replaced("phase rest", "phase pour")).find("unknown phase 'pour'"),
             std::string::npos);
   EXPECT_NE(refusal(replaced("seed ", "sead ")).find("expected 'seed'"), std::string::npos);

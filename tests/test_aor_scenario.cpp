@@ -8,6 +8,7 @@
 
 #include "study/aor_checkpoint.hpp"
 #include "study/aor_test.hpp"
+#include "study/build_fingerprint.hpp"
 
 namespace repose::test {
 namespace {
@@ -192,6 +193,20 @@ TEST(AorScenario, ARunResumedFromItsCheckpointEndsBitForBitAsTheUninterruptedRun
                                                    {"material.friction", "0.41"}});
   EXPECT_THROW(study::run_aor_test(other_friction, wrong), study::CheckpointMismatch)
       << "same seed, another friction";
+  // So is the same run's checkpoint written by another build (another compiler, options or
+  // sources), saying so.
+  study::AorCheckpoint other_build = study::parse_checkpoint(lift_checkpoints[5]);
+  EXPECT_EQ(other_build.build, study::build_fingerprint());
+  other_build.build = "0000000000000000";
+  wrong.resume = &other_build;
+  try {
+    study::run_aor_test(c, wrong);
+    ADD_FAILURE() << "another build's checkpoint was accepted";
+  } catch (const study::CheckpointMismatch& e) {
+    EXPECT_NE(std::string(e.what()).find("another build of Repose (build 0000000000000000"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // Ctrl-C must not wait for the next rest check, which can be a minute of wall time on the
