@@ -73,6 +73,16 @@ void NeighborList::permute(const std::vector<std::uint32_t>& new_index,
 
 namespace {
 
+// The grid cell of a coordinate u (m, from the grid's origin) for cells of side cell_m, clamped
+// to +-2^62 cells so that neither the conversion nor the neighbouring cells' indices overflow. A
+// particle clamped into an edge cell (one 1e300 m away, or not a number) is still tested by
+// distance against the particles it shares cells with, so no pair is missed or invented.
+std::int64_t cell_index(double u, double cell_m) {
+  constexpr double kLimit = 4611686018427387904.0;  // 2^62
+  const double c = std::floor(u / cell_m);
+  return static_cast<std::int64_t>(c < kLimit ? (c > -kLimit ? c : -kLimit) : kLimit);
+}
+
 std::size_t bucket_of(std::int64_t cx, std::int64_t cy, std::size_t mask) {
   const auto h = static_cast<std::uint64_t>(cx) * 0x9E3779B97F4A7C15ull ^
                  static_cast<std::uint64_t>(cy) * 0xC2B2AE3D27D4EB4Full;
@@ -131,8 +141,8 @@ void NeighborSearch::build_pairs(const std::vector<Vec>& position,
   cell_y_.resize(n);
   bucket_start_.assign(buckets + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    cell_x_[i] = static_cast<std::int64_t>(std::floor((position[i].x() - origin.x()) / cell));
-    cell_y_[i] = static_cast<std::int64_t>(std::floor((position[i].y() - origin.y()) / cell));
+    cell_x_[i] = cell_index(position[i].x() - origin.x(), cell);
+    cell_y_[i] = cell_index(position[i].y() - origin.y(), cell);
     ++bucket_start_[bucket_of(cell_x_[i], cell_y_[i], mask) + 1];
   }
   for (std::size_t b = 0; b < buckets; ++b) bucket_start_[b + 1] += bucket_start_[b];

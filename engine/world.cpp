@@ -206,9 +206,11 @@ void World::sort_by_cell() {
   std::vector<std::pair<std::uint64_t, std::uint32_t>> key(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec c = (p_.position[i] - origin) / cell;
-    // Clamped to the curve's range: a particle 4e9 cells away only loses locality.
-    const auto cx = static_cast<std::uint32_t>(std::min(c.x(), 4.0e9));
-    const auto cy = static_cast<std::uint32_t>(std::min(c.y(), 4.0e9));
+    // Clamped to the curve's range: a particle 4e9 cells away (or not a number) only loses
+    // locality.
+    const auto clamped = [](double u) { return u < 4.0e9 ? u : 4.0e9; };
+    const auto cx = static_cast<std::uint32_t>(clamped(c.x()));
+    const auto cy = static_cast<std::uint32_t>(clamped(c.y()));
     key[i] = {morton(cx, cy), static_cast<std::uint32_t>(i)};
   }
   if (std::is_sorted(key.begin(), key.end())) return;

@@ -111,6 +111,22 @@ TEST(NeighborSearch, FindsTheSameContactsAsBruteForceOnPolydispersePackings) {
   }
 }
 
+// Disks absurdly far away (1e300 m: a run gone wrong, or a restored checkpoint of finite but wild
+// values) must not overflow the grid's cell indices (UBSan checks the conversions in CI), and the
+// lists must still hold every pair: the far disks put every other disk into one clamped cell.
+TEST(NeighborSearch, DisksFarAwayLeaveTheListsComplete) {
+  engine::WorldDef def = settling_box(5);
+  for (const Vec& far : {Vec(1e300, 0), Vec(-1e300, 1e300), Vec(0, -1e300)}) {
+    def.particles.push_back(particle(far, 0.5e-3));
+  }
+  engine::World world(def);
+  for (int block = 0; block < 5; ++block) {
+    world.run(200);
+    expect_lists_complete(world);
+  }
+  EXPECT_EQ(world.particle_count(), def.particles.size());
+}
+
 TEST(World, SameDefinitionGivesBitIdenticalState) {
   const engine::WorldDef def = settling_box(5);
   engine::World a(def), b(def);
