@@ -1,9 +1,7 @@
 // Fuzz target: the checkpoint reader. The bytes are read as an AOR checkpoint (parse_checkpoint)
 // and, if accepted, its world state is restored into a small fixed world (World::restore_state);
-// a state that is accepted must save back to the same bytes. (Stepping it is not fuzzed: a state
-// of finite values can still hold disks 1e300 m away, which the engine does not guard against;
-// the AOR test's blow-up guard stops a run long before.) Refusals
-// are std::runtime_error (the header) and engine::DefinitionError (the state).
+// a state that is accepted must save back to the same bytes, and is then stepped a few times.
+// Refusals are std::runtime_error (the header) and engine::DefinitionError (the state).
 //
 // Seed: tests/fuzz_corpus/checkpoint/, a checkpoint of this world after 300 steps, written by
 //   REPOSE_FUZZ_WRITE_SEED=tests/fuzz_corpus/checkpoint/world_300_steps build/fuzz/fuzz_checkpoint
@@ -86,5 +84,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::abort();
   }
   (void)world.observe();
+  // A restored world is stepped too: whatever finite values it holds (disks 1e300 m away, speeds
+  // that overflow to infinity within a step), the step must not misbehave (the neighbour grid
+  // clamps its cells; the AOR test's blow-up guard would stop such a run).
+  world.run(3);
   return 0;
 }
