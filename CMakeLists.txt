@@ -19,7 +19,8 @@ if(REPOSE_SANITIZE)
   # Every report is an error (no recovery), frames kept for readable stacks.
   add_compile_options(-fsanitize=${REPOSE_SANITIZE} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -g)
-  add_link_options(-fsanitize=${REPOSE_SANITIZE})
+  # Also at the link: with LTO the code is generated there, and without it reports would recover.
+  add_link_options(-fsanitize=${REPOSE_SANITIZE} -fno-sanitize-recover=all)
   if(REPOSE_SANITIZE MATCHES "address")
     # Use-after-scope instrumentation of the many small Eigen temporaries triples the engine's
     # time under ASan; heap, global and stack overflows are still caught.
