@@ -32,10 +32,9 @@ string(REPLACE ";" "|" repose_fingerprint_sources "${repose_trajectory_sources}"
 get_directory_property(repose_options DIRECTORY ${PROJECT_SOURCE_DIR} COMPILE_OPTIONS)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" repose_build_type)
 string(REPLACE ";" " " repose_options "${repose_options}")
-set(repose_compiler "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} | ${CMAKE_BUILD_TYPE} \
-| ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${repose_build_type}} | ${repose_options} \
-| IPO ${CMAKE_INTERPROCEDURAL_OPTIMIZATION}")
-string(REPLACE "|" "/" repose_compiler "${repose_compiler}")
+set(repose_compiler "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} / ${CMAKE_BUILD_TYPE} \
+/ ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${repose_build_type}} / ${repose_options} \
+/ IPO ${CMAKE_INTERPROCEDURAL_OPTIMIZATION}")
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/build_fingerprint.cpp
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/build_fingerprint.cpp
