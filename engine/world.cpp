@@ -225,29 +225,6 @@ void World::sort_by_cell() {
   wall_pairs_.permute(new_index, false);
 }
 
-void World::PairConstants::set_coefficients(const ContactCoefficients& k) {
-  kn_n_m = k.kn;
-  ks_n_m = k.ks;
-  normal_dashpot = k.normal_dashpot;
-  shear_dashpot = k.shear_dashpot;
-  rolling_dashpot = k.rolling_dashpot;
-}
-
-// The coefficients touching_coefficients gave at the rebuild, bit for bit.
-inline ContactCoefficients World::PairConstants::coefficients(double friction,
-                                                              double rolling_resistance) const {
-  ContactCoefficients k;
-  k.kn = kn_n_m;
-  k.ks = ks_n_m;
-  k.kr = ks_n_m * effective_radius_m * effective_radius_m;  // eq. 10, as touching_coefficients
-  k.normal_dashpot = normal_dashpot;
-  k.shear_dashpot = shear_dashpot;
-  k.rolling_dashpot = rolling_dashpot;
-  k.friction = friction;
-  k.rolling_resistance = rolling_resistance;
-  return k;
-}
-
 void World::refresh_pair_constants() {
   const ContactModelDef& c = contact_;
   const std::size_t n = p_.size();
@@ -259,6 +236,7 @@ void World::refresh_pair_constants() {
       const double rj = p_.radius[j];
       PairConstants& pc = pair_k_[e];
       pc.radius_sum_m = ri + rj;
+      pc.range_sq_m2 = (pc.radius_sum_m + reach_m_) * (pc.radius_sum_m + reach_m_);
       pc.effective_radius_m = ri * rj / (ri + rj);  // eq. 11
       const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, rj);
       const double m_eff = 1.0 / (p_.inverse_mass[i] + p_.inverse_mass[j]);
@@ -267,8 +245,8 @@ void World::refresh_pair_constants() {
                                    ? 1.0 / (1.0 / (p_.inertia[i] + p_.mass[i] * ri * ri) +
                                             1.0 / (p_.inertia[j] + p_.mass[j] * rj * rj))
                                    : 0.0;
-      pc.set_coefficients(touching_coefficients(c, s.kn, s.ks, m_eff, pc.effective_radius_m,
-                                                inertia_r, c.friction, c.rolling_resistance));
+      pc.k = touching_coefficients(c, s.kn, s.ks, m_eff, pc.effective_radius_m, inertia_r,
+                                   c.friction, c.rolling_resistance);
       // eq. 6 at unit gap: F = Q / (12 Z^2) d1 d2 / (d1 + d2)
       pc.vdw_n_m2 = van_der_waals_prefactor(c, 2 * ri, 2 * rj);
       pc.vdw_touching_n = van_der_waals_force_at(c, pc.vdw_n_m2, 0.0);
@@ -280,12 +258,13 @@ void World::refresh_pair_constants() {
     for (std::uint32_t e = wall_pairs_.offsets[i]; e < wall_pairs_.offsets[i + 1]; ++e) {
       PairConstants& pc = wall_k_[e];
       pc.radius_sum_m = ri;
+      pc.range_sq_m2 = (ri + reach_m_) * (ri + reach_m_);
       pc.effective_radius_m = ri;  // Rbar = R for a wall
       const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, kInfinity);
       // eq. 16 with a wall of infinite inertia: I_r = I + m r^2.
-      pc.set_coefficients(touching_coefficients(c, s.kn, s.ks, p_.mass[i], ri,
-                                                p_.inertia[i] + p_.mass[i] * ri * ri,
-                                                c.wall_friction, c.wall_rolling_resistance));
+      pc.k =
+          touching_coefficients(c, s.kn, s.ks, p_.mass[i], ri, p_.inertia[i] + p_.mass[i] * ri * ri,
+                                c.wall_friction, c.wall_rolling_resistance);
       pc.vdw_n_m2 = van_der_waals_prefactor(c, 2 * ri, kInfinity);
       pc.vdw_touching_n = van_der_waals_force_at(c, pc.vdw_n_m2, 0.0);
     }
@@ -343,9 +322,7 @@ inline void World::pair_contact(std::size_t i, std::uint32_t e, double dt_s, Con
     // The contact point lies midway through the overlap.
     const ContactBody b1{p_.velocity[i], p_.angular_velocity[i], p_.radius[i] - 0.5 * overlap};
     const ContactBody b2{p_.velocity[j], p_.angular_velocity[j], p_.radius[j] - 0.5 * overlap};
-    out = touching_contact(n, overlap, pc.effective_radius_m,
-                           pc.coefficients(contact_.friction, contact_.rolling_resistance), b1, b2,
-                           dt_s, history);
+    out = touching_contact(n, overlap, pc.effective_radius_m, pc.k, b1, b2, dt_s, history);
     // Touching, the gap is below Z0: eq. 6 at Z = Z0, computed at the rebuild.
     if (pc.vdw_n_m2 > 0) out.force_on_2 -= pc.vdw_touching_n * n;
   } else {
@@ -359,8 +336,7 @@ inline void World::pair_contact(std::size_t i, std::uint32_t e, double dt_s, Con
 // Whether pair e (row i) is within range; one that is not has its history reset.
 inline bool World::pair_in_range(std::size_t i, std::uint32_t e) {
   const Vec d = p_.position[pairs_.partner[e]] - p_.position[i];
-  const double range_m = pair_k_[e].radius_sum_m + reach_m_;
-  if (d.squaredNorm() < range_m * range_m) return true;
+  if (d.squaredNorm() < pair_k_[e].range_sq_m2) return true;
   pairs_.history[e] = ContactHistory{};
   return false;
 }
@@ -394,10 +370,7 @@ void World::wall_forces_of(std::size_t i, double dt_s, Vec& force, double& torqu
       const ContactBody b1{wall.velocity, 0.0, 0.0};
       // The contact point is on the wall.
       const ContactBody b2{p_.velocity[i], p_.angular_velocity[i], dist};
-      out = touching_contact(
-          n, overlap, pc.effective_radius_m,
-          pc.coefficients(contact_.wall_friction, contact_.wall_rolling_resistance), b1, b2, dt_s,
-          history);
+      out = touching_contact(n, overlap, pc.effective_radius_m, pc.k, b1, b2, dt_s, history);
     } else {
       history = ContactHistory{};
     }
@@ -516,9 +489,7 @@ Observables World::observe() const {
       const double overlap =
           pair_k_[e].radius_sum_m - (p_.position[pairs_.partner[e]] - p_.position[i]).norm();
       if (overlap <= 0) continue;
-      o.elastic_energy_j += contact_elastic_energy(
-          overlap, pair_k_[e].coefficients(contact_.friction, contact_.rolling_resistance),
-          pairs_.history[e]);
+      o.elastic_energy_j += contact_elastic_energy(overlap, pair_k_[e].k, pairs_.history[e]);
       ++o.contact_count;
     }
   }
@@ -528,10 +499,7 @@ Observables World::observe() const {
       const double overlap =
           wall_k_[e].radius_sum_m - (p_.position[i] - wall.closest_point(p_.position[i])).norm();
       if (overlap <= 0) continue;
-      o.elastic_energy_j += contact_elastic_energy(
-          overlap,
-          wall_k_[e].coefficients(contact_.wall_friction, contact_.wall_rolling_resistance),
-          wall_pairs_.history[e]);
+      o.elastic_energy_j += contact_elastic_energy(overlap, wall_k_[e].k, wall_pairs_.history[e]);
       ++o.contact_count;
     }
   }

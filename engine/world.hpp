@@ -114,23 +114,13 @@ class World {
  private:
   // Per listed pair: the contact coefficients and constants of the pair (from radii and masses),
   // refreshed at each rebuild so that the time step computes none of them.
-  // Only what differs from pair to pair is stored (72 bytes; the lists stream it every step, and
-  // the large worlds are memory-bound): the rolling stiffness k_r = ks Rbar^2 (eq. 10) and the
-  // range are recomputed by the same expressions as at the rebuild, so to the same bits, and
-  // friction and rolling resistance are the model's (particle-particle or particle-wall).
   struct PairConstants {
+    ContactCoefficients k;          // valid when touching
     double radius_sum_m = 0;        // R1 + R2 (R for a wall)
-    double kn_n_m = 0;              // normal stiffness
-    double ks_n_m = 0;              // shear stiffness
-    double normal_dashpot = 0;      // N s/m
-    double shear_dashpot = 0;       // N s/m
-    double rolling_dashpot = 0;     // N m s/rad
+    double range_sq_m2 = 0;         // (R1 + R2 + reach)^2: the pair interacts when closer
     double effective_radius_m = 0;  // Rbar, eq. 11 (R for a wall)
     double vdw_n_m2 = 0;            // Q d1 d2 / (12 (d1 + d2)) (eq. 6), Q d / 12 for a wall (eq. 7)
     double vdw_touching_n = 0;      // N: the same at Z = Z0, the force of every touching contact
-
-    void set_coefficients(const ContactCoefficients& k);
-    ContactCoefficients coefficients(double friction, double rolling_resistance) const;
   };
   // The result of one pair over a step, kept for the threads' ordered sums.
   struct PairOutput {
