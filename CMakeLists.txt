@@ -40,8 +40,8 @@ endif()
 # Off by default: a portable x86-64 build moves the disks bit-identically on every machine. On,
 # the compiler may use this CPU's instructions, fused multiply-adds among them, which round
 # differently: results are still bit-identical for any thread count on that build, but differ in
-# the last bits from a portable build (and AORs by the run-to-run spread). About 10-15 % faster
-# (README, Cost).
+# the last bits from a portable build (and AORs by the run-to-run spread). 14-16 % faster in two
+# runs, no faster in a third (README, Cost).
 option(REPOSE_NATIVE "Build for this machine's CPU (-march=native): faster, rounds differently" OFF)
 if(REPOSE_NATIVE)
   include(CheckCXXCompilerFlag)
