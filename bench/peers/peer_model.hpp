@@ -1,0 +1,103 @@
+// What the LAMMPS comparisons (peer_lift, peer_box) share: the contact model both codes can run
+// identically, the Repose world of a set of deposited disks with it, and the LAMMPS data and input
+// files of the same disks (every parameter mapped; see bench/peers/README.md).
+//
+// One normal stiffness kn for every contact (Repose's StiffnessInput::direct; kn = t E* = 1e7 N/m,
+// the value of A E*/L for two equal disks of unit thickness), ks = kn / 1.5, no van der Waals
+// (LAMMPS's granular styles have no Hamaker law).
+#pragma once
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "engine/time_step.hpp"
+#include "engine/world.hpp"
+#include "study/packing.hpp"
+
+namespace repose::peers {
+
+inline constexpr double kDensity = 1000;         // kg/m^3
+inline constexpr double kNormal = 1e7;           // kn, N/m
+inline constexpr double kShear = kNormal / 1.5;  // ks, N/m
+inline constexpr double kDampingRatio = 0.2;     // beta of the normal dashpot
+inline constexpr double kFriction = 0.5;         // mu, also for walls
+inline constexpr double kRolling = 0.5;          // mu_r, also for walls
+
+// The Repose world of the disks with the peer contact model, its walls, and a time step of 0.2 x
+// the stability limit.
+inline engine::WorldDef peer_world(const std::vector<study::DepositedDisk>& disks,
+                                   std::vector<engine::WallDef> walls) {
+  engine::WorldDef def;
+  def.mass_model = engine::MassModel::disk;
+  def.thickness_m = 1.0;
+  def.contact.stiffness_input = engine::StiffnessInput::direct;
+  def.contact.normal_stiffness_n_per_m = kNormal;
+  def.contact.shear_stiffness_n_per_m = kShear;
+  def.contact.normal_damping_ratio = kDampingRatio;
+  def.contact.friction = def.contact.wall_friction = kFriction;
+  def.contact.rolling_resistance = def.contact.wall_rolling_resistance = kRolling;
+  def.contact.hamaker_j = 0;
+  def.walls = std::move(walls);
+  for (const auto& disk : disks) {
+    engine::ParticleDef p;
+    p.position = disk.position;
+    p.radius_m = disk.radius_m;
+    p.density_kg_m3 = kDensity;
+    def.particles.push_back(p);
+  }
+  def.time_step_s = 0.2 * engine::stability_limit(def).time_step_s;
+  return def;
+}
+
+// The LAMMPS side: NAME.data (the same disks: diameter and density per atom, z = 0, in the box
+// x_lo..x_hi, y_lo..y_hi) and in.NAME (the model, WALL_FIXES: the walls as fix wall/gran lines
+// using ${model}, the time step and STEPS steps).
+inline void write_lammps_case(const std::string& dir, const std::string& name,
+                              const std::vector<study::DepositedDisk>& disks, double x_lo,
+                              double x_hi, double y_lo, double y_hi, const std::string& wall_fixes,
+                              double dt_s, long steps) {
+  double r_min = 1, mean_mass = 0;
+  for (const auto& disk : disks) {
+    r_min = std::min(r_min, disk.radius_m);
+    mean_mass += kDensity * std::numbers::pi * disk.radius_m * disk.radius_m;
+  }
+  mean_mass /= static_cast<double>(disks.size());
+  {
+    std::ofstream data(dir + "/" + name + ".data");
+    data << "Repose peer " << name << ": " << disks.size() << " disks\n\n"
+         << disks.size() << " atoms\n1 atom types\n\n"
+         << x_lo << " " << x_hi << " xlo xhi\n"
+         << y_lo << " " << y_hi << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
+    data.precision(17);
+    for (std::size_t i = 0; i < disks.size(); ++i) {
+      data << i + 1 << " 1 " << 2 * disks[i].radius_m << " " << kDensity << " "
+           << disks[i].position.x() << " " << disks[i].position.y() << " 0\n";
+    }
+  }
+  // Damping: Repose's dashpot is 2 beta sqrt(m_eff kn) per contact; LAMMPS's mass_velocity
+  // damping is eta_n0 m_eff, one eta_n0 for all contacts: 2 beta sqrt(kn / m_eff) at the mean
+  // disk pair (m_eff = m / 2).
+  const double eta = 2 * kDampingRatio * std::sqrt(kNormal / (0.5 * mean_mass));
+  std::ofstream in(dir + "/in." + name);
+  in.precision(10);
+  in << "# LAMMPS side of Repose's peer " << name << " (generated; see bench/peers/README.md)\n"
+     << "units si\ndimension 2\natom_style sphere\nboundary f f p\n"
+     << "comm_modify vel yes\nread_data " << name << ".data\n"
+     << "set group all density/disc " << kDensity << "  # m = rho pi r^2 (t = 1 m), as Repose\n"
+     << "# hooke kn eta_n0 | linear_history kt (= ks) xgammat (0: no shear dashpot) mu |\n"
+     << "# sds k_roll (= ks: torque = Rbar k_roll Rbar theta = ks Rbar^2 theta) gamma 0 mu_r\n"
+     << "variable model string \"hooke " << kNormal << " " << eta << " tangential linear_history "
+     << kShear << " 0 " << kFriction << " rolling sds " << kShear << " 0 " << kRolling
+     << " damping mass_velocity\"\n"
+     << "pair_style granular\npair_coeff * * ${model}\n"
+     << wall_fixes << "fix gravity all gravity 9.81 vector 0 -1 0\n"
+     << "fix integrate all nve/sphere disc\nfix flat all enforce2d\n"
+     << "neighbor " << 0.2 * r_min << " bin  # Repose's skin: 0.2 r_min\n"
+     << "neigh_modify delay 0 every 1 check yes\n"
+     << "timestep " << dt_s << "\nthermo " << steps << "\nrun " << steps << "\n";
+}
+
+}  // namespace repose::peers
