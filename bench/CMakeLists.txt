@@ -15,3 +15,19 @@ target_link_libraries(peer_lift PRIVATE repose_engine repose_study repose_warnin
 # The LAMMPS scaling comparison (bench/peers/lammps_box.sh): settling boxes of N disks.
 add_executable(peer_box peers/peer_box.cpp)
 target_link_libraries(peer_box PRIVATE repose_engine repose_study repose_warnings)
+
+# Smoke tests: each benchmark program runs a few steps and prints its figures (ctest label
+# "bench"), so that the suite keeps building and running; the figures themselves are measured by
+# running the programs as README "Cost" says, not by ctest.
+if(REPOSE_BUILD_TESTS)
+  add_test(NAME bench.scenarios_smoke
+           COMMAND bench_scenarios --benchmark_filter=AorLift_20_100um --benchmark_min_time=0.05)
+  set_tests_properties(bench.scenarios_smoke PROPERTIES LABELS bench
+                       PASS_REGULAR_EXPRESSION "Mparticle_steps_per_s=[0-9]")
+  add_test(NAME bench.peer_lift_smoke COMMAND peer_lift ${CMAKE_CURRENT_BINARY_DIR} 20)
+  set_tests_properties(bench.peer_lift_smoke PROPERTIES LABELS bench
+                       PASS_REGULAR_EXPRESSION "repose: 3027 disks, 20 steps")
+  add_test(NAME bench.peer_box_smoke COMMAND peer_box ${CMAKE_CURRENT_BINARY_DIR} 3000 20)
+  set_tests_properties(bench.peer_box_smoke PROPERTIES LABELS bench
+                       PASS_REGULAR_EXPRESSION "repose: 3000 disks, 20 steps")
+endif()

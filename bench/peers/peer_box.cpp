@@ -45,8 +45,11 @@ int main(int argc, char** argv) {
       "fix floor all wall/gran granular ${model} yplane 0 NULL\n"
       "fix sides all wall/gran granular ${model} xplane 0 " +
       std::to_string(width) + "\n";
-  repose::peers::write_lammps_case(out, "box", disks, -0.0005, width + 0.0005, -0.0005,
-                                   height + 0.0005, walls, def.time_step_s, steps);
+  if (!repose::peers::write_lammps_case(out, "box", disks, -0.0005, width + 0.0005, -0.0005,
+                                        height + 0.0005, walls, def.time_step_s, steps)) {
+    std::fprintf(stderr, "peer_box: cannot write the LAMMPS files in %s\n", out.c_str());
+    return 2;
+  }
 
   repose::engine::World world(def);
   const auto start = std::chrono::steady_clock::now();

@@ -43,8 +43,11 @@ int main(int argc, char** argv) {
   walls += "fix cylinder all wall/gran granular ${model} xplane " + std::to_string(-0.5 * d) + " " +
            std::to_string(0.5 * d) + " shear y " + std::to_string(v) +
            "  # the walls move along themselves: the lift\n";
-  repose::peers::write_lammps_case(out, "lift", disks, -0.0025, 0.0025, -0.0005, 0.0075, walls, dt,
-                                   steps);
+  if (!repose::peers::write_lammps_case(out, "lift", disks, -0.0025, 0.0025, -0.0005, 0.0075, walls,
+                                        dt, steps)) {
+    std::fprintf(stderr, "peer_lift: cannot write the LAMMPS files in %s\n", out.c_str());
+    return 2;
+  }
 
   repose::engine::World world(def);
   const auto start = std::chrono::steady_clock::now();

@@ -54,8 +54,8 @@ inline engine::WorldDef peer_world(const std::vector<study::DepositedDisk>& disk
 
 // The LAMMPS side: NAME.data (the same disks: diameter and density per atom, z = 0, in the box
 // x_lo..x_hi, y_lo..y_hi) and in.NAME (the model, WALL_FIXES: the walls as fix wall/gran lines
-// using ${model}, the time step and STEPS steps).
-inline void write_lammps_case(const std::string& dir, const std::string& name,
+// using ${model}, the time step and STEPS steps). Returns false if a file could not be written.
+inline bool write_lammps_case(const std::string& dir, const std::string& name,
                               const std::vector<study::DepositedDisk>& disks, double x_lo,
                               double x_hi, double y_lo, double y_hi, const std::string& wall_fixes,
                               double dt_s, long steps) {
@@ -76,6 +76,7 @@ inline void write_lammps_case(const std::string& dir, const std::string& name,
       data << i + 1 << " 1 " << 2 * disks[i].radius_m << " " << kDensity << " "
            << disks[i].position.x() << " " << disks[i].position.y() << " 0\n";
     }
+    if (!data.flush()) return false;
   }
   // Damping: Repose's dashpot is 2 beta sqrt(m_eff kn) per contact; LAMMPS's mass_velocity
   // damping is eta_n0 m_eff, one eta_n0 for all contacts: 2 beta sqrt(kn / m_eff) at the mean
@@ -98,6 +99,7 @@ inline void write_lammps_case(const std::string& dir, const std::string& name,
      << "neighbor " << 0.2 * r_min << " bin  # Repose's skin: 0.2 r_min\n"
      << "neigh_modify delay 0 every 1 check yes\n"
      << "timestep " << dt_s << "\nthermo " << steps << "\nrun " << steps << "\n";
+  return static_cast<bool>(in.flush());
 }
 
 }  // namespace repose::peers
