@@ -90,13 +90,20 @@ void World::kick_and_drift(std::size_t begin, std::size_t end, double& max_move_
       deletion_height_m_ ? *deletion_height_m_ : -std::numeric_limits<double>::infinity();
   double move_sq = 0;
   bool below = false;
+  Vec* const position = p_.position.data();
+  Vec* const velocity = p_.velocity.data();
+  double* const angle = p_.angle.data();
+  double* const omega = p_.angular_velocity.data();
   for (std::size_t i = begin; i < end; ++i) {
-    p_.velocity[i] += (half * p_.inverse_mass[i]) * p_.force[i];
-    p_.angular_velocity[i] += half * p_.inverse_inertia[i] * p_.torque[i];
-    p_.position[i] += dt_ * p_.velocity[i];
-    p_.angle[i] += dt_ * p_.angular_velocity[i];
-    move_sq = std::max(move_sq, (p_.position[i] - reference[i]).squaredNorm());
-    below = below || p_.position[i].y() < floor_y;
+    const Vec v = velocity[i] + (half * p_.inverse_mass[i]) * p_.force[i];
+    const double w = omega[i] + half * p_.inverse_inertia[i] * p_.torque[i];
+    const Vec x = position[i] + dt_ * v;
+    velocity[i] = v;
+    omega[i] = w;
+    position[i] = x;
+    angle[i] += dt_ * w;
+    move_sq = std::max(move_sq, (x - reference[i]).squaredNorm());
+    below = below || x.y() < floor_y;
   }
   max_move_sq = move_sq;
   fell = below;
