@@ -84,26 +84,34 @@ void World::set_threads(int threads) {
 }
 
 void World::kick_and_drift(std::size_t begin, std::size_t end, double& max_move_sq, bool& fell) {
-  const double half = 0.5 * dt_;
-  const std::vector<Vec>& reference = search_.reference_position();
+  // Everything the loop reads besides the arrays' elements is held in locals: a store of an
+  // Eigen vector (an SSE store, which may alias anything) would otherwise make the compiler
+  // reload the time step and every array's data pointer from the World after each store.
+  const double dt = dt_;
+  const double half = 0.5 * dt;
   const double floor_y =
       deletion_height_m_ ? *deletion_height_m_ : -std::numeric_limits<double>::infinity();
-  double move_sq = 0;
-  bool below = false;
   Vec* const position = p_.position.data();
   Vec* const velocity = p_.velocity.data();
   double* const angle = p_.angle.data();
   double* const omega = p_.angular_velocity.data();
+  const Vec* const force = p_.force.data();
+  const double* const torque = p_.torque.data();
+  const double* const inverse_mass = p_.inverse_mass.data();
+  const double* const inverse_inertia = p_.inverse_inertia.data();
+  const Vec* const reference = search_.reference_position().data();
+  double move_sq = 0;
+  bool below = false;
   for (std::size_t i = begin; i < end; ++i) {
-    const Vec v = velocity[i] + (half * p_.inverse_mass[i]) * p_.force[i];
-    const double w = omega[i] + half * p_.inverse_inertia[i] * p_.torque[i];
-    const Vec x = position[i] + dt_ * v;
+    const Vec v = velocity[i] + (half * inverse_mass[i]) * force[i];
+    const double w = omega[i] + half * inverse_inertia[i] * torque[i];
+    const Vec x = position[i] + dt * v;
     velocity[i] = v;
     omega[i] = w;
     position[i] = x;
-    angle[i] += dt_ * w;
+    angle[i] += dt * w;
     move_sq = std::max(move_sq, (x - reference[i]).squaredNorm());
-    below = below || x.y() < floor_y;
+    below = below | (x.y() < floor_y);
   }
   max_move_sq = move_sq;
   fell = below;
