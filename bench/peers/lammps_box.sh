@@ -18,7 +18,7 @@ command -v lmp > /dev/null || { echo "LAMMPS (lmp) not found: apt-get install la
 [ -x build/bench/peer_box ] || { echo "build/bench/peer_box not built" >&2; exit 2; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-median() { printf '%s\n' "$@" | sort -g | awk '{ a[NR] = $1 } END { print a[int((NR + 1) / 2)] }'; }
+source bench/peers/peer_common.sh
 rows=()
 for c in "${cases[@]}"; do
   n=${c%%:*} steps=${c##*:}
@@ -26,11 +26,8 @@ for c in "${cases[@]}"; do
   for k in $(seq "$repeats"); do
     line=$(taskset -c 0 build/bench/peer_box "$work" "$n" "$steps")
     echo "$line"
-    repose_ns+=("$(echo "$line" | sed -E 's/.*, ([0-9.]+) ns$/\1/')")
-    loop=$(cd "$work" && taskset -c 0 lmp -in in.box -log none 2>&1 | grep "Loop time")
-    echo "lammps: $loop"
-    atoms=$(echo "$loop" | sed -E 's/.* with ([0-9]+) atoms/\1/')
-    seconds=$(echo "$loop" | sed -E 's/Loop time of ([0-9.e+-]+) on.*/\1/')
+    repose_ns+=("$(repose_ns "$line")")
+    read -r atoms seconds < <(run_lammps "$work" in.box)
     lammps_ns+=("$(awk -v n="$atoms" -v s="$steps" -v t="$seconds" 'BEGIN { printf "%.4g", t * 1e9 / (n * s) }')")
   done
   rows+=("$n $steps $(median "${repose_ns[@]}") $(median "${lammps_ns[@]}")")

@@ -12,18 +12,15 @@ repeats=${2:-3}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 command -v lmp > /dev/null || { echo "LAMMPS (lmp) not found: apt-get install lammps" >&2; exit 2; }
+source bench/peers/peer_common.sh
 repose_rates=() lammps_rates=()
 for k in $(seq "$repeats"); do
   line=$(taskset -c 0 build/bench/peer_lift "$work" "$steps")
   echo "$line"
-  repose_rates+=("$(echo "$line" | sed -E 's/.*: ([0-9.e+]+) particle-steps\/s/\1/')")
-  loop=$(cd "$work" && taskset -c 0 lmp -in in.lift -log none 2>&1 | grep "Loop time")
-  echo "lammps: $loop"
-  atoms=$(echo "$loop" | sed -E 's/.* with ([0-9]+) atoms/\1/')
-  seconds=$(echo "$loop" | sed -E 's/Loop time of ([0-9.e+-]+) on.*/\1/')
+  repose_rates+=("$(repose_rate "$line")")
+  read -r atoms seconds < <(run_lammps "$work" in.lift)
   lammps_rates+=("$(awk -v n="$atoms" -v s="$steps" -v t="$seconds" 'BEGIN { printf "%.4g", n * s / t }')")
 done
-median() { printf '%s\n' "$@" | sort -g | awk '{ a[NR] = $1 } END { print a[int((NR + 1) / 2)] }'; }
 r=$(median "${repose_rates[@]}")
 l=$(median "${lammps_rates[@]}")
 awk -v r="$r" -v l="$l" -v n="$repeats" 'BEGIN {

@@ -7,7 +7,6 @@
 //
 // Writes OUTDIR/box.data and OUTDIR/in.box for LAMMPS, then runs the same steps in Repose on one
 // thread and prints its particle-steps per second and nanoseconds per particle-step.
-#include <chrono>
 #include <cstdio>
 #include <string>
 
@@ -51,15 +50,6 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  repose::engine::World world(def);
-  const auto start = std::chrono::steady_clock::now();
-  world.run(steps);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double particle_steps =
-      static_cast<double>(steps) * static_cast<double>(world.particle_count());
-  std::printf("repose: %zu disks, %ld steps of %.4g s in %.3f s: %.4g particle-steps/s, %.1f ns\n",
-              world.particle_count(), steps, def.time_step_s, seconds, particle_steps / seconds,
-              seconds * 1e9 / particle_steps);
+  repose::peers::run_and_report(def, steps);
   return 0;
 }

@@ -9,7 +9,6 @@
 // STEPS steps in Repose on one thread and prints its particle-steps per second.
 //
 // The contact model and the LAMMPS files: peer_model.hpp.
-#include <chrono>
 #include <cstdio>
 #include <string>
 
@@ -38,25 +37,17 @@ int main(int argc, char** argv) {
       disks, {{"plate", Vec(-0.5 * l, 0), Vec(0.5 * l, 0), Vec(0, 0)},
               {"cylinder_left", Vec(-0.5 * d, 0), Vec(-0.5 * d, h), Vec(0, v)},
               {"cylinder_right", Vec(0.5 * d, 0), Vec(0.5 * d, h), Vec(0, v)}});
-  const double dt = def.time_step_s;
   std::string walls = "fix plate all wall/gran granular ${model} yplane 0 NULL\n";
   walls += "fix cylinder all wall/gran granular ${model} xplane " + std::to_string(-0.5 * d) + " " +
            std::to_string(0.5 * d) + " shear y " + std::to_string(v) +
            "  # the walls move along themselves: the lift\n";
   if (!repose::peers::write_lammps_case(out, "lift", disks, -0.0025, 0.0025, -0.0005, 0.0075, walls,
-                                        dt, steps)) {
+                                        def.time_step_s, steps)) {
     std::fprintf(stderr, "peer_lift: cannot write the LAMMPS files in %s\n", out.c_str());
     return 2;
   }
 
-  repose::engine::World world(def);
-  const auto start = std::chrono::steady_clock::now();
-  world.run(steps);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("repose: %zu disks, %ld steps of %.4g s in %.3f s: %.4g particle-steps/s\n",
-              world.particle_count(), steps, dt, seconds,
-              static_cast<double>(steps) * static_cast<double>(disks.size()) / seconds);
+  const repose::engine::World world = repose::peers::run_and_report(def, steps);
   // The trajectory's fingerprint (stderr), to check that a faster build moves the same disks.
   std::fprintf(stderr, "state hash %016llx\n", static_cast<unsigned long long>(world.state_hash()));
   return 0;

@@ -7,7 +7,9 @@
 // (LAMMPS's granular styles have no Hamaker law).
 #pragma once
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <string>
@@ -100,6 +102,23 @@ inline bool write_lammps_case(const std::string& dir, const std::string& name,
      << "neigh_modify delay 0 every 1 check yes\n"
      << "timestep " << dt_s << "\nthermo " << steps << "\nrun " << steps << "\n";
   return static_cast<bool>(in.flush());
+}
+
+// Runs STEPS steps of the world on one thread and prints, on one line, its disks, the time step,
+// the wall time, particle-steps per second and nanoseconds per particle-step (the line the
+// scripts read); returns the world as it ended.
+inline engine::World run_and_report(const engine::WorldDef& def, long steps) {
+  engine::World world(def);
+  const auto start = std::chrono::steady_clock::now();
+  world.run(steps);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double particle_steps =
+      static_cast<double>(steps) * static_cast<double>(world.particle_count());
+  std::printf("repose: %zu disks, %ld steps of %.4g s in %.3f s: %.4g particle-steps/s, %.1f ns\n",
+              world.particle_count(), steps, def.time_step_s, seconds, particle_steps / seconds,
+              seconds * 1e9 / particle_steps);
+  return world;
 }
 
 }  // namespace repose::peers
