@@ -7,8 +7,8 @@
 #include <benchmark/benchmark.h>
 
 #include "engine/world.hpp"
-#include "study/packing.hpp"
-#include "study/psd.hpp"
+#include "study/aor/packing.hpp"
+#include "study/aor/psd.hpp"
 
 namespace {
 

@@ -17,9 +17,9 @@
 #include <fstream>
 
 #include "engine/world.hpp"
-#include "study/packing.hpp"
-#include "study/psd.hpp"
-#include "study/test_config.hpp"
+#include "study/aor/packing.hpp"
+#include "study/aor/psd.hpp"
+#include "study/aor/test_config.hpp"
 
 namespace {
 

@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "fuzz/fuzz_input.hpp"
-#include "study/orthogonal_array.hpp"
+#include "study/doe/orthogonal_array.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = repose::fuzz::input_file(data, size, "array.in.csv");

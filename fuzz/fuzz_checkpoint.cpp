@@ -12,7 +12,7 @@
 
 #include "engine/world.hpp"
 #include "fuzz/fuzz_input.hpp"
-#include "study/aor_checkpoint.hpp"
+#include "study/aor/aor_checkpoint.hpp"
 
 namespace {
 

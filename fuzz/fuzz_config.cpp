@@ -2,7 +2,7 @@
 // only acceptable failure is ConfigError; anything else escaping, a crash or a sanitizer report
 // is a bug.
 #include "fuzz/fuzz_input.hpp"
-#include "study/test_config.hpp"
+#include "study/aor/test_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = repose::fuzz::input_file(data, size, "config.toml");

@@ -2,8 +2,8 @@
 // a CSV file, factors and levels applied to the base, the time-step checks), then the plan and
 // the dry-run table. The scratch directory holds tiny_base.toml and array.csv to refer to.
 #include "fuzz/fuzz_input.hpp"
-#include "study/design.hpp"
-#include "study/study_runner.hpp"
+#include "study/runner/design.hpp"
+#include "study/runner/study_runner.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = repose::fuzz::input_file(data, size, "design.toml");

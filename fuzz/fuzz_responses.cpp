@@ -3,7 +3,7 @@
 // (responses_from_runs_csv for the tiny study, refusing and estimating missing jobs); whatever
 // is accepted is analysed. Refusals are ConfigError.
 #include "fuzz/fuzz_input.hpp"
-#include "study/analysis.hpp"
+#include "study/analysis/analysis.hpp"
 
 namespace {
 

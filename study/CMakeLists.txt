@@ -1,26 +1,34 @@
 # The study layer: test configurations, size distributions, the virtual AOR test, outputs and the
 # repose command line.
 add_library(repose_study
-  aor_measure.cpp
-  orthogonal_array.cpp
-  aor_output.cpp
-  aor_checkpoint.cpp
-  aor_test.cpp
-  analysis.cpp
-  analysis_report.cpp
-  calibration.cpp
-  calibration_file.cpp
-  calibration_report.cpp
-  measurements.cpp
-  noisy_root.cpp
-  f_distribution.cpp
-  atomic_file.cpp
-  blowup_guard.cpp
-  design.cpp
-  packing.cpp
-  psd.cpp
-  study_runner.cpp
-  test_config.cpp)
+  # common/: files written atomically, CSV, TOML reading, the input error, the build fingerprint
+  common/atomic_file.cpp
+  # stats/: the F distribution, measurements with their intervals, root finding on noisy responses
+  stats/f_distribution.cpp
+  stats/measurements.cpp
+  stats/noisy_root.cpp
+  # aor/: the angle-of-repose test (configuration, size distributions, packing, the procedure,
+  # the measurement, outputs, checkpoints, the blow-up guard)
+  aor/test_config.cpp
+  aor/psd.cpp
+  aor/packing.cpp
+  aor/aor_test.cpp
+  aor/aor_measure.cpp
+  aor/aor_output.cpp
+  aor/aor_checkpoint.cpp
+  aor/blowup_guard.cpp
+  # doe/: orthogonal arrays
+  doe/orthogonal_array.cpp
+  # runner/: design files and the study runner
+  runner/design.cpp
+  runner/study_runner.cpp
+  # analysis/: range analysis, ANOVA and their report
+  analysis/analysis.cpp
+  analysis/analysis_report.cpp
+  # calibration/: calibration files, the calibration and its report
+  calibration/calibration.cpp
+  calibration/calibration_file.cpp
+  calibration/calibration_report.cpp)
 target_include_directories(repose_study PUBLIC ${PROJECT_SOURCE_DIR})
 
 # The build fingerprint (study/build_fingerprint.hpp): checkpoints continue only in a build of the
@@ -48,13 +56,13 @@ find_package(Threads REQUIRED)
 target_link_libraries(repose_study PUBLIC repose_engine GSL::gsl tomlplusplus::tomlplusplus
                       Threads::Threads PRIVATE repose_warnings)
 
-add_executable(repose main.cpp)
+add_executable(repose cli/main.cpp)
 target_link_libraries(repose PRIVATE repose_study CLI11::CLI11 repose_warnings)
 
 # -DREPOSE_MPI=ON: mpirun -n N repose run DESIGN spreads a study's jobs over the ranks.
 if(REPOSE_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
-  target_sources(repose_study PRIVATE mpi_study.cpp)
+  target_sources(repose_study PRIVATE runner/mpi_study.cpp)
   target_link_libraries(repose_study PUBLIC MPI::MPI_CXX)
   target_compile_definitions(repose_study PUBLIC REPOSE_WITH_MPI)
 endif()

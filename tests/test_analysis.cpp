@@ -8,8 +8,8 @@
 #include <fstream>
 #include <random>
 
-#include "study/analysis.hpp"
-#include "study/f_distribution.hpp"
+#include "study/analysis/analysis.hpp"
+#include "study/stats/f_distribution.hpp"
 
 namespace repose::test {
 namespace {

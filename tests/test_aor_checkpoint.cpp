@@ -1,11 +1,11 @@
-// The checkpoint header (study/aor_checkpoint.hpp): every field survives the bytes exactly, and a
+// The checkpoint header (study/aor/aor_checkpoint.hpp): every field survives the bytes exactly, and a
 // damaged header is refused saying what is wrong.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
-#include "study/aor_checkpoint.hpp"
+#include "study/aor/aor_checkpoint.hpp"
 
 namespace repose::test {
 namespace {

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <random>
 
-#include "study/aor_measure.hpp"
+#include "study/aor/aor_measure.hpp"
 
 namespace repose::test {
 namespace {

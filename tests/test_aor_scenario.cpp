@@ -6,9 +6,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "study/aor_checkpoint.hpp"
-#include "study/aor_test.hpp"
-#include "study/build_fingerprint.hpp"
+#include "study/aor/aor_checkpoint.hpp"
+#include "study/aor/aor_test.hpp"
+#include "study/common/build_fingerprint.hpp"
 
 namespace repose::test {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <numbers>
 
-#include "study/blowup_guard.hpp"
+#include "study/aor/blowup_guard.hpp"
 
 namespace repose::test {
 namespace {

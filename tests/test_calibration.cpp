@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "study/calibration.hpp"
+#include "study/calibration/calibration.hpp"
 
 namespace repose::study {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <fstream>
 
-#include "study/calibration.hpp"
-#include "study/calibration_file.hpp"
+#include "study/calibration/calibration.hpp"
+#include "study/calibration/calibration_file.hpp"
 
 namespace repose::study {
 namespace {

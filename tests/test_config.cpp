@@ -1,5 +1,5 @@
 // Test configuration files: keys, defaults, overrides and clear refusals with file, line and key.
-#include "study/test_config.hpp"
+#include "study/aor/test_config.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "study/design.hpp"
+#include "study/runner/design.hpp"
 
 namespace repose::test {
 namespace {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <numbers>
 
-#include "study/measurements.hpp"
+#include "study/stats/measurements.hpp"
 
 namespace repose::study {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <memory>
 
-#include "study/noisy_root.hpp"
+#include "study/stats/noisy_root.hpp"
 
 namespace repose::study {
 namespace {

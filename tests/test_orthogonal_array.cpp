@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "study/orthogonal_array.hpp"
+#include "study/doe/orthogonal_array.hpp"
 
 namespace repose::test {
 namespace {

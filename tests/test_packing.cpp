@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "study/packing.hpp"
-#include "study/psd.hpp"
+#include "study/aor/packing.hpp"
+#include "study/aor/psd.hpp"
 
 namespace repose::test {
 namespace {

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <numeric>
 
-#include "study/psd.hpp"
+#include "study/aor/psd.hpp"
 
 namespace repose::test {
 namespace {

@@ -9,8 +9,8 @@
 #include <sstream>
 #include <thread>
 
-#include "study/analysis.hpp"
-#include "study/study_runner.hpp"
+#include "study/analysis/analysis.hpp"
+#include "study/runner/study_runner.hpp"
 
 namespace repose::test {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "bench/peers/peer_model.hpp"
-#include "study/psd.hpp"
+#include "study/aor/psd.hpp"
 
 int main(int argc, char** argv) {
   using repose::engine::Vec;

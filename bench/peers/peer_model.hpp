@@ -17,7 +17,7 @@
 
 #include "engine/time_step.hpp"
 #include "engine/world.hpp"
-#include "study/packing.hpp"
+#include "study/aor/packing.hpp"
 
 namespace repose::peers {
 

@@ -1,0 +1,122 @@
+// Range analysis and ANOVA of an orthogonal experiment (paper section 5; DOMAIN.md sections 1, 4).
+//
+// Responses y[run][replicate] on an array's rows. Range analysis for every column, assigned or
+// empty: K (sum per level), k (mean per level), R = max k - min k. ANOVA with CF = T^2 / N,
+// SS_T = sum y^2 - CF, SS_j = sum_i K_ji^2 / n_ji - CF; the error from the empty columns
+// (computed as the between-run sum of squares less the factors', so that an unsaturated array's
+// hidden degrees of freedom count too) and, with replicates, the pure error between replicates;
+// both are shown and combined. p-values from GSL's upper tail, critical values F_alpha at
+// 0.01, 0.05, 0.10, 0.25. Pooling moves named factors, or those with F < 1, into the error; the
+// unpooled table is kept beside the pooled one.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "study/runner/design.hpp"
+#include "study/doe/orthogonal_array.hpp"
+
+namespace repose::study {
+
+inline constexpr std::array<double, 4> kAlphas = {0.01, 0.05, 0.10, 0.25};
+
+struct ColumnRange {
+  std::size_t column = 0;      // 0-based
+  std::string factor;          // empty for an empty column
+  std::vector<double> K, k;    // per level
+  std::vector<std::size_t> n;  // observations per level
+  double R = 0;
+  std::size_t optimal_level = 0;  // 0-based, by the objective
+};
+
+struct AnovaRow {
+  std::string source;
+  double ss = 0;
+  double df = 0;
+  double ms = 0;
+  std::optional<double> f, p;                     // factors only, when the error has df
+  std::optional<std::array<double, 4>> critical;  // F_alpha(df, df_error) for kAlphas
+  std::optional<double> contribution_percent;     // (SS - df MS_e) / SS_T
+};
+
+struct AnovaTable {
+  std::vector<AnovaRow> factors;
+  AnovaRow empty_error;  // "error (empty columns)"
+  AnovaRow pure_error;   // "error (replicates)"
+  AnovaRow error;        // "error (combined)" plus pooled factors: the F tests' denominator
+  AnovaRow total;
+  std::vector<std::string> pooled;
+  std::string error_note;  // why there is no F test, and what would give one
+};
+
+struct Prediction {
+  double value;
+  double half_width;  // of the 95 % confidence interval
+  double effective_n;
+};
+
+// A job whose response is missing (failed or not run) and what stands in for it.
+struct MissingValue {
+  std::size_t run, replicate;  // 0-based
+  double estimate;             // the mean of the run's other replicates
+};
+
+struct Analysis {
+  std::string response_name;
+  std::size_t runs = 0, replicates = 0;
+  std::vector<MissingValue> missing;  // estimated entries of y
+  double grand_mean = 0;
+  std::vector<ColumnRange> ranges;  // every column of the array
+  std::vector<std::string> rank;    // factor names by R, largest first
+  AnovaTable unpooled;
+  std::optional<AnovaTable> pooled;   // when pooling was asked for and changed something
+  std::optional<Prediction> optimum;  // at the optimal levels, against the table used for F
+  // With replicates: 95 % confidence half-width of each level mean (per factor, per level).
+  std::vector<std::vector<double>> level_mean_half_width;
+};
+
+struct PoolRequest {
+  std::vector<std::string> factors;  // explicit
+  bool f_below_one = false;          // the rule
+};
+
+// What the analysis of a study's runs.csv does with missing jobs.
+enum class MissingPolicy {
+  refuse,   // no analysis (the default)
+  run_mean  // the missing-value estimate: the mean of the run's other replicates, which
+            // minimises the error sum of squares; the error and total lose one degree of
+            // freedom per estimated value (Yates's missing-plot technique, one-way case)
+};
+MissingPolicy parse_missing_policy(const std::string& text);  // "refuse" | "run-mean"
+
+// y[run][replicate]; every run needs the same number of replicates (>= 1). `missing` lists the
+// entries of y that are estimates (MissingPolicy::run_mean): each takes one degree of freedom
+// from the replicate error and the total, and the report names them.
+Analysis analyze(const StudyDesign& design, const std::vector<std::vector<double>>& y,
+                 const std::string& response_name, const PoolRequest& pool = {},
+                 const std::vector<MissingValue>& missing = {});
+
+// Taguchi signal-to-noise ratio of one run's replicates, in dB.
+double signal_to_noise(Objective objective, const std::vector<double>& replicates);
+
+// Responses from a CSV with a header, a `run` column (1-based, in the array's row order) and one
+// or more response columns (one per replicate). Throws ConfigError naming file and line.
+// response_name receives the header of the first response column.
+std::vector<std::vector<double>> read_responses_csv(const std::string& path, std::size_t runs,
+                                                    std::string* response_name = nullptr);
+// Responses of a finished study from DIR/runs.csv (the design's response column). Missing or
+// failed jobs are refused, naming them, unless the policy is run_mean: each is then replaced by
+// the mean of its run's other replicates and listed in *missing (a run with none left is
+// refused).
+std::vector<std::vector<double>> responses_from_runs_csv(
+    const StudyDesign& design, const std::string& runs_csv_path,
+    MissingPolicy policy = MissingPolicy::refuse, std::vector<MissingValue>* missing = nullptr);
+
+// Outputs: range.csv, anova.csv, report.md, main_effects.svg in dir; the console summary.
+void write_analysis(const StudyDesign& design, const std::vector<std::vector<double>>& y,
+                    const Analysis& analysis, const std::string& dir);
+std::string console_summary(const StudyDesign& design, const Analysis& analysis);
+
+}  // namespace repose::study

@@ -1,0 +1,38 @@
+// Per-run outputs of the AOR test: result.csv, profile.csv, pile.svg and the VTK time series.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/world.hpp"
+#include "study/aor/aor_test.hpp"
+
+namespace repose::study {
+
+// The columns of result.csv with their values, in order (one list, so names and values agree).
+std::vector<std::pair<std::string, std::string>> result_fields(const AorResult& result,
+                                                               const TestConfig& config);
+// The columns of result.csv, in order.
+std::vector<std::string> result_columns();
+// The header and data row of result.csv for a finished run.
+std::string result_csv(const AorResult& result, const TestConfig& config);
+std::string profile_csv(const HeapMeasurement& heap);
+std::string pile_svg(const AorResult& result, const TestConfig& config);
+
+// A VTK time series ParaView opens: DIR/vtk/frame_NNNNNN.vtp (positions, radius, velocity, id)
+// and DIR/vtk/series.pvd listing them with their times.
+class VtkSeries {
+ public:
+  // resumed_at_step >= 0: a run resumed from a checkpoint at that step; the frames the directory's
+  // series.pvd lists up to that step are kept in the series (later ones are written again).
+  explicit VtkSeries(std::string directory, std::int64_t resumed_at_step = -1);
+  void write_frame(const engine::World& world);
+
+ private:
+  std::string directory_;
+  std::vector<std::pair<double, std::string>> frames_;
+  std::int64_t last_step_ = -1;
+};
+
+}  // namespace repose::study

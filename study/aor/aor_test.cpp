@@ -1,0 +1,474 @@
+#include "study/aor/aor_test.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "engine/mass_model.hpp"
+#include "engine/time_step.hpp"
+#include "study/aor/aor_checkpoint.hpp"
+#include "study/aor/blowup_guard.hpp"
+#include "study/common/build_fingerprint.hpp"
+#include "study/aor/packing.hpp"
+
+namespace repose::study {
+
+const char* to_string(AorPhase phase) {
+  switch (phase) {
+    case AorPhase::fill:
+      return "fill";
+    case AorPhase::settle:
+      return "settle";
+    case AorPhase::lift:
+      return "lift";
+    case AorPhase::rest:
+      return "rest";
+    case AorPhase::measure:
+      return "measure";
+  }
+  return "?";
+}
+
+double bond_number(const MaterialConfig& material, double gravity_m_s2, double diameter_m) {
+  const engine::ContactModelDef& c = material.contact;
+  // eq. 8: two equal particles at contact, F = Q d / (24 Z0^2).
+  const double vdw = c.hamaker_j * diameter_m / (24 * c.min_separation_m * c.min_separation_m);
+  const double mass = engine::mass_properties(material.mass_model, 0.5 * diameter_m,
+                                              material.density_kg_m3, material.thickness_m)
+                          .mass_kg;
+  return vdw / (mass * gravity_m_s2);
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The deposit is dense and shrinks little when it settles; the cylinder is filled this much
+// higher, settled, and trimmed to the fill height so that the fill ends level at that height.
+constexpr double kDepositOverfill = 1.1;
+
+// Deposits disks into the cylinder up to `fill` (m). Deterministic for a seed: the sample is
+// redrawn from the start with a larger count if the first estimate falls short.
+std::vector<DepositedDisk> fill_cylinder(const TestConfig& config, unsigned long seed,
+                                         double fill) {
+  const double d_mean = target_summary(config.psd).number_mean_m;
+  const double width = config.test.cylinder_diameter_m;
+  double estimate = 1.3 * width * fill / (0.25 * std::numbers::pi * d_mean * d_mean);
+  for (int attempt = 0; attempt < 8; ++attempt, estimate *= 1.5) {
+    PsdSampler sampler(config.psd, seed);
+    std::vector<double> radii(static_cast<std::size_t>(estimate) + 16);
+    for (double& r : radii) r = 0.5 * sampler.next_diameter_m();
+    std::vector<DepositedDisk> deposit = drop_and_roll_deposition(
+        radii, -0.5 * width, 0.5 * width, 0.0, fill, [&sampler] { return sampler.uniform01(); });
+    // Full when the last tenth of the sample no longer fitted below the top.
+    if (10 * deposit.size() < 9 * radii.size()) return deposit;
+  }
+  throw ConfigError(config.where("test.fill_height") + " could not be reached by deposition");
+}
+
+engine::WorldDef world_definition(const TestConfig& config,
+                                  const std::vector<DepositedDisk>& deposit, double d_max,
+                                  double wall_height_m) {
+  engine::WorldDef def;
+  def.mass_model = config.material.mass_model;
+  def.thickness_m = config.material.thickness_m;
+  def.gravity = engine::Vec(0, -config.solver.gravity_m_s2);
+  def.contact = config.material.contact;
+  def.damping = config.material.damping;
+  def.time_step_s = config.solver.time_step_s;
+  def.time_step_safety = config.solver.time_step_safety;
+  def.min_steps_per_contact = config.solver.min_steps_per_contact;
+  def.deletion_height_m = -d_max;
+  const double half_l = 0.5 * config.test.plate_width_m;
+  const double half_d = 0.5 * config.test.cylinder_diameter_m;
+  const double h = wall_height_m;
+  def.walls = {
+      {"plate", engine::Vec(-half_l, 0), engine::Vec(half_l, 0), engine::Vec(0, 0)},
+      {"cylinder_left", engine::Vec(-half_d, 0), engine::Vec(-half_d, h), engine::Vec(0, 0)},
+      {"cylinder_right", engine::Vec(half_d, 0), engine::Vec(half_d, h), engine::Vec(0, 0)}};
+  for (const DepositedDisk& d : deposit) {
+    engine::ParticleDef p;
+    p.position = d.position;
+    p.radius_m = d.radius_m;
+    p.density_kg_m3 = config.material.density_kg_m3;
+    def.particles.push_back(p);
+  }
+  return def;
+}
+
+std::string engine_key(const std::string& field) {
+  if (field == "time_step_s") return "solver.time_step";
+  if (field == "time_step_safety") return "solver.time_step_safety";
+  return field;
+}
+
+// Steps between two looks at AorOptions::cancelled within a check interval (a fraction of a
+// second on 13,000 disks).
+constexpr std::int64_t kStepsPerCancelPoll = 1024;
+
+class PhaseRunner {
+ public:
+  // result: the run's findings so far, which a checkpoint records; wall_before_s: the wall time
+  // the run had taken before this process (a resumed run's), wall_start: when this process began.
+  PhaseRunner(engine::World& world, const TestConfig& config, const AorOptions& options,
+              const BlowUpLimits& limits, const AorResult& result, std::string configuration,
+              double wall_before_s, Clock::time_point wall_start)
+      : world_(world),
+        config_(config),
+        options_(options),
+        guard_(limits),
+        result_(result),
+        configuration_(std::move(configuration)),
+        wall_before_s_(wall_before_s),
+        wall_start_(wall_start),
+        last_checkpoint_(wall_start),
+        resume_(options.resume) {}
+
+  // Steps until done() holds at a check, or the phase has lasted limit_s of simulated time.
+  // Returns whether done() held. A phase that options.resume stopped in continues from there.
+  template <class Done, class Eta>
+  bool run(AorPhase phase, double limit_s, Done done, Eta eta_sim_s) {
+    double start = world_.time_s();
+    std::int64_t first_step = 0;  // of the first check interval
+    if (resume_ && resume_->phase == phase) {
+      start = resume_->phase_start_s;
+      first_step = resume_->steps_into_check;
+      guard_.resume_phase(to_string(phase), resume_->guard);
+      resume_ = nullptr;
+    } else {
+      guard_.start_phase(world_, to_string(phase), phase != AorPhase::lift);  // lift: walls move
+    }
+    const auto steps_per_check = std::max<std::int64_t>(
+        1, static_cast<std::int64_t>(config_.solver.check_interval_s / world_.time_step_s()));
+    for (;; first_step = 0) {
+      if (options_.threads) {
+        const auto useful = static_cast<int>(
+            std::max<std::size_t>(1, world_.particle_count() / kParticlesPerThread));
+        world_.set_threads(std::clamp(options_.threads(), 1, useful));
+      }
+      const auto wall_start = Clock::now();
+      for (std::int64_t s = first_step; s < steps_per_check; ++s) {
+        // A check can take a minute of wall time on the finest runs: Ctrl-C is heeded sooner.
+        if (s % kStepsPerCancelPoll == kStepsPerCancelPoll - 1 && cancelled()) {
+          stop(phase, start, s);
+        }
+        world_.step();
+        if (options_.frame && options_.frame_every > 0 &&
+            world_.step_count() % options_.frame_every == 0) {
+          options_.frame(world_);
+        }
+      }
+      const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
+      const double steps_per_second =
+          static_cast<double>(steps_per_check - first_step) / std::max(wall, 1e-9);
+      const double elapsed = world_.time_s() - start;
+      if (options_.progress) {
+        const double sim_left = std::min(limit_s - elapsed, eta_sim_s());
+        const double sim_per_wall = steps_per_second * world_.time_step_s();
+        options_.progress({phase, world_.time_s(), world_.particle_count(), steps_per_second,
+                           std::max(0.0, sim_left) / sim_per_wall, world_.threads()});
+      }
+      if (cancelled()) stop(phase, start, steps_per_check);
+      guard_.check(world_);
+      if (done()) return true;
+      if (elapsed >= limit_s) return false;
+      if (options_.checkpoint && options_.checkpoint_every_s > 0 &&
+          seconds_since(last_checkpoint_) >= options_.checkpoint_every_s) {
+        options_.checkpoint(checkpoint(phase, start, 0));
+        last_checkpoint_ = Clock::now();
+      }
+    }
+  }
+
+ private:
+  static double seconds_since(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  }
+  bool cancelled() const { return options_.cancelled && options_.cancelled(); }
+
+  // Where the run stands, steps_into_check steps into a check interval of the phase.
+  AorCheckpoint checkpoint(AorPhase phase, double phase_start_s,
+                           std::int64_t steps_into_check) const {
+    AorCheckpoint c;
+    c.build = std::string(build_fingerprint());
+    c.configuration = configuration_;
+    c.seed = result_.seed;
+    c.step = world_.step_count();
+    c.time_s = world_.time_s();
+    c.phase = phase;
+    c.phase_start_s = phase_start_s;
+    c.steps_into_check = steps_into_check;
+    c.guard = guard_.phase_state();
+    c.settled = result_.settled;
+    c.lifted = result_.lifted;
+    c.settle_time_s = result_.settle_time_s;
+    c.lift_time_s = result_.lift_time_s;
+    c.sampled = result_.sampled;
+    c.particles_generated = result_.particles_generated;
+    c.wall_time_s = wall_before_s_ + seconds_since(wall_start_);
+    c.world_state = world_.save_state();
+    return c;
+  }
+
+  // The run is cancelled: its checkpoint, then RunCancelled.
+  [[noreturn]] void stop(AorPhase phase, double phase_start_s, std::int64_t steps_into_check) {
+    if (options_.checkpoint)
+      options_.checkpoint(checkpoint(phase, phase_start_s, steps_into_check));
+    throw RunCancelled();
+  }
+
+  engine::World& world_;
+  const TestConfig& config_;
+  const AorOptions& options_;
+  BlowUpGuard guard_;
+  const AorResult& result_;
+  std::string configuration_;
+  double wall_before_s_;
+  Clock::time_point wall_start_;
+  Clock::time_point last_checkpoint_;
+  const AorCheckpoint* resume_;  // until its phase is reached
+};
+
+// The smallest disk of the size distribution on a plate, with the configuration's contact law
+// and time step: the particle and contacts that set the stability limit and the shortest
+// contact.
+engine::WorldDef smallest_disk_on_a_plate(const TestConfig& config) {
+  engine::WorldDef def;
+  def.mass_model = config.material.mass_model;
+  def.thickness_m = config.material.thickness_m;
+  def.contact = config.material.contact;
+  def.time_step_s = config.solver.time_step_s;
+  def.time_step_safety = config.solver.time_step_safety;
+  def.min_steps_per_contact = config.solver.min_steps_per_contact;
+  def.walls = {{"plate", engine::Vec(-1, 0), engine::Vec(1, 0), engine::Vec(0, 0)}};
+  engine::ParticleDef smallest;
+  smallest.radius_m = 0.5 * config.psd.min_m;
+  smallest.density_kg_m3 = config.material.density_kg_m3;
+  def.particles = {smallest};
+  return def;
+}
+
+}  // namespace
+
+void check_time_step(const TestConfig& config) {
+  const engine::WorldDef def = smallest_disk_on_a_plate(config);
+  try {
+    engine::checked_time_step(def);
+  } catch (const engine::DefinitionError& e) {
+    std::string message = e.what();
+    message = message.substr(message.find(": ") + 2);
+    throw ConfigError(config.where(engine_key(e.field())) + " " + message);
+  }
+}
+
+AorCostEstimate estimate_cost(const TestConfig& config) {
+  AorCostEstimate e{};
+  PsdSampler sampler(config.psd, 1);
+  double count = 0, square = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double d = config.psd.min_m + (config.psd.max_m - config.psd.min_m) * (k + 0.5) / 2000;
+    const double w = sampler.number_density(d);
+    count += w;
+    square += w * d * d;
+  }
+  const double mean_area = 0.25 * std::numbers::pi * square / count;
+  e.particles = 0.8 * config.test.cylinder_diameter_m * config.test.fill_height() / mean_area;
+  const engine::WorldDef def = smallest_disk_on_a_plate(config);
+  const double limit = engine::stability_limit(def).time_step_s;
+  e.stability_limit_s = limit;
+  e.time_step_s = config.solver.time_step_s > 0 ? config.solver.time_step_s
+                                                : config.solver.time_step_safety * limit;
+  const double h_over_v = config.test.fill_height() / config.test.lift_speed_m_s;
+  e.simulated_time_s =
+      0.01 + 0.6 * h_over_v + std::min(config.solver.rest_time_limit_s, 0.8 * h_over_v);
+  e.steps = e.simulated_time_s / e.time_step_s;
+  e.wall_time_s = e.particles * e.steps / 2.0e7;
+  return e;
+}
+
+AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
+  const auto wall_start = Clock::now();
+  check_time_step(config);
+  AorResult result;
+  result.seed = config.solver.seed;
+  const AorCheckpoint* resume = options.resume;
+  const std::string configuration = configuration_fingerprint(config);
+  if (resume && resume->build != build_fingerprint()) {
+    throw CheckpointMismatch("the checkpoint was written by another build of Repose (build " +
+                             resume->build + ", this one is " + std::string(build_fingerprint()) +
+                             "), which would not continue it bit for bit");
+  }
+  if (resume && resume->configuration != configuration) {
+    throw CheckpointMismatch("the checkpoint is of another configuration (fingerprint " +
+                             resume->configuration + ", this run's is " + configuration + ")");
+  }
+  if (resume && resume->seed != result.seed) {
+    throw CheckpointMismatch("the checkpoint is of another run (seed " +
+                             std::to_string(resume->seed) + ", this run's is " +
+                             std::to_string(result.seed) + ")");
+  }
+  if (options.progress) options.progress({AorPhase::fill, 0, 0, 0, 0});
+
+  const double fill = config.test.fill_height();
+  const std::vector<DepositedDisk> deposit =
+      fill_cylinder(config, result.seed, kDepositOverfill * fill);
+  double d_max = 0;
+  for (const DepositedDisk& d : deposit) d_max = std::max(d_max, 2 * d.radius_m);
+  result.target = target_summary(config.psd);
+
+  // The walls reach over the deposit while it settles (the cylinder's height plays no other part:
+  // the lift ends when the walls' lower ends clear the powder).
+  const double wall_height = std::max(config.test.cylinder_height_m, kDepositOverfill * fill);
+  std::optional<engine::World> maybe_world;
+  const engine::WorldDef def = world_definition(config, deposit, d_max, wall_height);
+  try {
+    maybe_world.emplace(def);
+  } catch (const engine::DefinitionError& e) {
+    std::string message = e.what();
+    message = message.substr(message.find(": ") + 2);
+    throw ConfigError(config.where(engine_key(e.field())) + " " + message);
+  }
+  engine::World& world = *maybe_world;
+  result.time_step_s = world.time_step_s();
+  if (resume) {
+    try {
+      world.restore_state(resume->world_state);
+    } catch (const engine::DefinitionError& e) {
+      throw CheckpointMismatch(std::string("the checkpoint does not fit this run: ") + e.what());
+    }
+    result.settled = resume->settled;
+    result.lifted = resume->lifted;
+    result.settle_time_s = resume->settle_time_s;
+    result.lift_time_s = resume->lift_time_s;
+    result.sampled = resume->sampled;
+    result.particles_generated = resume->particles_generated;
+  } else if (options.frame) {
+    options.frame(world);  // the filled cylinder, step 0
+  }
+
+  // The run's header: mass model and Bond numbers (at the PSD's ends and its target D50).
+  for (double d : {config.psd.min_m, result.target.d50_m, config.psd.max_m}) {
+    result.bond_numbers.push_back({d, bond_number(config.material, config.solver.gravity_m_s2, d)});
+  }
+  if (options.log) {
+    std::ostream& log = *options.log;
+    log << "mass model: " << engine::to_string(config.material.mass_model);
+    if (config.material.mass_model == engine::MassModel::disk) {
+      log << " (cylinders of thickness " << config.material.thickness_m << " m)";
+    }
+    log << "\nBond number (van der Waals at contact / weight):";
+    for (const BondNumber& b : result.bond_numbers) {
+      log << "  d = " << b.diameter_m * 1e6 << " um: " << b.bond << ";";
+    }
+    const engine::ContactDuration t_c = engine::shortest_contact_duration(def);
+    log << "\ntime step " << world.time_step_s() << " s (stability limit "
+        << world.stability_limit_s() << " s; the shortest contact, " << t_c.duration_s
+        << " s, takes " << t_c.duration_s / world.time_step_s() << " steps); " << deposit.size()
+        << " disks deposited\n";
+    if (resume) {
+      log << "resumed from a checkpoint in the " << to_string(resume->phase)
+          << " phase at t = " << world.time_s() << " s (step " << world.step_count() << ", "
+          << resume->wall_time_s << " s of wall time before)\n";
+    }
+  }
+
+  // Blow-up limits: solver.blowup_speed, or 10 x the free-fall speed from the walls' top (at
+  // least 1 m/s and 10 x the lift speed); the domain is generous, a particle outside it has
+  // been thrown out.
+  const double g = config.solver.gravity_m_s2;
+  BlowUpLimits limits;
+  limits.max_speed_m_s =
+      config.solver.blowup_speed_m_s > 0
+          ? config.solver.blowup_speed_m_s
+          : std::max({1.0, 10 * std::sqrt(2 * g * wall_height), 10 * config.test.lift_speed_m_s});
+  limits.half_width_m = config.test.plate_width_m + wall_height;
+  limits.max_height_m = 3 * wall_height + config.test.plate_width_m;
+  limits.floor_height_m = -d_max;
+  limits.gravity_m_s2 = g;
+  PhaseRunner runner(world, config, options, limits, result, configuration,
+                     resume ? resume->wall_time_s : 0.0, wall_start);
+  const double rest_speed = config.solver.rest_speed_m_s;
+  auto at_rest = [&world, rest_speed] { return world.observe().max_speed_m_s < rest_speed; };
+  auto unknown = [] { return std::numeric_limits<double>::infinity(); };
+  const AorPhase first = resume ? resume->phase : AorPhase::settle;
+  if (first == AorPhase::settle) {
+    result.settled =
+        runner.run(AorPhase::settle, config.solver.settle_time_limit_s, at_rest, unknown);
+    result.settle_time_s = world.time_s();
+    // Trim the settled fill to its height.
+    {
+      const engine::Particles& p = world.particles();
+      double top = 0;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        top = std::max(top, p.position[i].y() + p.radius[i]);
+      if (top < fill) {
+        throw std::runtime_error("the settled deposit reaches only " + std::to_string(top * 1e3) +
+                                 " mm, below the fill height of " + std::to_string(fill * 1e3) +
+                                 " mm");
+      }
+      world.remove_particles(
+          [&p, fill](std::size_t i) { return p.position[i].y() + p.radius[i] > fill; });
+    }
+    std::vector<double> diameters;
+    for (double r : world.particles().radius) diameters.push_back(2 * r);
+    result.sampled = summarize(diameters);
+    result.particles_generated = diameters.size();
+  }
+  if (options.log) {
+    *options.log << "PSD " << to_string(config.psd.kind) << " ("
+                 << to_string(config.psd.effective_basis()) << " basis) " << config.psd.min_m * 1e6
+                 << "-" << config.psd.max_m * 1e6 << " um, filled to " << fill * 1e3
+                 << " mm: " << result.sampled.count << " particles, number mean "
+                 << result.sampled.number_mean_m * 1e6 << " um (target "
+                 << result.target.number_mean_m * 1e6 << "), D10/D50/D90 by volume "
+                 << result.sampled.d10_m * 1e6 << "/" << result.sampled.d50_m * 1e6 << "/"
+                 << result.sampled.d90_m * 1e6 << " um (target " << result.target.d10_m * 1e6 << "/"
+                 << result.target.d50_m * 1e6 << "/" << result.target.d90_m * 1e6 << ")\n";
+  }
+
+  // Lift both cylinder walls (walls 1 and 2).
+  if (first != AorPhase::rest) {
+    const double speed = config.test.lift_speed_m_s;
+    world.set_wall_velocity(1, engine::Vec(0, speed));
+    world.set_wall_velocity(2, engine::Vec(0, speed));
+    auto powder_top = [&world] {
+      double top = 0;
+      const auto& p = world.particles();
+      for (std::size_t i = 0; i < p.size(); ++i)
+        top = std::max(top, p.position[i].y() + p.radius[i]);
+      return top;
+    };
+    auto clearance_left = [&] { return powder_top() + d_max - world.walls()[1].a.y(); };
+    const double lift_limit = config.solver.lift_time_limit_s > 0
+                                  ? config.solver.lift_time_limit_s
+                                  : 2 * config.test.cylinder_height_m / speed;
+    result.lifted = runner.run(
+        AorPhase::lift, lift_limit, [&] { return clearance_left() < 0; },
+        [&] { return std::max(0.0, clearance_left()) / speed; });
+    world.set_wall_velocity(1, engine::Vec(0, 0));
+    world.set_wall_velocity(2, engine::Vec(0, 0));
+    result.lift_time_s = world.time_s() - result.settle_time_s;
+  }
+
+  result.at_rest = runner.run(AorPhase::rest, config.solver.rest_time_limit_s, at_rest, unknown);
+  result.rest_time_s = world.time_s() - result.settle_time_s - result.lift_time_s;
+
+  if (options.progress) {
+    options.progress({AorPhase::measure, world.time_s(), world.particle_count(), 0, 0});
+  }
+  if (options.frame) options.frame(world);  // the final heap
+  const auto& p = world.particles();
+  result.position = p.position;
+  result.radius = p.radius;
+  result.heap = measure_heap(p.position, p.radius,
+                             {config.test.plate_width_m, config.measure.column_width_m,
+                              config.measure.fit_low, config.measure.fit_high});
+  result.particles_retained = p.size();
+  result.steps = world.step_count();
+  result.simulated_time_s = world.time_s();
+  result.wall_time_s = (resume ? resume->wall_time_s : 0.0) +
+                       std::chrono::duration<double>(Clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace repose::study

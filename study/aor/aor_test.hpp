@@ -1,0 +1,128 @@
+// The virtual angle-of-repose test: the paper's cylinder-lift procedure (section 4.1, Figure 9).
+//
+// Geometry (2D, an axial section): a plate of width L on y = 0 centred on x = 0, the cylinder's two
+// walls at x = +-D/2 from the plate up to H. The procedure:
+//   fill   - disks sampled from the PSD are deposited into the cylinder by drop and roll (no
+//            overlaps, no simulated pour: see packing.hpp) up to 1.1 times the fill height (the
+//            walls reach that high while it settles);
+//   settle - the deposit settles under gravity until the fastest particle is slower than
+//            solver.rest_speed, or solver.settle_time_limit; then particles reaching above the
+//            fill height are removed;
+//   lift   - the walls rise at V until their lower ends are a d_max above the highest particle
+//            (the powder has left them), or solver.lift_time_limit (default 2 H / V);
+//   rest   - the heap runs out until the rest criterion holds again, or solver.rest_time_limit;
+//   measure- particles that fell off the plate are deleted on the way (below y = -d_max); the
+//            contour method of aor_measure.hpp measures the heap that is left.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+
+#include "engine/world.hpp"
+#include "study/aor/aor_measure.hpp"
+#include "study/aor/psd.hpp"
+#include "study/aor/test_config.hpp"
+
+namespace repose::study {
+
+enum class AorPhase { fill, settle, lift, rest, measure };
+const char* to_string(AorPhase phase);
+
+struct AorProgress {
+  AorPhase phase;
+  double simulated_time_s;
+  std::size_t particles;
+  double steps_per_second;
+  double phase_eta_s;  // wall seconds left in this phase (an upper bound for settle and rest)
+  int threads = 1;     // threads the world steps on now
+};
+
+struct AorCheckpoint;  // aor_checkpoint.hpp
+
+struct AorOptions {
+  std::function<void(const AorProgress&)> progress;  // called every check interval
+  std::function<void(const engine::World&)> frame;   // called every frame_every steps
+  std::int64_t frame_every = 0;
+  std::ostream* log = nullptr;  // the run's header: mass model, Bond numbers, PSD, time step
+  // Polled every check interval; when it returns true the run stops by throwing RunCancelled.
+  std::function<bool()> cancelled;
+  // Polled every check interval: the threads the run may use now (unset: 1). The engine's results
+  // do not depend on it; a world gets at most one thread per kParticlesPerThread disks.
+  std::function<int()> threads;
+  // Checkpoints (aor_checkpoint.hpp): checkpoint hears where the run stands every
+  // checkpoint_every_s of wall time (at a check interval's end; 0: never) and when the run is
+  // cancelled, just before RunCancelled. A run given resume, a checkpoint of the same
+  // configuration, continues from it: its result is bit-identical to the uninterrupted run's.
+  std::function<void(const AorCheckpoint&)> checkpoint;
+  double checkpoint_every_s = 0;
+  const AorCheckpoint* resume = nullptr;
+};
+
+// Below this many disks per thread, the per-step synchronisation costs more than it saves.
+inline constexpr std::size_t kParticlesPerThread = 1000;
+
+struct RunCancelled : std::runtime_error {
+  RunCancelled() : std::runtime_error("the run was cancelled") {}
+};
+
+// AorOptions::resume is a checkpoint of another run (another seed or world).
+struct CheckpointMismatch : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct BondNumber {
+  double diameter_m;
+  double bond;  // van der Waals at contact between two equal particles / weight
+};
+
+struct AorResult {
+  HeapMeasurement heap;
+  PsdSummary sampled, target;
+  std::vector<BondNumber> bond_numbers;
+  std::size_t particles_generated = 0;
+  std::size_t particles_retained = 0;
+  std::int64_t steps = 0;
+  double simulated_time_s = 0;
+  double wall_time_s = 0;
+  double time_step_s = 0;
+  double settle_time_s = 0, lift_time_s = 0, rest_time_s = 0;  // simulated time of each phase
+  unsigned long seed = 0;
+  bool settled = false;  // rest criterion met before the lift
+  bool lifted = false;   // the walls cleared the powder within the lift time limit
+  bool at_rest = false;  // rest criterion met at the end
+  // The final heap, for outputs.
+  std::vector<engine::Vec> position;
+  std::vector<double> radius;
+};
+
+// The Bond number (eq. 8 at contact over the weight, under the mass model) for a diameter.
+double bond_number(const MaterialConfig& material, double gravity_m_s2, double diameter_m);
+
+// A rough cost of a run before it starts: the particle count of the fill (packing fraction 0.8),
+// the time step, and the simulated time scaled from the quick test's phases (settle 0.01 s, lift
+// 0.6 H/V, rest up to its limit or 0.8 H/V); wall time at 2.0e7 particle-steps per second, the
+// measured rate of one thread on the paper's 20-40 um lift (README, "Cost").
+struct AorCostEstimate {
+  double particles;
+  double time_step_s;
+  double stability_limit_s;
+  double simulated_time_s;
+  double steps;
+  double wall_time_s;
+};
+AorCostEstimate estimate_cost(const TestConfig& config);
+
+// Refuses, before anything runs, a time step above the stability limit or one that resolves the
+// shortest contact (the smallest disks of the size distribution, against each other and a wall)
+// by fewer than solver.min_steps_per_contact steps: ConfigError naming the key to change.
+void check_time_step(const TestConfig& config);
+
+// Runs the whole test (or its rest, from options.resume). Throws ConfigError for a configuration
+// the engine refuses (for example a time step above the stability limit), CheckpointMismatch for
+// a checkpoint of another run.
+AorResult run_aor_test(const TestConfig& config, const AorOptions& options = {});
+
+}  // namespace repose::study

@@ -1,0 +1,170 @@
+#include "study/aor/packing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+
+namespace repose::study {
+
+namespace {
+
+using engine::Vec;
+constexpr double kPi = std::numbers::pi;
+
+// Columns of width 2 r_max index the disks placed so far, so that a search near x looks only at
+// the columns it can reach.
+class ColumnIndex {
+ public:
+  ColumnIndex(double x_min, double x_max, double r_max)
+      : x_min_(x_min),
+        width_(2 * r_max),
+        columns_(static_cast<std::size_t>(std::max(1.0, std::ceil((x_max - x_min) / width_)))) {}
+  void add(double x, std::size_t index) { columns_[column(x)].push_back(index); }
+  template <class F>
+  void for_each_near(double x_from, double x_to, F f) const {
+    for (std::size_t c = column(x_from); c <= column(x_to); ++c) {
+      for (std::size_t k : columns_[c]) f(k);
+    }
+  }
+
+ private:
+  std::size_t column(double x) const {
+    const double c = std::floor((x - x_min_) / width_);
+    return static_cast<std::size_t>(std::clamp(c, 0.0, static_cast<double>(columns_.size() - 1)));
+  }
+  double x_min_, width_;
+  std::vector<std::vector<std::size_t>> columns_;
+};
+
+// Angular distance from `from` to `to` moving in direction `sign` (+1 counter-clockwise), in
+// [0, 2 pi).
+double sweep(double from, double to, double sign) {
+  double d = sign * (to - from);
+  while (d < 0) d += 2 * kPi;
+  while (d >= 2 * kPi) d -= 2 * kPi;
+  return d;
+}
+
+}  // namespace
+
+std::vector<DepositedDisk> drop_and_roll_deposition(const std::vector<double>& radii, double x_min,
+                                                    double x_max, double floor_y, double top_y,
+                                                    const std::function<double()>& uniform01) {
+  std::vector<DepositedDisk> out;
+  if (radii.empty()) return out;
+  const double r_max = *std::max_element(radii.begin(), radii.end());
+  if (x_max - x_min < 2 * r_max) {
+    throw std::invalid_argument("deposition: the gap is narrower than the largest disk");
+  }
+  ColumnIndex index(x_min, x_max, r_max);
+  out.reserve(radii.size());
+
+  for (double r : radii) {
+    Vec c(x_min + r + (x_max - x_min - 2 * r) * uniform01(), std::numeric_limits<double>::max());
+    // support: the disk being rolled on, or none while falling.
+    std::optional<std::size_t> support, fell_from;
+    bool placed = false;
+    for (int move = 0; move < 10000 && !placed; ++move) {
+      if (!support) {
+        // Fall straight down from c.y onto the highest disk below, or the floor.
+        double land = floor_y + r;
+        std::optional<std::size_t> hit;
+        index.for_each_near(c.x() - r - r_max, c.x() + r + r_max, [&](std::size_t k) {
+          if (fell_from && k == *fell_from) return;
+          const double reach = r + out[k].radius_m;
+          const double dx = c.x() - out[k].position.x();
+          if (std::abs(dx) >= reach) return;
+          const double y = out[k].position.y() + std::sqrt(reach * reach - dx * dx);
+          if (y > land && y <= c.y()) {
+            land = y;
+            hit = k;
+          }
+        });
+        c.y() = land;
+        if (!hit) {
+          placed = true;  // on the floor
+        } else {
+          support = hit;
+        }
+        continue;
+      }
+      // Roll over the support k, downhill, along the circle of radius r + r_k about its centre.
+      const Vec centre = out[*support].position;
+      const double arm = r + out[*support].radius_m;
+      const double start = std::atan2(c.y() - centre.y(), c.x() - centre.x());
+      const double sign = c.x() < centre.x() ? +1.0 : -1.0;  // left: counter-clockwise
+      const double end = sign > 0 ? kPi : 0.0;               // the support's equator
+      const double path = sweep(start, end, sign);
+      double best = path;
+      enum { fall_off, on_disk, on_wall, on_floor } event = fall_off;
+      std::size_t other = 0;
+      // Angles below the rounding of the positions are the contacts the disk already has: the
+      // angle of c - centre is known to ~eps |x| / arm, which far from the origin (a box 0.67 m
+      // wide) exceeds a fixed 1e-12 rad.
+      const double tiny = std::max(1e-12, 64 * std::numeric_limits<double>::epsilon() *
+                                              (std::abs(centre.x()) + std::abs(centre.y())) / arm);
+      auto consider = [&](double angle, auto kind, std::size_t k) {
+        const double s = sweep(start, angle, sign);
+        if (s > tiny && s < best) {
+          best = s;
+          event = kind;
+          other = k;
+        }
+      };
+      index.for_each_near(
+          centre.x() - arm - r - r_max, centre.x() + arm + r + r_max, [&](std::size_t j) {
+            if (j == *support) return;
+            const Vec to = out[j].position - centre;
+            const double d = to.norm(), reach = r + out[j].radius_m;
+            if (d >= arm + reach || d <= std::abs(arm - reach)) return;
+            const double phi = std::atan2(to.y(), to.x());
+            const double alpha = std::acos(
+                std::clamp((arm * arm + d * d - reach * reach) / (2 * arm * d), -1.0, 1.0));
+            consider(phi + alpha, on_disk, j);
+            consider(phi - alpha, on_disk, j);
+          });
+      const double wall_x = sign > 0 ? x_min + r : x_max - r;
+      const double cos_wall = (wall_x - centre.x()) / arm;
+      if (std::abs(cos_wall) <= 1) consider(std::acos(cos_wall), on_wall, 0);
+      const double sin_floor = (floor_y + r - centre.y()) / arm;
+      if (std::abs(sin_floor) <= 1) {
+        consider(sign > 0 ? kPi - std::asin(sin_floor) : std::asin(sin_floor), on_floor, 0);
+      }
+      const double angle = start + sign * best;
+      c = centre + arm * Vec(std::cos(angle), std::sin(angle));
+      if (event == fall_off) {
+        fell_from = support;  // free fall from beside the support's equator
+        support.reset();
+      } else if (event == on_disk) {
+        const double xk = centre.x(), xj = out[other].position.x();
+        if (c.x() >= std::min(xk, xj) && c.x() <= std::max(xk, xj)) {
+          placed = true;  // held from both sides
+        } else {
+          support = other;  // roll on over the new support
+        }
+      } else {
+        placed = true;  // a wall or the floor holds it against the support
+      }
+    }
+    if (!placed || c.y() + r > top_y) continue;
+    // A hair outward, so that rounding leaves no overlap.
+    c.y() += 1e-9 * r;
+    // A last check against the neighbours: rounding can still fool the rolling geometry in rare
+    // cases (with 1e6 disks in a box 0.67 m wide, 3 disks; 984 before the tolerance above scaled
+    // with the coordinates). Such a disk is not placed, so that the packing keeps its promise.
+    bool overlaps = false;
+    index.for_each_near(c.x() - r - r_max, c.x() + r + r_max, [&](std::size_t k) {
+      const double reach = r + out[k].radius_m;
+      if ((out[k].position - c).squaredNorm() < reach * reach * (1 - 1e-9)) overlaps = true;
+    });
+    if (overlaps) continue;
+    out.push_back({c, r});
+    index.add(c.x(), out.size() - 1);
+  }
+  return out;
+}
+
+}  // namespace repose::study

@@ -1,0 +1,441 @@
+// Parsing and validation of test configurations (see test_config.hpp).
+#include "study/aor/test_config.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <sstream>
+
+#include "study/common/nearest_name.hpp"
+#include "study/common/toml_file.hpp"
+
+namespace repose::study {
+
+namespace {
+
+// A key's setter receives the TOML node and throws std::invalid_argument with a message if the
+// value is of the wrong type or out of the key's own range.
+using Setter = std::function<void(TestConfig&, const toml::node&)>;
+using Getter = std::function<std::string(const TestConfig&)>;
+
+struct KeySpec {
+  std::string key;   // "section.name"
+  std::string unit;  // "m", "Pa", "-", ...
+  std::string doc;
+  Setter set;
+  Getter get;
+};
+
+std::string number_text(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  std::string s = out.str();
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+double as_number(const toml::node& node) {
+  if (auto v = node.value<double>()) return *v;  // integers convert too
+  throw std::invalid_argument("must be a number");
+}
+
+std::string as_string(const toml::node& node) {
+  if (auto v = node.value<std::string>()) return *v;
+  throw std::invalid_argument("must be a string");
+}
+
+KeySpec number(std::string key, std::string unit, std::string doc,
+               std::function<double&(TestConfig&)> field) {
+  return {std::move(key), std::move(unit), std::move(doc),
+          [field](TestConfig& c, const toml::node& n) {
+            const double v = as_number(n);
+            if (!std::isfinite(v)) throw std::invalid_argument("must be finite");
+            field(c) = v;
+          },
+          [field](const TestConfig& c) {
+            TestConfig copy = c;
+            return number_text(field(copy));
+          }};
+}
+
+template <class Enum>
+KeySpec choice(std::string key, std::string doc, std::vector<std::pair<std::string, Enum>> options,
+               std::function<Enum&(TestConfig&)> field,
+               std::function<void(TestConfig&)> also = {}) {
+  return {std::move(key), "-", std::move(doc),
+          [options, field, also](TestConfig& c, const toml::node& n) {
+            const std::string s = as_string(n);
+            for (const auto& [name, value] : options) {
+              if (name == s) {
+                field(c) = value;
+                if (also) also(c);
+                return;
+              }
+            }
+            std::string list;
+            for (const auto& o : options) list += (list.empty() ? "" : ", ") + o.first;
+            throw std::invalid_argument("must be one of " + list + ", got \"" + s + "\"");
+          },
+          [options, field](const TestConfig& c) {
+            for (const auto& [name, value] : options) {
+              TestConfig copy = c;
+              if (value == field(copy)) return "\"" + name + "\"";
+            }
+            return std::string("?");
+          }};
+}
+
+const std::vector<KeySpec>& key_table() {
+  using engine::MassModel;
+  static const std::vector<KeySpec> table = {
+      // [material]: the paper's Table 5 where it gives a value.
+      number("material.density", "kg/m^3", "particle density (Table 5)",
+             [](TestConfig& c) -> double& { return c.material.density_kg_m3; }),
+      number("material.effective_modulus", "Pa", "E*, kn = A E*/L (PFC deformability; Table 5)",
+             [](TestConfig& c) -> double& { return c.material.contact.effective_modulus_pa; }),
+      number("material.stiffness_ratio", "-", "kappa = kn/ks (Table 5)",
+             [](TestConfig& c) -> double& { return c.material.contact.stiffness_ratio; }),
+      number("material.friction", "-", "sliding friction, particle-particle (Table 5)",
+             [](TestConfig& c) -> double& { return c.material.contact.friction; }),
+      number("material.wall_friction", "-", "sliding friction, particle-wall (Table 5)",
+             [](TestConfig& c) -> double& { return c.material.contact.wall_friction; }),
+      number("material.rolling_resistance", "-", "mu_r, particle-particle (eq. 13; Table 5)",
+             [](TestConfig& c) -> double& { return c.material.contact.rolling_resistance; }),
+      number("material.wall_rolling_resistance", "-", "mu_r, particle-wall",
+             [](TestConfig& c) -> double& { return c.material.contact.wall_rolling_resistance; }),
+      number("material.normal_damping", "-", "normal critical damping ratio beta_n (assumed)",
+             [](TestConfig& c) -> double& { return c.material.contact.normal_damping_ratio; }),
+      number("material.shear_damping", "-", "shear critical damping ratio beta_s",
+             [](TestConfig& c) -> double& { return c.material.contact.shear_damping_ratio; }),
+      number("material.rolling_damping", "-", "rolling viscous damping ratio eta_r (eq. 14)",
+             [](TestConfig& c) -> double& { return c.material.contact.rolling_damping_ratio; }),
+      number("material.hamaker", "J", "Hamaker constant Q (assumed: the paper gives none)",
+             [](TestConfig& c) -> double& { return c.material.contact.hamaker_j; }),
+      number("material.min_separation", "m", "Z0, van der Waals gap floor (assumed)",
+             [](TestConfig& c) -> double& { return c.material.contact.min_separation_m; }),
+      number("material.vdw_cutoff", "m", "gap beyond which van der Waals is zero (assumed)",
+             [](TestConfig& c) -> double& { return c.material.contact.vdw_cutoff_m; }),
+      choice<MassModel>("material.mass_model",
+                        "\"disk\" (m = rho pi R^2 t, as PFC2D) or \"sphere\" (m = 4/3 pi R^3 rho)",
+                        {{"disk", MassModel::disk}, {"sphere", MassModel::sphere}},
+                        [](TestConfig& c) -> MassModel& { return c.material.mass_model; }),
+      number("material.thickness", "m", "disk thickness t (disk mass model, and A = 2 r t)",
+             [](TestConfig& c) -> double& { return c.material.thickness_m; }),
+      number("material.local_damping", "-", "Cundall local damping alpha (0 = off)",
+             [](TestConfig& c) -> double& { return c.material.damping.local; }),
+      number("material.global_damping", "1/s", "global viscous damping rate of eq. 3 (0 = off)",
+             [](TestConfig& c) -> double& { return c.material.damping.global_rate_per_s; }),
+      // [psd]
+      choice<PsdKind>("psd.kind", "uniform | gaussian | lognormal | rosin_rammler | table",
+                      {{"uniform", PsdKind::uniform},
+                       {"gaussian", PsdKind::gaussian},
+                       {"lognormal", PsdKind::lognormal},
+                       {"rosin_rammler", PsdKind::rosin_rammler},
+                       {"table", PsdKind::table}},
+                      [](TestConfig& c) -> PsdKind& { return c.psd.kind; }),
+      choice<PsdBasis>(
+          "psd.basis", "\"number\" or \"volume\" (default: volume for table and rosin_rammler)",
+          {{"number", PsdBasis::number}, {"volume", PsdBasis::volume}},
+          [](TestConfig& c) -> PsdBasis& { return c.psd.basis; },
+          [](TestConfig& c) { c.psd.basis_given = true; }),
+      number("psd.min", "m", "smallest diameter",
+             [](TestConfig& c) -> double& { return c.psd.min_m; }),
+      number("psd.max", "m", "largest diameter",
+             [](TestConfig& c) -> double& { return c.psd.max_m; }),
+      number("psd.mean", "m", "gaussian mean (0: centre of [min, max])",
+             [](TestConfig& c) -> double& { return c.psd.mean_m; }),
+      number("psd.sigma", "m", "gaussian sigma (0: (max - min) / 6)",
+             [](TestConfig& c) -> double& { return c.psd.sigma_m; }),
+      number("psd.median", "m", "lognormal median (0: sqrt(min max))",
+             [](TestConfig& c) -> double& { return c.psd.median_m; }),
+      number("psd.geometric_sd", "-", "lognormal geometric standard deviation (0: 1.5)",
+             [](TestConfig& c) -> double& { return c.psd.geometric_sd; }),
+      number("psd.d63", "m", "Rosin-Rammler size parameter (0: centre of [min, max])",
+             [](TestConfig& c) -> double& { return c.psd.d63_m; }),
+      number("psd.spread", "-", "Rosin-Rammler spread n (0: 3)",
+             [](TestConfig& c) -> double& { return c.psd.spread; }),
+      {"psd.table", "m, %",
+       "measured curve: [[diameter_m, cumulative_percent], ...] (kind = \"table\")",
+       [](TestConfig& c, const toml::node& n) {
+         const toml::array* rows = n.as_array();
+         if (!rows) throw std::invalid_argument("must be an array of [diameter_m, percent] pairs");
+         c.psd.table_diameter_m.clear();
+         c.psd.table_cumulative_percent.clear();
+         for (const toml::node& row : *rows) {
+           const toml::array* pair = row.as_array();
+           if (!pair || pair->size() != 2) {
+             throw std::invalid_argument("each row must be [diameter_m, cumulative_percent]");
+           }
+           c.psd.table_diameter_m.push_back(as_number(*pair->get(0)));
+           c.psd.table_cumulative_percent.push_back(as_number(*pair->get(1)));
+         }
+       },
+       [](const TestConfig& c) {
+         std::string out = "[";
+         for (std::size_t i = 0; i < c.psd.table_diameter_m.size(); ++i) {
+           out += (i ? ", [" : "[") + number_text(c.psd.table_diameter_m[i]) + ", " +
+                  number_text(c.psd.table_cumulative_percent[i]) + "]";
+         }
+         return out + "]";
+       }},
+      // [test]: the paper's Figure 9.
+      number("test.cylinder_diameter", "m", "D, inner diameter of the lifted cylinder",
+             [](TestConfig& c) -> double& { return c.test.cylinder_diameter_m; }),
+      number("test.cylinder_height", "m", "H",
+             [](TestConfig& c) -> double& { return c.test.cylinder_height_m; }),
+      number("test.plate_width", "m", "L, width of the base plate",
+             [](TestConfig& c) -> double& { return c.test.plate_width_m; }),
+      number("test.lift_speed", "m/s", "V",
+             [](TestConfig& c) -> double& { return c.test.lift_speed_m_s; }),
+      number("test.fill_height", "m", "height the cylinder is filled to (0: H)",
+             [](TestConfig& c) -> double& { return c.test.fill_height_m; }),
+      // [solver]
+      number("solver.time_step", "s", "0: time_step_safety x stability limit sqrt(m/k)",
+             [](TestConfig& c) -> double& { return c.solver.time_step_s; }),
+      number("solver.time_step_safety", "-", "fraction of the stability limit",
+             [](TestConfig& c) -> double& { return c.solver.time_step_safety; }),
+      number("solver.min_steps_per_contact", "-",
+             "refuse a time step resolving the shortest contact by fewer steps",
+             [](TestConfig& c) -> double& { return c.solver.min_steps_per_contact; }),
+      number("solver.blowup_speed", "m/s",
+             "a particle faster than this is a numerical blow-up (0: 10 x free fall from the "
+             "cylinder top)",
+             [](TestConfig& c) -> double& { return c.solver.blowup_speed_m_s; }),
+      number("solver.gravity", "m/s^2", "gravitational acceleration",
+             [](TestConfig& c) -> double& { return c.solver.gravity_m_s2; }),
+      number("solver.rest_speed", "m/s", "at rest when the fastest particle is slower",
+             [](TestConfig& c) -> double& { return c.solver.rest_speed_m_s; }),
+      number("solver.settle_time_limit", "s", "longest settle before the lift",
+             [](TestConfig& c) -> double& { return c.solver.settle_time_limit_s; }),
+      number("solver.rest_time_limit", "s", "longest wait for rest after the lift",
+             [](TestConfig& c) -> double& { return c.solver.rest_time_limit_s; }),
+      number("solver.lift_time_limit", "s", "longest lift (0: 2 H / V)",
+             [](TestConfig& c) -> double& { return c.solver.lift_time_limit_s; }),
+      number("solver.check_interval", "s", "simulated time between rest checks and progress",
+             [](TestConfig& c) -> double& { return c.solver.check_interval_s; }),
+      {"solver.seed", "-", "random seed of the size sampling and placement (--seed overrides)",
+       [](TestConfig& c, const toml::node& n) {
+         const auto v = n.value<std::int64_t>();
+         if (!v || *v < 0) throw std::invalid_argument("must be a non-negative integer");
+         c.solver.seed = static_cast<unsigned long>(*v);
+       },
+       [](const TestConfig& c) { return std::to_string(c.solver.seed); }},
+      // [measure]
+      number("measure.column_width", "m", "contour column width (0: 2 d_max)",
+             [](TestConfig& c) -> double& { return c.measure.column_width_m; }),
+      number("measure.fit_low", "-", "flank fit from this fraction of the heap height",
+             [](TestConfig& c) -> double& { return c.measure.fit_low; }),
+      number("measure.fit_high", "-", "flank fit up to this fraction of the heap height",
+             [](TestConfig& c) -> double& { return c.measure.fit_high; }),
+  };
+  return table;
+}
+
+const KeySpec* find_key(const std::string& key) {
+  for (const KeySpec& spec : key_table()) {
+    if (spec.key == key) return &spec;
+  }
+  return nullptr;
+}
+
+std::string unknown_key_message(const std::string& key) {
+  std::string message = "unknown key '" + key + "'";
+  if (const std::optional<std::string> best = nearest_name(key, known_keys())) {
+    message += " (did you mean '" + *best + "'?)";
+  }
+  return message;
+}
+
+void set_key(TestConfig& config, const std::string& key, const toml::node& node,
+             const std::string& origin) {
+  const KeySpec* spec = find_key(key);
+  if (!spec) throw ConfigError(origin + ": " + unknown_key_message(key));
+  try {
+    spec->set(config, node);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(origin + ": " + key + " " + e.what());
+  }
+  config.origin[key] = origin;
+}
+
+}  // namespace
+
+std::string TestConfig::where(const std::string& key) const {
+  const auto it = origin.find(key);
+  if (it == origin.end()) return key + " (default)";
+  return it->second + ": " + key;
+}
+
+std::vector<std::string> known_keys() {
+  std::vector<std::string> keys;
+  for (const KeySpec& spec : key_table()) keys.push_back(spec.key);
+  return keys;
+}
+
+Override parse_override(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError("--set " + text + ": expected key=value, for example psd.kind=gaussian");
+  }
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+void apply_key(TestConfig& config, const std::string& key, const std::string& toml_value,
+               const std::string& origin) {
+  toml::table parsed;
+  try {
+    parsed = toml::parse("value = " + toml_value);
+  } catch (const toml::parse_error&) {
+    // A bare word (psd.kind=gaussian) is a string.
+    toml::table t;
+    t.insert("value", toml_value);
+    parsed = std::move(t);
+  }
+  set_key(config, key, *parsed.get("value"), origin);
+}
+
+namespace {
+
+void apply_overrides(TestConfig& config, const std::vector<Override>& overrides) {
+  for (const Override& o : overrides) apply_key(config, o.key, o.value, "--set " + o.key);
+}
+
+void read_table(TestConfig& config, const toml::table& root, const std::string& path) {
+  for (const auto& [section_key, section_node] : root) {
+    const std::string section(section_key.str());
+    const std::string at = path + ":" + std::to_string(section_node.source().begin.line);
+    const toml::table* section_table = section_node.as_table();
+    if (!section_table) {
+      throw ConfigError(at + ": " + unknown_key_message(section) +
+                        "; keys belong to [material], [psd], [test], [solver] or [measure]");
+    }
+    for (const auto& [key, node] : *section_table) {
+      const std::string full = section + "." + std::string(key.str());
+      set_key(config, full, node, path + ":" + std::to_string(node.source().begin.line));
+    }
+  }
+}
+
+}  // namespace
+
+TestConfig default_test_config(const std::vector<Override>& overrides) {
+  TestConfig config;
+  apply_overrides(config, overrides);
+  validate(config);
+  return config;
+}
+
+TestConfig load_test_config(const std::string& path, const std::vector<Override>& overrides) {
+  TestConfig config;
+  config.source = path;
+  const toml::table root = parse_toml_file(path);
+  read_table(config, root, path);
+  apply_overrides(config, overrides);
+  validate(config);
+  return config;
+}
+
+void validate(const TestConfig& c) {
+  auto fail = [&c](const std::string& key, const std::string& message) {
+    throw ConfigError(c.where(key) + " " + message);
+  };
+  auto positive = [&](const std::string& key, double v, const char* unit) {
+    if (!(v > 0)) fail(key, std::string("must be positive (") + unit + ")");
+  };
+  auto non_negative = [&](const std::string& key, double v) {
+    if (v < 0) fail(key, "must not be negative");
+  };
+  positive("material.density", c.material.density_kg_m3, "kg/m^3");
+  positive("material.thickness", c.material.thickness_m, "m");
+  positive("test.cylinder_diameter", c.test.cylinder_diameter_m, "m");
+  positive("test.cylinder_height", c.test.cylinder_height_m, "m");
+  positive("test.plate_width", c.test.plate_width_m, "m");
+  positive("test.lift_speed", c.test.lift_speed_m_s, "m/s");
+  non_negative("test.fill_height", c.test.fill_height_m);
+  if (c.test.plate_width_m < c.test.cylinder_diameter_m) {
+    fail("test.plate_width", "must be at least the cylinder diameter (" +
+                                 number_text(c.test.cylinder_diameter_m) + " m)");
+  }
+  if (c.test.fill_height() > c.test.cylinder_height_m) {
+    fail("test.fill_height", "must not exceed the cylinder height");
+  }
+  try {
+    c.psd.validate();
+  } catch (const std::invalid_argument& e) {
+    const std::string text = e.what();
+    const auto space = text.find(' ');
+    fail(text.substr(0, space), text.substr(space + 1));
+  }
+  if (c.psd.max_m >= c.test.cylinder_diameter_m) {
+    fail("psd.max", "must be smaller than the cylinder diameter");
+  }
+  non_negative("solver.time_step", c.solver.time_step_s);
+  if (!(c.solver.time_step_safety > 0 && c.solver.time_step_safety <= 1)) {
+    fail("solver.time_step_safety", "must be in (0, 1]");
+  }
+  non_negative("solver.min_steps_per_contact", c.solver.min_steps_per_contact);
+  non_negative("solver.blowup_speed", c.solver.blowup_speed_m_s);
+  non_negative("solver.gravity", c.solver.gravity_m_s2);
+  positive("solver.rest_speed", c.solver.rest_speed_m_s, "m/s");
+  non_negative("solver.settle_time_limit", c.solver.settle_time_limit_s);
+  non_negative("solver.rest_time_limit", c.solver.rest_time_limit_s);
+  non_negative("solver.lift_time_limit", c.solver.lift_time_limit_s);
+  positive("solver.check_interval", c.solver.check_interval_s, "s");
+  non_negative("measure.column_width", c.measure.column_width_m);
+  if (!(c.measure.fit_low >= 0 && c.measure.fit_low < c.measure.fit_high &&
+        c.measure.fit_high <= 1)) {
+    fail("measure.fit_low", "and measure.fit_high must satisfy 0 <= fit_low < fit_high <= 1");
+  }
+  // The contact law's own ranges (friction, damping, Hamaker), named by their keys here.
+  static const std::map<std::string, std::string> engine_to_key = {
+      {"contact.effective_modulus_pa", "material.effective_modulus"},
+      {"contact.stiffness_ratio", "material.stiffness_ratio"},
+      {"contact.normal_damping_ratio", "material.normal_damping"},
+      {"contact.shear_damping_ratio", "material.shear_damping"},
+      {"contact.rolling_damping_ratio", "material.rolling_damping"},
+      {"contact.friction", "material.friction"},
+      {"contact.wall_friction", "material.wall_friction"},
+      {"contact.rolling_resistance", "material.rolling_resistance"},
+      {"contact.wall_rolling_resistance", "material.wall_rolling_resistance"},
+      {"contact.hamaker_j", "material.hamaker"},
+      {"contact.min_separation_m", "material.min_separation"},
+      {"contact.vdw_cutoff_m", "material.vdw_cutoff"}};
+  try {
+    c.material.contact.validate();
+  } catch (const engine::DefinitionError& e) {
+    const auto it = engine_to_key.find(e.field());
+    const std::string key = it == engine_to_key.end() ? e.field() : it->second;
+    std::string message = e.what();
+    message = message.substr(message.find(": ") + 2);
+    fail(key, message);
+  }
+  if (c.material.damping.local < 0 || c.material.damping.local >= 1) {
+    fail("material.local_damping", "must be in [0, 1)");
+  }
+  non_negative("material.global_damping", c.material.damping.global_rate_per_s);
+}
+
+std::string documented_defaults() {
+  return to_toml(TestConfig{},
+                 "# Repose test configuration: every key with its default value and unit.\n"
+                 "# Copy what you change into your own file; keys left out take these values.\n");
+}
+
+std::string to_toml(const TestConfig& defaults, const std::string& heading) {
+  std::ostringstream out;
+  out << heading;
+  std::string section;
+  for (const KeySpec& spec : key_table()) {
+    const std::string this_section = spec.key.substr(0, spec.key.find('.'));
+    if (this_section != section) {
+      section = this_section;
+      out << "\n[" << section << "]\n";
+    }
+    const std::string line = spec.key.substr(spec.key.find('.') + 1) + " = " + spec.get(defaults);
+    out << line << std::string(line.size() < 36 ? 36 - line.size() : 1, ' ') << "# "
+        << (spec.unit == "-" ? "" : "[" + spec.unit + "] ") << spec.doc << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace repose::study

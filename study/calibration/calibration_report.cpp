@@ -1,0 +1,441 @@
+#include "study/calibration/calibration_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "study/common/atomic_file.hpp"
+#include "study/common/csv.hpp"
+
+namespace repose::study {
+
+namespace {
+
+std::string g(double v, int digits = 4) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
+std::string unit_of(const std::string& response) {
+  return response.size() > 4 && response.substr(response.size() - 4) == "_deg" ? " (deg)" : "";
+}
+
+std::string target_sentence(const CalibrationDef& c) {
+  std::string s = "Target: " + c.response + " = " + g(c.target.mean);
+  if (!c.measurements.empty()) {
+    s += " (mean of " + std::to_string(c.target.n) + " measurements, sd " + g(c.target.sd, 3) +
+         ", 95 % interval of the mean +- " + g(c.target.half_width, 3) + ")";
+  } else if (c.target.sd > 0) {
+    s += " (sd " + g(c.target.sd, 3) + ", n = " + std::to_string(c.target.n) + ")";
+  }
+  return s + ".\n";
+}
+
+struct Series {
+  std::string label;
+  std::vector<double> x, y, h;    // h: 95 % half-width
+  std::vector<std::string> tags;  // text next to each point (evaluation order), may be empty
+};
+
+struct Panel {
+  std::string x_label;
+  std::vector<Series> series;
+  std::vector<std::pair<double, double>> marks;  // (x, standard uncertainty) of answers
+  bool band = true;                              // the target band
+};
+
+const char* kColors[] = {"#1f4fa8", "#c0392b", "#27ae60", "#8e44ad", "#d35400", "#16a085"};
+
+// Panels side by side: response against parameter, 95 % bars, the target's mean (dashed) and
+// its mean +- sd band, answers as vertical lines with +- u.
+std::string plot_svg(const std::string& title, const std::string& subtitle,
+                     const std::string& y_label, const std::vector<Panel>& panels,
+                     const SampleStats& target) {
+  const double pw = 340, ph = 260, left = 70, top = 62;
+  const double width = std::max(660.0, left + static_cast<double>(panels.size()) * (pw + 60));
+  double lo = target.mean - std::max(target.sd, 1e-9), hi = target.mean + std::max(target.sd, 1e-9);
+  for (const Panel& p : panels) {
+    for (const Series& s : p.series) {
+      for (std::size_t i = 0; i < s.y.size(); ++i) {
+        lo = std::min(lo, s.y[i] - s.h[i]);
+        hi = std::max(hi, s.y[i] + s.h[i]);
+      }
+    }
+  }
+  const double pad = 0.08 * (hi - lo);
+  lo -= pad;
+  hi += pad;
+  std::size_t legend_rows = 0;
+  for (const Panel& p : panels)
+    legend_rows = std::max(legend_rows, p.series.size() > 1 ? p.series.size() : 0);
+  const double height = top + ph + 60 + 16.0 * static_cast<double>(legend_rows);
+  std::ostringstream s;
+  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height
+    << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n<text x='"
+    << left << "' y='22' font-size='15'>" << title << "</text>\n<text x='" << left
+    << "' y='42' font-size='11'>" << subtitle << "</text>\n";
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    const Panel& p = panels[k];
+    double xlo = 1e300, xhi = -1e300;
+    for (const Series& se : p.series) {
+      for (double x : se.x) {
+        xlo = std::min(xlo, x);
+        xhi = std::max(xhi, x);
+      }
+    }
+    if (!(xhi > xlo)) {
+      xlo -= 0.5;
+      xhi += 0.5;
+    }
+    const double xpad = 0.06 * (xhi - xlo);
+    xlo -= xpad;
+    xhi += xpad;
+    const double x0 = left + static_cast<double>(k) * (pw + 60);
+    auto X = [&](double v) { return x0 + pw * (v - xlo) / (xhi - xlo); };
+    auto Y = [&](double v) { return top + ph * (hi - v) / (hi - lo); };
+    s << "<rect x='" << x0 << "' y='" << top << "' width='" << pw << "' height='" << ph
+      << "' fill='none' stroke='#888'/>\n";
+    if (p.band) {
+      s << "<rect x='" << x0 << "' y='" << Y(target.mean + target.sd) << "' width='" << pw
+        << "' height='" << Y(target.mean - target.sd) - Y(target.mean + target.sd)
+        << "' fill='#f4d03f' fill-opacity='0.35'/>\n<line x1='" << x0 << "' y1='" << Y(target.mean)
+        << "' x2='" << x0 + pw << "' y2='" << Y(target.mean)
+        << "' stroke='#b7950b' stroke-dasharray='5 3'/>\n";
+    }
+    for (int t = 0; t <= 4; ++t) {
+      const double v = lo + (hi - lo) * t / 4, xv = xlo + (xhi - xlo) * t / 4;
+      s << "<text x='" << x0 - 6 << "' y='" << Y(v) + 4 << "' font-size='11' text-anchor='end'>"
+        << g(v) << "</text>\n<text x='" << X(xv) << "' y='" << top + ph + 16
+        << "' font-size='11' text-anchor='middle'>" << g(xv) << "</text>\n";
+    }
+    for (std::size_t j = 0; j < p.series.size(); ++j) {
+      const Series& se = p.series[j];
+      const char* color = kColors[j % 6];
+      std::vector<std::size_t> order(se.x.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::sort(order.begin(), order.end(),
+                [&](std::size_t a, std::size_t b) { return se.x[a] < se.x[b]; });
+      s << "<polyline fill='none' stroke='" << color << "' stroke-width='1.5' points='";
+      for (std::size_t i : order) s << X(se.x[i]) << "," << Y(se.y[i]) << " ";
+      s << "'/>\n";
+      for (std::size_t i = 0; i < se.x.size(); ++i) {
+        s << "<line x1='" << X(se.x[i]) << "' y1='" << Y(se.y[i] - se.h[i]) << "' x2='"
+          << X(se.x[i]) << "' y2='" << Y(se.y[i] + se.h[i]) << "' stroke='" << color
+          << "'/>\n<circle cx='" << X(se.x[i]) << "' cy='" << Y(se.y[i]) << "' r='3.5' fill='"
+          << color << "'/>\n";
+        if (i < se.tags.size()) {
+          s << "<text x='" << X(se.x[i]) + 6 << "' y='" << Y(se.y[i]) - 6 << "' font-size='10'>"
+            << se.tags[i] << "</text>\n";
+        }
+      }
+      if (p.series.size() > 1) {
+        s << "<text x='" << x0 << "' y='" << top + ph + 56 + 16.0 * static_cast<double>(j)
+          << "' font-size='11' fill='" << color << "'>" << se.label << "</text>\n";
+      }
+    }
+    for (const auto& [x, u] : p.marks) {
+      s << "<line x1='" << X(x) << "' y1='" << top << "' x2='" << X(x) << "' y2='" << top + ph
+        << "' stroke='#2c3e50' stroke-width='1.5'/>\n<rect x='" << X(x - u) << "' y='" << top
+        << "' width='" << X(x + u) - X(x - u) << "' height='" << ph
+        << "' fill='#2c3e50' fill-opacity='0.12'/>\n";
+    }
+    s << "<text x='" << x0 + pw / 2 << "' y='" << top + ph + 36
+      << "' font-size='13' text-anchor='middle'>" << p.x_label << "</text>\n";
+  }
+  s << "<text x='16' y='" << top + ph / 2 << "' font-size='13' transform='rotate(-90 16 "
+    << top + ph / 2 << ")' text-anchor='middle'>" << y_label << "</text>\n</svg>\n";
+  return s.str();
+}
+
+std::string stats_row(const SampleStats& r) {
+  return g(r.mean) + " | " + g(r.sd, 3) + " | " + std::to_string(r.n) + " | +- " +
+         g(r.half_width, 3);
+}
+
+std::string paper_comparison(const CalibrationDef& c, std::size_t simulations, bool automatic) {
+  return "Simulations: " + std::to_string(simulations) + " (" + std::to_string(c.replicates) +
+         (automatic ? " to " + std::to_string(c.max_replicates) : std::string()) +
+         " replicates per value). The paper's sweeps (Tables 3 and 4) took 5 simulations per "
+         "parameter, one per value, with no replicate and so no interval: the spread between "
+         "seeds was not known.\n";
+}
+
+}  // namespace
+
+std::string calibrated_toml(const CalibrationDef& c, const std::vector<double>& values,
+                            const std::string& heading) {
+  TestConfig config = c.base;
+  for (std::size_t i = 0; i < c.parameters.size(); ++i) {
+    for (const std::string& key : c.parameters[i].keys)
+      apply_key(config, key, value_text(values[i]), c.path + ": calibrated");
+  }
+  return to_toml(config, heading);
+}
+
+bool write_sweep_report(const CalibrationDef& c, SweepOutcome& o) {
+  const std::string dir = o.out_dir;
+  // sweep.csv
+  std::string csv;
+  for (const CalibrationParameter& p : c.parameters) csv += csv_field(p.name) + ",";
+  csv += "swept,n,mean,sd,se,half_width_95,failed\n";
+  for (const CalibrationPoint& p : o.points) {
+    for (double v : p.values) csv += value_text(v) + ",";
+    csv += (p.swept ? c.parameters[*p.swept].name : std::string("grid")) + "," +
+           std::to_string(p.response.n) + "," + g(p.response.mean, 10) + "," +
+           g(p.response.sd, 10) + "," + g(p.response.se, 10) + "," + g(p.response.half_width, 10) +
+           "," + std::to_string(p.failed) + "\n";
+  }
+  write_file_atomically(dir + "/sweep.csv", csv);
+
+  const bool one_dimensional = c.sweep_mode == SweepMode::one_at_a_time || c.parameters.size() == 1;
+  std::string md = "# Calibration " + c.name + ": sweep\n\n" + target_sentence(c) +
+                   "Base configuration: `" + c.base_path + "`. " + std::to_string(c.replicates) +
+                   " replicates per point with common seeds (study seed " + std::to_string(c.seed) +
+                   "): replicate q packs the same way at every point.\n\n";
+  // The table.
+  md += "|";
+  for (const CalibrationParameter& p : c.parameters) md += " " + p.name + " |";
+  md += " mean | sd | n | 95 % CI |\n|";
+  for (std::size_t i = 0; i < c.parameters.size(); ++i) md += "---|";
+  md += "---|---|---|---|\n";
+  for (const CalibrationPoint& p : o.points) {
+    md += "|";
+    for (std::size_t i = 0; i < p.values.size(); ++i) {
+      const bool base_value = p.swept && *p.swept != i;
+      md += " " + value_text(p.values[i]) + (base_value ? " (base)" : "") + " |";
+    }
+    md += " " + stats_row(p.response) + " |\n";
+  }
+  md += "\n## Result\n\n";
+  std::string conclusion;
+  bool write_calibrated = false;
+  std::vector<double> calibrated;
+  if (one_dimensional) {
+    for (std::size_t i = 0; i < c.parameters.size(); ++i) {
+      std::vector<const Crossing*> xs;
+      for (const Crossing& x : o.crossings) {
+        if (x.parameter == i) xs.push_back(&x);
+      }
+      const std::string& name = c.parameters[i].name;
+      double lo = 1e300, hi = -1e300;
+      for (const CalibrationPoint& p : o.points) {
+        if (p.swept == i) {
+          lo = std::min(lo, p.response.mean);
+          hi = std::max(hi, p.response.mean);
+        }
+      }
+      if (xs.empty()) {
+        conclusion += "- " + name + ": the target " + g(c.target.mean) +
+                      " is not reached within the sweep (means from " + g(lo) + " to " + g(hi) +
+                      "); widen the range.\n";
+      } else if (xs.size() > 1) {
+        conclusion += "- " + name + ": the mean crosses the target " + std::to_string(xs.size()) +
+                      " times (at";
+        for (const Crossing* x : xs) conclusion += " " + g(x->x);
+        conclusion += "): not monotonic within the noise; narrow the range or add replicates.\n";
+      } else {
+        conclusion +=
+            "- " + name + " = " + g(xs[0]->x) + " +- " + g(xs[0]->x_se, 2) +
+            " (standard uncertainty from the two neighbouring means and the target's "
+            "standard error), interpolated linearly at the target" +
+            (c.parameters.size() > 1 ? ", with the other parameters at their base values" : "") +
+            ".\n";
+        if (c.parameters.size() == 1) {
+          write_calibrated = true;
+          calibrated = {xs[0]->x};
+        }
+      }
+    }
+    if (c.parameters.size() > 1) {
+      conclusion +=
+          "\nEach value holds with the other parameters at their base values; together they are "
+          "not a joint calibration (one response cannot fix two parameters). calibrated.toml is "
+          "not written: calibrate one parameter automatically with the others fixed.\n";
+    }
+  } else {
+    const CalibrationParameter& last = c.parameters.back();
+    conclusion += std::to_string(c.parameters.size()) +
+                  " parameters and one response: the answer "
+                  "is not unique. Every combination on the iso-" +
+                  c.response + " line below reproduces the target; " + last.name +
+                  " is interpolated for each combination of the others (iso_aor.csv). "
+                  "calibrated.toml is not written: choose a point on the line with a second "
+                  "measurement (for example the shear test's friction) and fix it.\n\n";
+    std::string iso;
+    for (const CalibrationParameter& p : c.parameters) iso += csv_field(p.name) + ",";
+    iso += last.name + "_se\n";
+    conclusion += "|";
+    for (const CalibrationParameter& p : c.parameters) conclusion += " " + p.name + " |";
+    conclusion += " u |\n|";
+    for (std::size_t i = 0; i <= c.parameters.size(); ++i) conclusion += "---|";
+    conclusion += "\n";
+    for (const Crossing& x : o.crossings) {
+      conclusion += "|";
+      for (double v : x.values) {
+        conclusion += " " + g(v) + " |";
+        iso += value_text(v) + ",";
+      }
+      conclusion += " " + g(x.x_se, 2) + " |\n";
+      iso += g(x.x_se, 6) + "\n";
+    }
+    if (o.crossings.empty()) conclusion += "\nNo combination of the grid reaches the target.\n";
+    write_file_atomically(dir + "/iso_aor.csv", iso);
+  }
+  o.conclusion = conclusion;
+  char wall[200];
+  std::snprintf(wall, sizeof wall,
+                "Wall time of this invocation: %.1f s (a resumed calibration reuses every finished "
+                "simulation).\n",
+                o.wall_time_s);
+  md += conclusion + "\n" + paper_comparison(c, o.simulations, false) + wall;
+
+  // The plot.
+  std::vector<Panel> panels;
+  if (one_dimensional) {
+    for (std::size_t i = 0; i < c.parameters.size(); ++i) {
+      Panel p;
+      p.x_label = c.parameters[i].name;
+      Series s;
+      for (const CalibrationPoint& q : o.points) {
+        if (q.swept != i) continue;
+        s.x.push_back(q.values[i]);
+        s.y.push_back(q.response.mean);
+        s.h.push_back(q.response.half_width);
+      }
+      p.series.push_back(s);
+      for (const Crossing& x : o.crossings) {
+        if (x.parameter == i) p.marks.emplace_back(x.x, x.x_se);
+      }
+      panels.push_back(p);
+    }
+  } else {
+    const std::size_t last = c.parameters.size() - 1, n = c.parameters[last].sweep.size();
+    Panel p;
+    p.x_label = c.parameters[last].name;
+    for (std::size_t k = 0; k < o.points.size(); k += n) {
+      Series s;
+      for (std::size_t i = 0; i < last; ++i)
+        s.label +=
+            (i ? ", " : "") + c.parameters[i].name + " = " + value_text(o.points[k].values[i]);
+      for (std::size_t j = 0; j < n; ++j) {
+        s.x.push_back(o.points[k + j].values[last]);
+        s.y.push_back(o.points[k + j].response.mean);
+        s.h.push_back(o.points[k + j].response.half_width);
+      }
+      p.series.push_back(s);
+    }
+    panels.push_back(p);
+  }
+  write_file_atomically(dir + "/sweep.svg",
+                        plot_svg("Calibration " + c.name + ": sweep",
+                                 "mean " + c.response +
+                                     " (bars: 95 % CI), target mean (dashed) +- sd (band), "
+                                     "crossing +- u (grey)",
+                                 c.response + unit_of(c.response), panels, c.target));
+  if (write_calibrated) {
+    char heading[512];
+    std::snprintf(heading, sizeof heading,
+                  "# Calibrated by repose calibrate %s --sweep: %s = %s +- %.2g (standard "
+                  "uncertainty),\n# interpolated at the target %s = %.4g. Use it as a design's "
+                  "base.\n",
+                  c.path.c_str(), c.parameters[0].name.c_str(), value_text(calibrated[0]).c_str(),
+                  o.crossings[0].x_se, c.response.c_str(), c.target.mean);
+    write_file_atomically(dir + "/calibrated.toml", calibrated_toml(c, calibrated, heading));
+    md += "\nWrote calibrated.toml (" + c.parameters[0].name + " = " + value_text(calibrated[0]) +
+          ").\n";
+  }
+  write_file_atomically(dir + "/calibration.md", md);
+  return write_calibrated;
+}
+
+bool write_auto_report(const CalibrationDef& c, const AutoOutcome& o) {
+  const std::string dir = o.out_dir;
+  const NoisyRootResult& r = o.root;
+  const CalibrationParameter& p = c.parameters[0];
+  std::string csv = "evaluation," + csv_field(p.name) + ",n,mean,sd,se,half_width_95\n";
+  for (std::size_t i = 0; i < r.evaluations.size(); ++i) {
+    const NoisyEvaluation& e = r.evaluations[i];
+    csv += std::to_string(i + 1) + "," + value_text(e.x) + "," + std::to_string(e.response.n) +
+           "," + g(e.response.mean, 10) + "," + g(e.response.sd, 10) + "," + g(e.response.se, 10) +
+           "," + g(e.response.half_width, 10) + "\n";
+  }
+  write_file_atomically(dir + "/evaluations.csv", csv);
+
+  std::string md = "# Calibration " + c.name + ": automatic\n\n" + target_sentence(c) +
+                   "Parameter: " + p.name + " (";
+  for (std::size_t i = 0; i < p.keys.size(); ++i)
+    md += (i ? ", " : "") + std::string("`") + p.keys[i] + "`";
+  md += ") in [" + value_text(p.min) + ", " + value_text(p.max) + "]. Base configuration: `" +
+        c.base_path + "`. " + std::to_string(c.replicates) +
+        " replicates per value with common seeds (study seed " + std::to_string(c.seed) +
+        ").\n\nMethod: safeguarded false position on replicate means (study/noisy_root.hpp). "
+        "Each value starts with " +
+        std::to_string(c.replicates) + " replicates, doubled (up to " +
+        std::to_string(c.max_replicates) +
+        ") while the target lies inside its 95 % interval; converged when a mean is within " +
+        g(c.tolerance, 3) +
+        " of the target; noise-limited when the bracket's ends no longer differ "
+        "significantly (paired by seed).\n\n| evaluation | " +
+        p.name + " | mean | sd | n | 95 % CI |\n|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < r.evaluations.size(); ++i) {
+    md += "| " + std::to_string(i + 1) + " | " + value_text(r.evaluations[i].x) + " | " +
+          stats_row(r.evaluations[i].response) + " |\n";
+  }
+  md += "\n## Result\n\n";
+  const bool ok = r.status != NoisyRootStatus::out_of_range;
+  if (ok) {
+    char text[768];
+    std::snprintf(text, sizeof text,
+                  "**%s = %s +- %.2g** (standard uncertainty; %s). Simulated %s there: %.4g, 95 "
+                  "%% interval +- %.3g (n = %zu), against the target %.4g. Final bracket [%s, "
+                  "%s]; slope fitted through the evaluations %.4g per unit %s.\n\n%s.\n\n",
+                  p.name.c_str(), value_text(r.x).c_str(), r.x_se, to_string(r.status),
+                  c.response.c_str(), r.at_answer->response.mean, r.at_answer->response.half_width,
+                  r.at_answer->response.n, c.target.mean, value_text(r.bracket_lo).c_str(),
+                  value_text(r.bracket_hi).c_str(), r.slope, p.name.c_str(), r.message.c_str());
+    md += text;
+  } else {
+    md += "**Refused**: " + r.message + ". No calibrated.toml was written.\n\n";
+  }
+  char wall[200];
+  std::snprintf(wall, sizeof wall,
+                "Wall time of this invocation: %.1f s (a resumed calibration reuses every finished "
+                "simulation).\n",
+                o.wall_time_s);
+  md += paper_comparison(c, r.simulations, true) + wall;
+
+  Panel panel;
+  panel.x_label = p.name;
+  Series s;
+  for (std::size_t i = 0; i < r.evaluations.size(); ++i) {
+    s.x.push_back(r.evaluations[i].x);
+    s.y.push_back(r.evaluations[i].response.mean);
+    s.h.push_back(r.evaluations[i].response.half_width);
+    s.tags.push_back(std::to_string(i + 1));
+  }
+  panel.series.push_back(s);
+  if (ok) panel.marks.emplace_back(r.x, r.x_se);
+  write_file_atomically(dir + "/calibration.svg",
+                        plot_svg("Calibration " + c.name + ": automatic",
+                                 "evaluations numbered in order (bars: 95 % CI), target mean "
+                                 "(dashed) +- sd (band), answer +- u (grey)",
+                                 c.response + unit_of(c.response), {panel}, c.target));
+  if (ok) {
+    char heading[512];
+    std::snprintf(heading, sizeof heading,
+                  "# Calibrated by repose calibrate %s (%s): %s = %s +- %.2g (standard "
+                  "uncertainty);\n# simulated %s there %.4g +- %.3g (95 %%), target %.4g. Use it "
+                  "as a design's base.\n",
+                  c.path.c_str(), to_string(r.status), p.name.c_str(), value_text(r.x).c_str(),
+                  r.x_se, c.response.c_str(), r.at_answer->response.mean,
+                  r.at_answer->response.half_width, c.target.mean);
+    write_file_atomically(dir + "/calibrated.toml", calibrated_toml(c, {r.x}, heading));
+    md += "\nWrote calibrated.toml.\n";
+  }
+  write_file_atomically(dir + "/calibration.md", md);
+  return ok;
+}
+
+}  // namespace repose::study
