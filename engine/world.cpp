@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "engine/contact_model.hpp"
+#include "engine/fnv1a.hpp"
 #include "engine/mass_model.hpp"
 #include "engine/time_step.hpp"
 
@@ -555,14 +556,8 @@ std::vector<ContactRecord> World::contacts() const {
 
 std::uint64_t World::state_hash() const {
   // FNV-1a over the bytes of the dynamic state.
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](const void* data, std::size_t bytes) {
-    const auto* c = static_cast<const unsigned char*>(data);
-    for (std::size_t k = 0; k < bytes; ++k) {
-      h ^= c[k];
-      h *= 1099511628211ull;
-    }
-  };
+  Fnv1a h;
+  const auto mix = [&h](const void* data, std::size_t bytes) { h.mix(data, bytes); };
   for (std::size_t i = 0; i < p_.size(); ++i) {
     mix(p_.position[i].data(), 2 * sizeof(double));
     mix(p_.velocity[i].data(), 2 * sizeof(double));
@@ -571,7 +566,7 @@ std::uint64_t World::state_hash() const {
     mix(&p_.id[i], sizeof(std::uint32_t));
   }
   mix(&steps_, sizeof(steps_));
-  return h;
+  return h.value();
 }
 
 }  // namespace repose::engine

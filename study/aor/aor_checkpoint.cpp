@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "engine/fnv1a.hpp"
+
 namespace repose::study {
 
 namespace {
@@ -81,14 +83,9 @@ class HeaderReader {
 }  // namespace
 
 std::string configuration_fingerprint(const TestConfig& config) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : to_toml(config, "")) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char hex[32];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
+  engine::Fnv1a h;
+  h.mix(to_toml(config, ""));
+  return h.hex();
 }
 
 std::string checkpoint_bytes(const AorCheckpoint& c) {

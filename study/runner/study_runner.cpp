@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "engine/fnv1a.hpp"
 #include "study/aor/aor_checkpoint.hpp"
 #include "study/aor/aor_output.hpp"
 #include "study/aor/aor_test.hpp"
@@ -55,13 +56,9 @@ std::string fingerprint(const StudyDesign& d) {
       text += "job " + job_name(r, q) + "\n" + to_toml(d.run_config(r, q), "");
     }
   }
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char hex[32];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  engine::Fnv1a h;
+  h.mix(text);
+  const std::string hex = h.hex();
   return std::string("# Identifies the design and configuration these results belong to.\n") +
          "study = " + d.name + "\njobs = " + std::to_string(d.array.runs() * d.replicates) +
          "\nfingerprint = " + hex + "\n";
