@@ -1,7 +1,7 @@
 # The DEM engine: particles, contact law, walls, neighbour search, integration. Reads no files.
 add_library(repose_engine
-  contact_model.cpp
   definitions.cpp
+  laws/linear_rolling_vdw.cpp
   neighbor_list.cpp
   particles.cpp
   thread_team.cpp

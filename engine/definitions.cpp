@@ -2,7 +2,9 @@
 #include "engine/definitions.hpp"
 
 #include <cmath>
-#include <sstream>
+#include <string>
+
+#include "engine/number_text.hpp"
 
 namespace repose::engine {
 
@@ -12,12 +14,7 @@ const char* to_string(MassModel model) {
 
 namespace {
 
-std::string format(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
+std::string format(double value) { return detail::number_text(value, 6); }
 
 void require_finite(const std::string& field, double value) {
   if (!std::isfinite(value)) throw DefinitionError(field, "must be a finite number");

@@ -36,7 +36,7 @@ const char* to_string(MassModel model);
 
 // How the linear normal and shear spring stiffnesses are obtained.
 enum class StiffnessInput {
-  modulus,  // PFC deformability: kn = A E* / L, ks = kn / kappa (see contact_model.hpp)
+  modulus,  // PFC deformability: kn = A E* / L, ks = kn / kappa (see laws/linear_rolling_vdw.hpp)
   direct,   // kn and ks given in N/m, the same for every contact (LIGGGHTS hooke/stiffness)
 };
 

@@ -28,11 +28,40 @@ struct Particles {
 
   std::size_t size() const { return position.size(); }
 
+  // Calls f(name, array) for every array above, in this order (that of the checkpoint bytes):
+  // the one list of what the store holds, for compaction, renumbering and checkpoints alike.
+  template <class F>
+  void for_each_array(F&& f) {
+    each_array(*this, f);
+  }
+  template <class F>
+  void for_each_array(F&& f) const {
+    each_array(*this, f);
+  }
+
   // Keeps the particles with keep[i] != 0, in order; returns the new index of every old index
   // (or -1 for a deleted one).
   std::vector<std::int64_t> compact(const std::vector<char>& keep);
   // Renumbers: particle order[k] becomes particle k.
   void permute(const std::vector<std::uint32_t>& order);
+
+ private:
+  template <class Store, class F>
+  static void each_array(Store& p, F& f) {
+    f("position", p.position);
+    f("velocity", p.velocity);
+    f("angle", p.angle);
+    f("angular velocity", p.angular_velocity);
+    f("radius", p.radius);
+    f("mass", p.mass);
+    f("inertia", p.inertia);
+    f("inverse mass", p.inverse_mass);
+    f("inverse inertia", p.inverse_inertia);
+    f("id", p.id);
+    f("force", p.force);
+    f("torque", p.torque);
+    f("contact force", p.contact_force);
+  }
 };
 
 }  // namespace repose::engine

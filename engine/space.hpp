@@ -1,10 +1,14 @@
 // The geometry of the space the engine simulates in.
 //
-// The engine is 2D: particles are disks moving in the x-y plane, rotating about z. Everything that
-// depends on the dimension (vector type, the type of a rotation, the cross products used for
-// torques and contact-point velocities) lives here, so that a 3D sphere variant replaces this file
-// (Vec = Eigen::Vector3d, Rotation = Eigen::Vector3d, cross = a.cross(b)) and the contact geometry
-// in contact_model.hpp, not the whole engine.
+// The engine is 2D: particles are disks moving in the x-y plane, rotating about z. What depends on
+// the dimension is meant to read it from here: the vector type, the type of a rotation, and
+// kDimension, over which the cell grid (cell_grid.hpp), the checkpoints' vectors
+// (world_state.cpp) and the state hash loop. What still assumes 2D, for a 3D variant to replace:
+// Rotation as a scalar (spin, torque and angle about z), perpendicular() below (the contact
+// tangent; the contact law's tangential and rolling parts are written with scalar spins, and its
+// contact-point velocity and torques as omega * lever and lever * force), the PFC contact area
+// 2 r t and the disk mass model, walls as segments with one normal, and the local damping of x, y
+// and the spin in World::finish_particle.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,18 +17,8 @@ namespace repose::engine {
 
 inline constexpr int kDimension = 2;
 
-using Vec = Eigen::Vector2d;  // positions (m), velocities (m/s), forces (N)
-using Rotation = double;      // angle about z (rad), angular velocity (rad/s), torque (N m)
-
-// z component of a x b for in-plane vectors: the torque of force b at branch vector a.
-inline double cross(const Vec& a, const Vec& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
-// omega (about z) x r for an in-plane r: the velocity of a point at r on a body spinning at omega.
-inline Vec cross(Rotation omega, const Vec& r) {
-  return Vec(-omega * r.y(), omega * r.x());
-}
+using Vec = Eigen::Matrix<double, kDimension, 1>;  // positions (m), velocities (m/s), forces (N)
+using Rotation = double;  // angle about z (rad), angular velocity (rad/s), torque (N m)
 
 // The in-plane unit vector 90 degrees counter-clockwise from n: the contact tangent.
 inline Vec perpendicular(const Vec& n) {

@@ -3,89 +3,49 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <sstream>
 
-#include "engine/contact_model.hpp"
+#include "engine/law_choice.hpp"
 #include "engine/mass_model.hpp"
+#include "engine/number_text.hpp"
 
 namespace repose::engine {
 
 namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-std::string seconds(double value) {
-  std::ostringstream out;
-  out.precision(4);
-  out << value << " s";
-  return out.str();
-}
-
-std::string number(double value) {
-  std::ostringstream out;
-  out.precision(4);
-  out << value;
-  return out.str();
-}
+std::string seconds(double value) { return detail::number_text(value, 4) + " s"; }
+std::string number(double value) { return detail::number_text(value, 4); }
 }  // namespace
 
-SpringStiffness spring_stiffness(const ContactModelDef& c, MassModel mass_model, double thickness_m,
-                                 double radius_1_m, double radius_2_m) {
-  if (c.stiffness_input == StiffnessInput::direct) {
-    return {c.normal_stiffness_n_per_m, c.shear_stiffness_n_per_m};
-  }
-  const double kn =
-      normal_stiffness_from_modulus(c, mass_model, thickness_m, radius_1_m, radius_2_m);
-  return {kn, kn / c.stiffness_ratio};
-}
-
-StabilityLimit stability_limit(const WorldDef& def) {
+template <class Law>
+StabilityLimit stability_limit(const Law& law, const WorldDef& def) {
   StabilityLimit limit{std::numeric_limits<double>::infinity(), 0};
   for (const ParticleDef& p : def.particles) {
     const MassProperties mp =
         mass_properties(*def.mass_model, p.radius_m, p.density_kg_m3, def.thickness_m);
-    // The stiffest contact this particle can have: with an equal particle (kn(R, R) is the largest
-    // kn over partner sizes) or, if there are walls, with a wall.
-    SpringStiffness k =
-        spring_stiffness(def.contact, *def.mass_model, def.thickness_m, p.radius_m, p.radius_m);
-    if (!def.walls.empty()) {
-      const SpringStiffness kw =
-          spring_stiffness(def.contact, *def.mass_model, def.thickness_m, p.radius_m, kInfinity);
-      k = {std::max(k.kn, kw.kn), std::max(k.ks, kw.ks)};
-    }
-    const double r2 = p.radius_m * p.radius_m;
-    const double omega_sq =
-        std::max(k.kn / mp.mass_kg, k.ks * (1.0 / mp.mass_kg + r2 / mp.inertia_kg_m2));
+    const double omega_sq = law.stiffest_mode_rad2_s2(p.radius_m, mp.mass_kg, mp.inertia_kg_m2,
+                                                      !def.walls.empty());
     const double dt = 1.0 / std::sqrt(omega_sq);
     if (dt < limit.time_step_s) limit = {dt, p.radius_m};
   }
   return limit;
 }
 
-ContactDuration shortest_contact_duration(const WorldDef& def) {
+template <class Law>
+ContactDuration shortest_contact_duration(const Law& law, const WorldDef& def) {
   ContactDuration shortest{kInfinity, 0};
-  const double beta = def.contact.normal_damping_ratio;
-  const double damped = std::sqrt(std::max(0.0, 1.0 - beta * beta));
-  auto consider = [&](double kn, double m_eff, double radius_m) {
-    const double t_c = std::numbers::pi / (std::sqrt(kn / m_eff) * damped);
-    if (t_c < shortest.duration_s) shortest = {t_c, radius_m};
-  };
   for (const ParticleDef& p : def.particles) {
     const double m =
         mass_properties(*def.mass_model, p.radius_m, p.density_kg_m3, def.thickness_m).mass_kg;
-    consider(
-        spring_stiffness(def.contact, *def.mass_model, def.thickness_m, p.radius_m, p.radius_m).kn,
-        0.5 * m, p.radius_m);
-    if (!def.walls.empty()) {
-      consider(
-          spring_stiffness(def.contact, *def.mass_model, def.thickness_m, p.radius_m, kInfinity).kn,
-          m, p.radius_m);
-    }
+    const double t_c = law.shortest_duration_s(p.radius_m, m, !def.walls.empty());
+    if (t_c < shortest.duration_s) shortest = {t_c, p.radius_m};
   }
   return shortest;
 }
 
-double checked_time_step(const WorldDef& def) {
-  const StabilityLimit limit = stability_limit(def);
+template <class Law>
+double checked_time_step(const Law& law, const WorldDef& def) {
+  const StabilityLimit limit = stability_limit(law, def);
   const bool given = def.time_step_s > 0;
   double dt = def.time_step_s;
   if (given) {
@@ -105,7 +65,7 @@ double checked_time_step(const WorldDef& def) {
     dt = def.time_step_safety * limit.time_step_s;
   }
   if (def.min_steps_per_contact > 0 && !def.particles.empty()) {
-    const ContactDuration t_c = shortest_contact_duration(def);
+    const ContactDuration t_c = shortest_contact_duration(law, def);
     const double steps = t_c.duration_s / dt;
     if (steps < def.min_steps_per_contact) {
       const double largest = t_c.duration_s / def.min_steps_per_contact;
@@ -122,5 +82,15 @@ double checked_time_step(const WorldDef& def) {
   }
   return dt;
 }
+
+template StabilityLimit stability_limit(const ChosenLaw&, const WorldDef&);
+template ContactDuration shortest_contact_duration(const ChosenLaw&, const WorldDef&);
+template double checked_time_step(const ChosenLaw&, const WorldDef&);
+
+StabilityLimit stability_limit(const WorldDef& def) { return stability_limit(ChosenLaw(def), def); }
+ContactDuration shortest_contact_duration(const WorldDef& def) {
+  return shortest_contact_duration(ChosenLaw(def), def);
+}
+double checked_time_step(const WorldDef& def) { return checked_time_step(ChosenLaw(def), def); }
 
 }  // namespace repose::engine

@@ -2,10 +2,12 @@
 //
 // For a linear spring of stiffness k on mass m, velocity Verlet is stable for dt < 2 sqrt(m/k). A
 // particle in a dense packing has several contacts at once, so, as PFC does, the engine takes
-// sqrt(m/k) of the lightest, stiffest contact as the limit: per particle the largest of the
-// normal mode (kn/m) and the shear mode that couples translation and spin (ks (1/m + R^2/I)); the
-// rolling spring (k_r = ks Rbar^2 on I) is never stiffer than the latter. The default step is a
+// 1/omega of the lightest, stiffest contact as the limit, omega^2 being the contact law's
+// stiffest mode for that particle (stiffest_mode_rad2_s2, contact_law.hpp). The default step is a
 // safety factor (0.2) times that limit, which resolves a contact by about 15 steps or more.
+//
+// Each function takes the law (contact_law.hpp) it is for; without one, the engine's ChosenLaw
+// (law_choice.hpp) of def.
 #pragma once
 
 #include <vector>
@@ -20,30 +22,27 @@ struct StabilityLimit {
 };
 
 // The limit for the particles of def (infinite when there are none).
+template <class Law>
+StabilityLimit stability_limit(const Law& law, const WorldDef& def);
 StabilityLimit stability_limit(const WorldDef& def);
 
-// The shortest normal contact among def's particles: half the period of the damped linear
-// oscillator, t_c = pi / (omega_n sqrt(1 - beta_n^2)) with omega_n = sqrt(kn / m_eff), for each
-// particle against an equal one (m_eff = m / 2) and, if there are walls, against a wall
-// (m_eff = m). Infinite when there are no particles.
+// The shortest contact among def's particles (the law's shortest_duration_s of each particle,
+// against an equal one and, if there are walls, against a wall). Infinite when there are no
+// particles.
 struct ContactDuration {
   double duration_s;
   double radius_m;  // the particle that sets it
 };
+template <class Law>
+ContactDuration shortest_contact_duration(const Law& law, const WorldDef& def);
 ContactDuration shortest_contact_duration(const WorldDef& def);
 
 // The time step def gets: time_step_s if given, else time_step_safety x the stability limit.
 // Throws DefinitionError (field time_step_s or time_step_safety, whichever set it) when the step
 // is above the stability limit or resolves the shortest contact by fewer than
 // def.min_steps_per_contact steps, or when it cannot be derived (no particles).
+template <class Law>
+double checked_time_step(const Law& law, const WorldDef& def);
 double checked_time_step(const WorldDef& def);
-
-// Stiffnesses of a contact (N/m) for particle radii r1, r2 (r2 = infinity for a wall).
-struct SpringStiffness {
-  double kn;
-  double ks;
-};
-SpringStiffness spring_stiffness(const ContactModelDef& contact, MassModel mass_model,
-                                 double thickness_m, double radius_1_m, double radius_2_m);
 
 }  // namespace repose::engine

@@ -7,7 +7,7 @@
 //   3. the Verlet lists are rebuilt if anything moved half a skin; at each rebuild the particles
 //      are renumbered in the order of their grid cells (a Morton curve), so that neighbours are
 //      neighbours in memory too;
-//   4. forces: contacts (contact_model.hpp), gravity, motion damping;
+//   4. forces: contacts (the contact law), gravity, motion damping;
 //   5. second half kick: v += F/m dt/2.
 // Contacts see the mid-step velocity, which is also the velocity over the step for the
 // incremental shear and rolling springs.
@@ -18,6 +18,14 @@
 // it is the higher-numbered particle (in list order), then its own pairs, then its walls, exactly
 // the order in which one thread adds them. So the trajectory is bit-identical for every number of
 // threads, and the same definition always gives the same trajectory.
+//
+// The contact law is a template parameter (contact_law.hpp): BasicWorld<Law> owns the particles,
+// walls, lists, threads and the integration, and asks the law for everything about a contact: its
+// reach (for the neighbour search and the cell size), its per-pair coefficients (at each rebuild),
+// its force and torques (in the force pass), whether it touches and its elastic energy (for the
+// observables), and what it remembers (NeighborList<Law::History>, saved by world_state.cpp).
+// The study layer uses World, the world of the law the engine is built with (law_choice.hpp);
+// the members are defined in world.cpp and world_state.cpp and instantiated there for that law.
 #pragma once
 
 #include <cstdint>
@@ -27,7 +35,9 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/contact_law.hpp"
 #include "engine/definitions.hpp"
+#include "engine/law_choice.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/particles.hpp"
 #include "engine/thread_team.hpp"
@@ -55,12 +65,16 @@ struct ContactRecord {
   double overlap_m;
 };
 
-class World {
+template <ContactLaw LawT>
+class BasicWorld {
  public:
-  explicit World(const WorldDef& def);
-  ~World();
-  World(World&&) noexcept;
-  World& operator=(World&&) noexcept;
+  using Law = LawT;
+  using List = NeighborList<typename Law::History>;
+
+  explicit BasicWorld(const WorldDef& def);
+  ~BasicWorld();
+  BasicWorld(BasicWorld&&) noexcept;
+  BasicWorld& operator=(BasicWorld&&) noexcept;
 
   // Threads for the time step (1: the calling thread alone). Changes nothing in the results;
   // may be changed between steps.
@@ -107,21 +121,14 @@ class World {
   std::string save_state() const;
   void restore_state(std::string_view bytes);
   std::int64_t neighbor_rebuilds() const { return search_.rebuild_count(); }
-  const NeighborList& neighbor_pairs() const { return pairs_; }  // particle-particle Verlet list
-  double interaction_reach_m() const { return reach_m_; }  // range beyond touching (vdW cutoff)
-  const ContactModelDef& contact_model() const { return contact_; }
+  const List& neighbor_pairs() const { return pairs_; }  // particle-particle Verlet list
+  double interaction_reach_m() const { return law_.reach_m(); }  // range beyond touching
+  const Law& contact_law() const { return law_; }
 
  private:
-  // Per listed pair: the contact coefficients and constants of the pair (from radii and masses),
-  // refreshed at each rebuild so that the time step computes none of them.
-  struct PairConstants {
-    ContactCoefficients k;          // valid when touching
-    double radius_sum_m = 0;        // R1 + R2 (R for a wall)
-    double range_sq_m2 = 0;         // (R1 + R2 + reach)^2: the pair interacts when closer
-    double effective_radius_m = 0;  // Rbar, eq. 11 (R for a wall)
-    double vdw_n_m2 = 0;            // Q d1 d2 / (12 (d1 + d2)) (eq. 6), Q d / 12 for a wall (eq. 7)
-    double vdw_touching_n = 0;      // N: the same at Z = Z0, the force of every touching contact
-  };
+  // Per listed pair: the law's coefficients, refreshed at each rebuild so that the time step
+  // computes none of them.
+  using PairConstants = typename Law::Pair;
   // The result of one pair over a step, kept for the threads' ordered sums.
   struct PairOutput {
     ContactForce force;
@@ -134,8 +141,6 @@ class World {
   void force_range(std::size_t begin, std::size_t end, double dt_s, bool kick);
   void finish_particle(std::size_t i, Vec contact_force, double torque, double dt_s, bool kick);
   bool pair_force(std::size_t i, std::uint32_t e, double dt_s, ContactForce& out);
-  bool pair_in_range(std::size_t i, std::uint32_t e);
-  void pair_contact(std::size_t i, std::uint32_t e, double dt_s, ContactForce& out);
   void wall_forces_of(std::size_t i, double dt_s, Vec& force, double& torque);
   void sum_wall_forces();
   void rebuild_lists();
@@ -145,20 +150,19 @@ class World {
   void delete_fallen_particles();
   void compact(const std::vector<char>& keep);
 
-  ContactModelDef contact_;
+  Law law_;
   MassModel mass_model_;
   double thickness_m_;
   Vec gravity_;
   MotionDampingDef damping_;
   std::optional<double> deletion_height_m_;
-  double reach_m_;
 
   Particles p_;
   std::vector<Wall> walls_;
   std::vector<Vec> wall_force_;
   NeighborSearch search_;
-  NeighborList pairs_;
-  NeighborList wall_pairs_;
+  List pairs_;
+  List wall_pairs_;
   std::vector<PairConstants> pair_k_, wall_k_;  // aligned with the lists' entries
   std::vector<ContactForce> wall_out_;          // per wall entry, for the walls' ordered sums
   std::vector<std::uint8_t> wall_active_;
@@ -178,5 +182,8 @@ class World {
   double time_ = 0;
   std::int64_t steps_ = 0;
 };
+
+// The world of the law the engine is built with: what the study layer steps.
+using World = BasicWorld<ChosenLaw>;
 
 }  // namespace repose::engine

@@ -1,13 +1,16 @@
 // World checkpoints: the evolving state as bytes, and back (world.hpp, save_state).
 //
 // Layout: a magic line and a format number, then the fields in a fixed order, each array preceded
-// by its length. Doubles are copied as stored, so a restored world continues bit for bit. What the
+// by its length. Doubles are copied as stored, so a restored world continues bit for bit. A vector
+// is its kDimension components; a contact history is the law's History::kFields in order; the
+// particle arrays are those of Particles::for_each_array. What the
 // state determines (the per-pair constants, the thread buffers) is recomputed on restore, exactly
 // as the last rebuild computed it.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <type_traits>
+#include <utility>
 
 #include "engine/world.hpp"
 
@@ -19,6 +22,10 @@ constexpr std::string_view kMagic = "repose world state\n";
 constexpr std::uint32_t kFormat = 1;
 constexpr std::uint32_t kByteOrderMark = 0x01020304;
 
+// A contact history (ContactLaw::History): written as its kFields.
+template <class T>
+constexpr bool kIsHistory = requires { T::kFields; };
+
 class StateWriter {
  public:
   template <class T>
@@ -28,18 +35,16 @@ class StateWriter {
     bytes_.append(c, sizeof(T));
   }
   void vec(const Vec& v) {
-    value(v.x());
-    value(v.y());
+    for (int d = 0; d < kDimension; ++d) value(v[d]);
   }
   template <class T>
   void array(const std::vector<T>& values) {
     value(static_cast<std::uint64_t>(values.size()));
     if constexpr (std::is_same_v<T, Vec>) {
       for (const Vec& v : values) vec(v);
-    } else if constexpr (std::is_same_v<T, ContactHistory>) {
-      for (const ContactHistory& h : values) {
-        value(h.shear_force_n);
-        value(h.rolling_moment_n_m);
+    } else if constexpr (kIsHistory<T>) {
+      for (const T& h : values) {
+        for (const auto field : T::kFields) value(h.*field);
       }
     } else {
       static_assert(std::is_arithmetic_v<T>);
@@ -63,23 +68,24 @@ class StateReader {
     return v;
   }
   Vec vec() {
-    const double x = value<double>();
-    return Vec(x, value<double>());
+    Vec v;
+    for (int d = 0; d < kDimension; ++d) v[d] = value<double>();
+    return v;
   }
   // An array, its length checked against the bytes left before anything is allocated.
   template <class T>
   std::vector<T> array(const char* what) {
     const auto count = value<std::uint64_t>();
     std::size_t element = sizeof(T);
-    if constexpr (std::is_same_v<T, Vec> || std::is_same_v<T, ContactHistory>) element = 16;
+    if constexpr (std::is_same_v<T, Vec>) element = kDimension * sizeof(double);
+    if constexpr (kIsHistory<T>) element = T::kFields.size() * sizeof(double);
     if (count > (bytes_.size() - at_) / element) fail(std::string(what) + ": truncated");
     std::vector<T> values(static_cast<std::size_t>(count));
     for (T& v : values) {
       if constexpr (std::is_same_v<T, Vec>) {
         v = vec();
-      } else if constexpr (std::is_same_v<T, ContactHistory>) {
-        v.shear_force_n = value<double>();
-        v.rolling_moment_n_m = value<double>();
+      } else if constexpr (kIsHistory<T>) {
+        for (const auto field : T::kFields) v.*field = value<double>();
       } else {
         v = value<T>();
       }
@@ -106,26 +112,8 @@ class StateReader {
   std::size_t at_ = 0;
 };
 
-// Calls f(name, array) for every array of the particle store, in the order of the bytes: the one
-// list of what a state holds of the particles, for writing and reading alike.
-template <class Store, class F>
-void each_particle_array(Store& p, F&& f) {
-  f("position", p.position);
-  f("velocity", p.velocity);
-  f("angle", p.angle);
-  f("angular velocity", p.angular_velocity);
-  f("radius", p.radius);
-  f("mass", p.mass);
-  f("inertia", p.inertia);
-  f("inverse mass", p.inverse_mass);
-  f("inverse inertia", p.inverse_inertia);
-  f("id", p.id);
-  f("force", p.force);
-  f("torque", p.torque);
-  f("contact force", p.contact_force);
-}
-
-void write_list(StateWriter& w, const NeighborList& list) {
+template <class History>
+void write_list(StateWriter& w, const NeighborList<History>& list) {
   w.array(list.offsets);
   w.array(list.partner);
   w.array(list.history);
@@ -133,12 +121,13 @@ void write_list(StateWriter& w, const NeighborList& list) {
 
 // A list of `rows` rows whose partners are below partner_end (and, for particle pairs, above the
 // row, sorted): anything else is a corrupt or foreign state.
-NeighborList read_list(StateReader& r, const char* what, std::size_t rows, std::size_t partner_end,
-                       bool partners_are_particles) {
-  NeighborList list;
+template <class History>
+NeighborList<History> read_list(StateReader& r, const char* what, std::size_t rows,
+                                std::size_t partner_end, bool partners_are_particles) {
+  NeighborList<History> list;
   list.offsets = r.array<std::uint32_t>(what);
   list.partner = r.array<std::uint32_t>(what);
-  list.history = r.array<ContactHistory>(what);
+  list.history = r.array<History>(what);
   const std::string name(what);
   if (list.offsets.size() != rows + 1 || list.offsets.front() != 0 ||
       list.offsets.back() != list.partner.size() || list.history.size() != list.partner.size()) {
@@ -162,7 +151,8 @@ NeighborList read_list(StateReader& r, const char* what, std::size_t rows, std::
 
 }  // namespace
 
-std::string World::save_state() const {
+template <ContactLaw L>
+std::string BasicWorld<L>::save_state() const {
   StateWriter w;
   w.bytes().append(kMagic);
   w.value(kFormat);
@@ -170,7 +160,7 @@ std::string World::save_state() const {
   w.value(dt_);
   w.value(time_);
   w.value(steps_);
-  each_particle_array(p_, [&w](const char*, const auto& values) { w.array(values); });
+  p_.for_each_array([&w](const char*, const auto& values) { w.array(values); });
   w.value(static_cast<std::uint64_t>(walls_.size()));
   for (const Wall& wall : walls_) {
     w.vec(wall.a);
@@ -186,7 +176,8 @@ std::string World::save_state() const {
   return std::move(w.bytes());
 }
 
-void World::restore_state(std::string_view bytes) {
+template <ContactLaw L>
+void BasicWorld<L>::restore_state(std::string_view bytes) {
   StateReader r(bytes);
   r.expect(kMagic);
   if (r.value<std::uint32_t>() != kFormat) StateReader::fail("another format version");
@@ -199,11 +190,11 @@ void World::restore_state(std::string_view bytes) {
   const auto time = r.value<double>();
   const auto steps = r.value<std::int64_t>();
   Particles p;
-  each_particle_array(p, [&r](const char* name, auto& values) {
+  p.for_each_array([&r](const char* name, auto& values) {
     values = r.array<typename std::decay_t<decltype(values)>::value_type>(name);
   });
   const std::size_t n = p.position.size();
-  each_particle_array(p, [n](const char*, const auto& values) {
+  std::as_const(p).for_each_array([n](const char*, const auto& values) {
     if (values.size() != n) StateReader::fail("particle arrays of different lengths");
   });
   // Values no world can hold (a damaged file): refused rather than stepped.
@@ -237,8 +228,9 @@ void World::restore_state(std::string_view bytes) {
   const auto rebuilds = r.value<std::int64_t>();
   std::vector<Vec> reference = r.array<Vec>("reference position");
   std::vector<Vec> reference_wall = r.array<Vec>("reference wall position");
-  NeighborList pairs = read_list(r, "pair list", n, n, true);
-  NeighborList wall_pairs = read_list(r, "wall list", n, walls.size(), false);
+  using History = typename L::History;
+  List pairs = read_list<History>(r, "pair list", n, n, true);
+  List wall_pairs = read_list<History>(r, "wall list", n, walls.size(), false);
   if (wall_force.size() != walls.size() || reference.size() != n ||
       reference_wall.size() != walls.size()) {
     StateReader::fail("the rebuild reference does not match the particles and walls");
@@ -256,5 +248,8 @@ void World::restore_state(std::string_view bytes) {
   wall_pairs_ = std::move(wall_pairs);
   refresh_pair_constants();  // and the thread buffers, as at the rebuild that made these lists
 }
+
+template std::string BasicWorld<ChosenLaw>::save_state() const;
+template void BasicWorld<ChosenLaw>::restore_state(std::string_view bytes);
 
 }  // namespace repose::engine

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/laws/linear_rolling_vdw.hpp"
 #include "engine/time_step.hpp"
 #include "engine_scenes.hpp"
 

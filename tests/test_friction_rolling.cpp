@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "engine/laws/linear_rolling_vdw.hpp"
 #include "engine/time_step.hpp"
 #include "engine_scenes.hpp"
 

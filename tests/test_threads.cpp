@@ -3,7 +3,7 @@
 // renumbering at each rebuild carries the contact histories over with the bodies swapped.
 #include <gtest/gtest.h>
 
-#include "engine/neighbor_list.hpp"
+#include "engine/world.hpp"
 #include "engine_scenes.hpp"
 
 namespace repose::test {
@@ -38,7 +38,7 @@ TEST(Threads, TrajectoryIsBitIdenticalForAnyNumberOfThreads) {
 
 TEST(NeighborList, RenumberingKeepsHistoriesWithTheBodiesSwapped) {
   // Rows 0..2; entries (0,1), (0,2), (1,2) with distinct histories.
-  engine::NeighborList list;
+  engine::World::List list;
   list.offsets = {0, 2, 3, 3};
   list.partner = {1, 2, 2};
   list.history = {{1.0, 10.0}, {2.0, 20.0}, {3.0, 30.0}};
@@ -57,7 +57,7 @@ TEST(NeighborList, RenumberingKeepsHistoriesWithTheBodiesSwapped) {
   EXPECT_EQ(list.history[2].rolling_moment_n_m, -20.0);
 
   // A wall list: rows move, partners (walls) stay.
-  engine::NeighborList walls;
+  engine::World::List walls;
   walls.offsets = {0, 1, 1, 3};
   walls.partner = {0, 0, 1};
   walls.history = {{1.0, 1.0}, {2.0, 2.0}, {3.0, 3.0}};

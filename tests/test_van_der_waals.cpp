@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "engine/contact_model.hpp"
+#include "engine/laws/linear_rolling_vdw.hpp"
 #include "engine_scenes.hpp"
 
 namespace repose::test {

@@ -1,9 +1,10 @@
-// The contact law: PFC "linear" + "rrlinear" + Hamaker van der Waals, for disks in 2D.
+// The first contact law (contact_law.hpp): PFC "linear" + "rrlinear" + Hamaker van der Waals, for
+// disks in 2D. Its definition is ContactModelDef (definitions.hpp).
 //
 // One contact is evaluated in a fixed order (as MercuryDPM's Interaction::computeForce does):
-// geometry (World), then the normal part, then friction and rolling, which read the normal spring
-// force (touching_contact), then van der Waals (van_der_waals_force), which acts across small gaps
-// as well as in contact. Each part is a few lines with the paper's equation next to it.
+// geometry (from the branch vector the world passes), then the normal part, then friction and
+// rolling, which read the normal spring force (touching_contact), then van der Waals
+// (van_der_waals_force), which acts across small gaps as well as in contact. Each part is a few lines with the paper's equation next to it.
 //
 // Conventions. A contact joins body 1 and body 2 (for a particle-wall contact body 1 is the wall);
 // n is the unit normal from body 1 to body 2 and t = perpendicular(n). The force returned acts on
@@ -12,7 +13,7 @@
 //    while the bodies overlap (PFC linear, dashpot mode 0), so the restitution coefficient is
 //    exactly exp(-pi beta / sqrt(1 - beta^2));
 //  - the Coulomb limit and the rolling-torque limit (eq. 13) use the linear spring's normal force,
-//    as PFC does; the van der Waals force is added outside the contact law, as the paper's Fish
+//    as PFC does; the van der Waals force is added after the spring law, as the paper's Fish
 //    function did, so it enters the limits only through the overlap it causes;
 //  - the limits apply to the total shear force and rolling moment (spring plus dashpot, as LAMMPS
 //    does): a sliding contact carries exactly mu F_n, its spring set to that and its dashpot off,
@@ -20,27 +21,32 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 
+#include "engine/contact_law.hpp"
 #include "engine/definitions.hpp"
 #include "engine/space.hpp"
 
 namespace repose::engine {
 
-// What a contact remembers from step to step; kept across neighbour-list rebuilds.
-struct ContactHistory {
+// What a contact of this law remembers from step to step; kept across neighbour-list rebuilds.
+struct LinearRollingVdwHistory {
   double shear_force_n = 0;       // incremental shear spring force along t (on body 2)
   double rolling_moment_n_m = 0;  // rolling spring moment M_r^k (on body 1; body 2 gets -M)
+
+  // The order of the checkpoint bytes (world_state.cpp).
+  static constexpr std::array<double LinearRollingVdwHistory::*, 2> kFields{
+      &LinearRollingVdwHistory::shear_force_n, &LinearRollingVdwHistory::rolling_moment_n_m};
+
+  // The same contact seen with its bodies numbered the other way round (n -> -n, t -> -t): the
+  // shear force on body 2 along t keeps its value (-F_s t = F_s (-t)), the rolling moment on body
+  // 1 changes sign (it was -M on the new body 1).
+  LinearRollingVdwHistory swapped_bodies() const { return {shear_force_n, -rolling_moment_n_m}; }
 };
 
-// The same contact seen with its bodies numbered the other way round (n -> -n, t -> -t): the
-// shear force on body 2 along t keeps its value (-F_s t = F_s (-t)), the rolling moment on body 1
-// changes sign (it was -M on the new body 1).
-inline ContactHistory swapped_bodies(const ContactHistory& h) {
-  return {h.shear_force_n, -h.rolling_moment_n_m};
-}
-
-// The motion of one body at the contact.
+// The motion of one body at the contact point (lever_m: from its centre to the contact point).
 struct ContactBody {
   Vec velocity{0, 0};  // m/s
   Rotation omega = 0;  // rad/s
@@ -79,17 +85,19 @@ inline ContactCoefficients touching_coefficients(const ContactModelDef& def, dou
   return k;
 }
 
-// What one contact does to its two bodies over a step.
-struct ContactForce {
-  Vec force_on_2{0, 0};  // N; body 1 receives -force_on_2
-  double torque_1 = 0;   // N m
-  double torque_2 = 0;   // N m
-};
-
 // PFC deformability: kn = A E* / L with A = 2 r t in 2D (r = min(R1, R2)), or pi r^2 for the sphere
 // mass model; L = R1 + R2 for two particles, L = R for a particle and a wall (pass r2 = infinity).
 double normal_stiffness_from_modulus(const ContactModelDef& def, MassModel mass_model,
                                      double thickness_m, double radius_1_m, double radius_2_m);
+
+// Stiffnesses of a contact (N/m) for particle radii r1, r2 (r2 = infinity for a wall): from the
+// modulus (above) or as given.
+struct SpringStiffness {
+  double kn;
+  double ks;
+};
+SpringStiffness spring_stiffness(const ContactModelDef& contact, MassModel mass_model,
+                                 double thickness_m, double radius_1_m, double radius_2_m);
 
 // van der Waals attraction between two spheres of diameters d1, d2 with surface gap Z (eq. 6):
 // F = Q / (12 Z^2) d1 d2 / (d1 + d2), Z = max(gap, Z0), zero beyond the cutoff gap.
@@ -136,7 +144,7 @@ inline bool cap_magnitude(double& value, double limit) {
 inline ContactForce touching_contact(const Vec& n, double overlap_m, double rbar,
                                      const ContactCoefficients& k, const ContactBody& body_1,
                                      const ContactBody& body_2, double dt_s,
-                                     ContactHistory& history) {
+                                     LinearRollingVdwHistory& history) {
   const Vec t = perpendicular(n);
   // Relative velocity of body 2's contact point with respect to body 1's.
   const Vec relative_velocity = body_2.velocity - body_1.velocity;
@@ -178,11 +186,123 @@ inline ContactForce touching_contact(const Vec& n, double overlap_m, double rbar
 
 // Energy (J) stored in a touching contact's normal, shear and rolling springs.
 inline double contact_elastic_energy(double overlap_m, const ContactCoefficients& k,
-                                     const ContactHistory& history) {
+                                     const LinearRollingVdwHistory& history) {
   double e = 0.5 * (k.kn * overlap_m) * overlap_m;
   if (k.ks > 0) e += 0.5 * history.shear_force_n * history.shear_force_n / k.ks;
   if (k.kr > 0) e += 0.5 * history.rolling_moment_n_m * history.rolling_moment_n_m / k.kr;
   return e;
 }
+
+// The law itself, as the world calls it (the members are described in contact_law.hpp).
+class LinearRollingVdw {
+ public:
+  using Definition = ContactModelDef;
+  using History = LinearRollingVdwHistory;
+
+  // Per listed pair: the contact coefficients and constants of the pair (from radii and masses),
+  // refreshed at each rebuild so that the time step computes none of them.
+  struct Pair {
+    ContactCoefficients k;          // valid when touching
+    double radius_sum_m = 0;        // R1 + R2 (R for a wall)
+    double range_sq_m2 = 0;         // (R1 + R2 + reach)^2: the pair interacts when closer
+    double effective_radius_m = 0;  // Rbar, eq. 11 (R for a wall)
+    double vdw_n_m2 = 0;            // Q d1 d2 / (12 (d1 + d2)) (eq. 6), Q d / 12 for a wall (eq. 7)
+    double vdw_touching_n = 0;      // N: the same at Z = Z0, the force of every touching contact
+  };
+
+  explicit LinearRollingVdw(const WorldDef& def)
+      : def_(def.contact),
+        mass_model_(def.mass_model.value_or(MassModel::disk)),
+        thickness_m_(def.thickness_m),
+        reach_m_(def.contact.hamaker_j > 0 ? def.contact.vdw_cutoff_m : 0.0) {}
+
+  const ContactModelDef& definition() const { return def_; }
+  // The van der Waals cutoff: the attraction acts across gaps up to it (0 without attraction).
+  double reach_m() const { return reach_m_; }
+
+  Pair particle_pair(const Particles& p, std::size_t i, std::size_t j) const;
+  Pair wall_pair(const Particles& p, std::size_t i) const;
+
+  bool touches(double overlap_m) const { return overlap_m > 0; }
+
+  // Particle i (body 1) and particle j (body 2), branch = x_j - x_i. Inline: it is the engine's
+  // innermost loop.
+  bool particle_contact(const Pair& pc, const Vec& branch_m, const BodyMotion& body_1,
+                        const BodyMotion& body_2, double dt_s, History& history,
+                        ContactForce& out) const {
+    const double dist_sq = branch_m.squaredNorm();
+    if (!(dist_sq < pc.range_sq_m2)) {
+      history = History{};  // out of range: the springs are released
+      return false;
+    }
+    const double dist = std::sqrt(dist_sq);
+    const Vec n = dist > 0 ? Vec(branch_m / dist) : Vec(1, 0);
+    const double overlap = pc.radius_sum_m - dist;
+    if (touches(overlap)) {
+      // The contact point lies midway through the overlap.
+      const ContactBody b1{body_1.velocity, body_1.omega, body_1.radius_m - 0.5 * overlap};
+      const ContactBody b2{body_2.velocity, body_2.omega, body_2.radius_m - 0.5 * overlap};
+      out = touching_contact(n, overlap, pc.effective_radius_m, pc.k, b1, b2, dt_s, history);
+      // Touching, the gap is below Z0: eq. 6 at Z = Z0, computed at the rebuild.
+      if (pc.vdw_n_m2 > 0) out.force_on_2 -= pc.vdw_touching_n * n;
+    } else {
+      history = History{};  // apart: the springs are released
+      out = ContactForce{};
+      if (pc.vdw_n_m2 > 0)
+        out.force_on_2 -= van_der_waals_force_at(def_, pc.vdw_n_m2, -overlap) * n;
+    }
+    return true;
+  }
+
+  // The wall (body 1: infinite mass, no spin) and a particle (body 2), branch = x - the wall's
+  // closest point. The range test reads "not at or beyond range", so that a particle whose
+  // position is not a number still meets the wall (and the blow-up shows in the wall's force).
+  bool wall_contact(const Pair& pc, const Vec& branch_m, const Wall& wall,
+                    const BodyMotion& particle, double dt_s, History& history,
+                    ContactForce& out) const {
+    const double dist_sq = branch_m.squaredNorm();
+    if (dist_sq >= pc.range_sq_m2) {
+      history = History{};
+      return false;
+    }
+    const double dist = std::sqrt(dist_sq);
+    const Vec n = dist > 0 ? Vec(branch_m / dist) : wall.unit_normal();
+    const double overlap = pc.radius_sum_m - dist;
+    out = ContactForce{};
+    if (touches(overlap)) {
+      const ContactBody b1{wall.velocity, 0.0, 0.0};
+      // The contact point is on the wall.
+      const ContactBody b2{particle.velocity, particle.omega, dist};
+      out = touching_contact(n, overlap, pc.effective_radius_m, pc.k, b1, b2, dt_s, history);
+    } else {
+      history = History{};
+    }
+    out.force_on_2 -= van_der_waals_force_at(def_, pc.vdw_n_m2, -overlap) * n;
+    return true;
+  }
+
+  double elastic_energy(const Pair& pc, double overlap_m, const History& history) const {
+    return contact_elastic_energy(overlap_m, pc.k, history);
+  }
+
+  // The stiffest contact a particle can have: with an equal particle (kn(R, R) is the largest kn
+  // over partner sizes) or, if there are walls, with a wall; the larger of its normal mode kn/m
+  // and the shear mode that couples translation and spin, ks (1/m + R^2/I). The rolling spring
+  // (k_r = ks Rbar^2 on I) is never stiffer than the latter.
+  double stiffest_mode_rad2_s2(double radius_m, double mass_kg, double inertia_kg_m2,
+                               bool with_walls) const;
+  // Half the period of the damped normal oscillator, t_c = pi / (omega_n sqrt(1 - beta_n^2)),
+  // omega_n = sqrt(kn / m_eff): against an equal particle (m_eff = m / 2) and, if there are
+  // walls, against a wall (m_eff = m); the shorter.
+  double shortest_duration_s(double radius_m, double mass_kg, bool with_walls) const;
+
+ private:
+  ContactModelDef def_;
+  MassModel mass_model_;
+  double thickness_m_;
+  double reach_m_;
+};
+
+static_assert(ContactLaw<LinearRollingVdw>);
 
 }  // namespace repose::engine

@@ -1,0 +1,87 @@
+// The contact-law seam: everything the engine asks of a contact law, and nothing else.
+//
+// A law is a class chosen at compile time (BasicWorld<Law>, world.hpp), so that its evaluation
+// inlines into the force loop; engine/law_choice.hpp names the one the engine is built with. The
+// world, the neighbour lists, the time step and the checkpoints only call the members below; the
+// law decides everything else: its equations, its per-pair coefficients, what a contact
+// remembers, how far it reaches. LAMMPS's GRANULAR package composes such a law from normal,
+// damping, tangential, rolling and twisting sub-models, MercuryDPM calls it a species; here a law
+// is one class, and sub-models, where a law has them, are its own business.
+//
+// The world passes a contact's geometry and motion: body 1 and body 2 (for a particle-wall
+// contact body 1 is the wall), the branch vector from body 1's centre (or the wall's closest
+// point) to body 2's centre, and the bodies' velocities and spins. The law returns the force on
+// body 2 (body 1 receives its opposite) and the torques on both.
+#pragma once
+
+#include <array>
+#include <concepts>
+#include <cstddef>
+
+#include "engine/definitions.hpp"
+#include "engine/particles.hpp"
+#include "engine/space.hpp"
+#include "engine/wall.hpp"
+
+namespace repose::engine {
+
+// The motion of one particle at a contact, as the world passes it to the law.
+struct BodyMotion {
+  Vec velocity{0, 0};  // m/s
+  Rotation omega = 0;  // rad/s
+  double radius_m = 0;
+};
+
+// What one contact does to its two bodies over a step.
+struct ContactForce {
+  Vec force_on_2{0, 0};  // N; body 1 receives -force_on_2
+  double torque_1 = 0;   // N m
+  double torque_2 = 0;   // N m
+};
+
+// The members of a contact law L (one line each; engine/laws/linear_rolling_vdw.hpp is the
+// reference implementation):
+//  - L(const WorldDef&): the law of a world (its definition fields live in WorldDef);
+//  - L::History: what a contact remembers from step to step, a struct of doubles;
+//    History{} is a released contact (apart);
+//    L::History::kFields: its double members in the order the checkpoints write them;
+//    h.swapped_bodies(): the same contact seen with its bodies numbered the other way round;
+//  - L::Pair: the per-pair coefficients, computed at each neighbour-list rebuild;
+//    particle_pair(particles, i, j), wall_pair(particles, i): those of a particle pair (i < j)
+//    and of particle i against a wall;
+//  - reach_m(): how far beyond touching a pair still interacts (m; the neighbour search lists
+//    pairs within it plus the skin, and sizes its cells by it);
+//  - touches(overlap_m): whether a pair whose radii overlap by overlap_m (negative: a gap) is in
+//    contact (counted as a contact, carries elastic energy);
+//  - particle_contact(pair, branch, body_1, body_2, dt, history, out): the force of a listed
+//    particle pair over a step of dt; false (out untouched, history released) when the pair does
+//    not interact;
+//  - wall_contact(pair, branch, wall, particle, dt, history, out): the same for particle-wall;
+//  - elastic_energy(pair, overlap_m, history): the energy stored in a touching contact (J);
+//  - stiffest_mode_rad2_s2(radius, mass, with_walls): the largest squared angular frequency of
+//    the contacts a particle can have, for the stability limit (time_step.hpp);
+//  - shortest_duration_s(radius, mass, with_walls): the shortest duration of its contacts.
+template <class L>
+concept ContactLaw =
+    std::constructible_from<L, const WorldDef&> && std::default_initializable<typename L::History> &&
+    std::default_initializable<typename L::Pair> &&
+    requires(const L law, typename L::History& history, const typename L::Pair& pair,
+             const Particles& particles, const Vec& branch, const Wall& wall,
+             const BodyMotion& body, ContactForce& out) {
+      { L::History::kFields.size() } -> std::convertible_to<std::size_t>;
+      { *L::History::kFields.begin() } -> std::convertible_to<double L::History::*>;
+      { history.swapped_bodies() } -> std::same_as<typename L::History>;
+      { law.particle_pair(particles, std::size_t{}, std::size_t{}) }
+          -> std::same_as<typename L::Pair>;
+      { law.wall_pair(particles, std::size_t{}) } -> std::same_as<typename L::Pair>;
+      { law.reach_m() } -> std::same_as<double>;
+      { law.touches(0.0) } -> std::same_as<bool>;
+      { law.particle_contact(pair, branch, body, body, 0.0, history, out) }
+          -> std::same_as<bool>;
+      { law.wall_contact(pair, branch, wall, body, 0.0, history, out) } -> std::same_as<bool>;
+      { law.elastic_energy(pair, 0.0, history) } -> std::same_as<double>;
+      { law.stiffest_mode_rad2_s2(0.0, 0.0, 0.0, true) } -> std::same_as<double>;
+      { law.shortest_duration_s(0.0, 0.0, true) } -> std::same_as<double>;
+    };
+
+}  // namespace repose::engine

@@ -1,0 +1,103 @@
+// The linear rolling van der Waals law: stiffness from the modulus, the per-pair coefficients and
+// the stiffest contact (see linear_rolling_vdw.hpp).
+#include "engine/laws/linear_rolling_vdw.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace repose::engine {
+
+namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+}  // namespace
+
+double normal_stiffness_from_modulus(const ContactModelDef& def, MassModel mass_model,
+                                     double thickness_m, double radius_1_m, double radius_2_m) {
+  const double r = std::min(radius_1_m, radius_2_m);
+  const double area = mass_model == MassModel::disk ? 2.0 * r * thickness_m      // A = 2 r t (2D)
+                                                    : std::numbers::pi * r * r;  // A = pi r^2
+  const double length = std::isinf(radius_2_m) ? radius_1_m : radius_1_m + radius_2_m;
+  return area * def.effective_modulus_pa / length;  // kn = A E* / L
+}
+
+SpringStiffness spring_stiffness(const ContactModelDef& c, MassModel mass_model, double thickness_m,
+                                 double radius_1_m, double radius_2_m) {
+  if (c.stiffness_input == StiffnessInput::direct) {
+    return {c.normal_stiffness_n_per_m, c.shear_stiffness_n_per_m};
+  }
+  const double kn =
+      normal_stiffness_from_modulus(c, mass_model, thickness_m, radius_1_m, radius_2_m);
+  return {kn, kn / c.stiffness_ratio};
+}
+
+LinearRollingVdw::Pair LinearRollingVdw::particle_pair(const Particles& p, std::size_t i,
+                                                       std::size_t j) const {
+  const ContactModelDef& c = def_;
+  const double ri = p.radius[i];
+  const double rj = p.radius[j];
+  Pair pc;
+  pc.radius_sum_m = ri + rj;
+  pc.range_sq_m2 = (pc.radius_sum_m + reach_m_) * (pc.radius_sum_m + reach_m_);
+  pc.effective_radius_m = ri * rj / (ri + rj);  // eq. 11
+  const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, rj);
+  const double m_eff = 1.0 / (p.inverse_mass[i] + p.inverse_mass[j]);
+  // eq. 16: I_r = 1 / (1/(I1 + m1 r1^2) + 1/(I2 + m2 r2^2)), needed by the rolling dashpot
+  const double inertia_r = c.rolling_damping_ratio > 0
+                               ? 1.0 / (1.0 / (p.inertia[i] + p.mass[i] * ri * ri) +
+                                        1.0 / (p.inertia[j] + p.mass[j] * rj * rj))
+                               : 0.0;
+  pc.k = touching_coefficients(c, s.kn, s.ks, m_eff, pc.effective_radius_m, inertia_r, c.friction,
+                               c.rolling_resistance);
+  // eq. 6 at unit gap: F = Q / (12 Z^2) d1 d2 / (d1 + d2)
+  pc.vdw_n_m2 = van_der_waals_prefactor(c, 2 * ri, 2 * rj);
+  pc.vdw_touching_n = van_der_waals_force_at(c, pc.vdw_n_m2, 0.0);
+  return pc;
+}
+
+LinearRollingVdw::Pair LinearRollingVdw::wall_pair(const Particles& p, std::size_t i) const {
+  const ContactModelDef& c = def_;
+  const double ri = p.radius[i];
+  Pair pc;
+  pc.radius_sum_m = ri;
+  pc.range_sq_m2 = (ri + reach_m_) * (ri + reach_m_);
+  pc.effective_radius_m = ri;  // Rbar = R for a wall
+  const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, kInfinity);
+  // eq. 16 with a wall of infinite inertia: I_r = I + m r^2.
+  pc.k = touching_coefficients(c, s.kn, s.ks, p.mass[i], ri, p.inertia[i] + p.mass[i] * ri * ri,
+                               c.wall_friction, c.wall_rolling_resistance);
+  pc.vdw_n_m2 = van_der_waals_prefactor(c, 2 * ri, kInfinity);
+  pc.vdw_touching_n = van_der_waals_force_at(c, pc.vdw_n_m2, 0.0);
+  return pc;
+}
+
+double LinearRollingVdw::stiffest_mode_rad2_s2(double radius_m, double mass_kg,
+                                               double inertia_kg_m2, bool with_walls) const {
+  SpringStiffness k = spring_stiffness(def_, mass_model_, thickness_m_, radius_m, radius_m);
+  if (with_walls) {
+    const SpringStiffness kw = spring_stiffness(def_, mass_model_, thickness_m_, radius_m, kInfinity);
+    k = {std::max(k.kn, kw.kn), std::max(k.ks, kw.ks)};
+  }
+  const double r2 = radius_m * radius_m;
+  return std::max(k.kn / mass_kg, k.ks * (1.0 / mass_kg + r2 / inertia_kg_m2));
+}
+
+double LinearRollingVdw::shortest_duration_s(double radius_m, double mass_kg,
+                                             bool with_walls) const {
+  const double beta = def_.normal_damping_ratio;
+  const double damped = std::sqrt(std::max(0.0, 1.0 - beta * beta));
+  const auto duration = [damped](double kn, double m_eff) {
+    return std::numbers::pi / (std::sqrt(kn / m_eff) * damped);
+  };
+  double t_c = duration(
+      spring_stiffness(def_, mass_model_, thickness_m_, radius_m, radius_m).kn, 0.5 * mass_kg);
+  if (with_walls) {
+    t_c = std::min(
+        t_c, duration(spring_stiffness(def_, mass_model_, thickness_m_, radius_m, kInfinity).kn,
+                      mass_kg));
+  }
+  return t_c;
+}
+
+}  // namespace repose::engine
