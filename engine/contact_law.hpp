@@ -8,10 +8,12 @@
 // damping, tangential, rolling and twisting sub-models, MercuryDPM calls it a species; here a law
 // is one class, and sub-models, where a law has them, are its own business.
 //
-// The world passes a contact's geometry and motion: body 1 and body 2 (for a particle-wall
+// The world passes a contact's geometry and its bodies: body 1 and body 2 (for a particle-wall
 // contact body 1 is the wall), the branch vector from body 1's centre (or the wall's closest
-// point) to body 2's centre, and the bodies' velocities and spins. The law returns the force on
-// body 2 (body 1 receives its opposite) and the torques on both.
+// point) to body 2's centre, and the particle store with the bodies' indices, which the law reads
+// only for the pairs that need it (most listed pairs are apart: loading their velocities first
+// would cost the force loop about 10 %). The law returns the force on body 2 (body 1 receives its
+// opposite) and the torques on both.
 #pragma once
 
 #include <array>
@@ -24,13 +26,6 @@
 #include "engine/wall.hpp"
 
 namespace repose::engine {
-
-// The motion of one particle at a contact, as the world passes it to the law.
-struct BodyMotion {
-  Vec velocity{0, 0};  // m/s
-  Rotation omega = 0;  // rad/s
-  double radius_m = 0;
-};
 
 // What one contact does to its two bodies over a step.
 struct ContactForce {
@@ -53,12 +48,13 @@ struct ContactForce {
 //    pairs within it plus the skin, and sizes its cells by it);
 //  - touches(overlap_m): whether a pair whose radii overlap by overlap_m (negative: a gap) is in
 //    contact (counted as a contact, carries elastic energy);
-//  - particle_contact(pair, branch, body_1, body_2, dt, history, out): the force of a listed
-//    particle pair over a step of dt; false (out untouched, history released) when the pair does
-//    not interact;
-//  - wall_contact(pair, branch, wall, particle, dt, history, out): the same for particle-wall;
+//  - particle_contact(pair, branch, particles, i, j, dt, history, out): the force of a listed
+//    particle pair (i < j) over a step of dt; false (out untouched, history released) when the
+//    pair does not interact (touching, or within the reach);
+//  - wall_contact(pair, branch, wall, particles, i, dt, history, out): the same for particle i
+//    and a wall;
 //  - elastic_energy(pair, overlap_m, history): the energy stored in a touching contact (J);
-//  - stiffest_mode_rad2_s2(radius, mass, with_walls): the largest squared angular frequency of
+//  - stiffest_mode_rad2_s2(radius, mass, inertia, with_walls): the largest squared angular frequency of
 //    the contacts a particle can have, for the stability limit (time_step.hpp);
 //  - shortest_duration_s(radius, mass, with_walls): the shortest duration of its contacts.
 template <class L>
@@ -66,8 +62,8 @@ concept ContactLaw =
     std::constructible_from<L, const WorldDef&> && std::default_initializable<typename L::History> &&
     std::default_initializable<typename L::Pair> &&
     requires(const L law, typename L::History& history, const typename L::Pair& pair,
-             const Particles& particles, const Vec& branch, const Wall& wall,
-             const BodyMotion& body, ContactForce& out) {
+             const Particles& particles, const Vec& branch, const Wall& wall, std::size_t i,
+             ContactForce& out) {
       { L::History::kFields.size() } -> std::convertible_to<std::size_t>;
       { *L::History::kFields.begin() } -> std::convertible_to<double L::History::*>;
       { history.swapped_bodies() } -> std::same_as<typename L::History>;
@@ -76,9 +72,10 @@ concept ContactLaw =
       { law.wall_pair(particles, std::size_t{}) } -> std::same_as<typename L::Pair>;
       { law.reach_m() } -> std::same_as<double>;
       { law.touches(0.0) } -> std::same_as<bool>;
-      { law.particle_contact(pair, branch, body, body, 0.0, history, out) }
+      { law.particle_contact(pair, branch, particles, i, i, 0.0, history, out) }
           -> std::same_as<bool>;
-      { law.wall_contact(pair, branch, wall, body, 0.0, history, out) } -> std::same_as<bool>;
+      { law.wall_contact(pair, branch, wall, particles, i, 0.0, history, out) }
+          -> std::same_as<bool>;
       { law.elastic_energy(pair, 0.0, history) } -> std::same_as<double>;
       { law.stiffest_mode_rad2_s2(0.0, 0.0, 0.0, true) } -> std::same_as<double>;
       { law.shortest_duration_s(0.0, 0.0, true) } -> std::same_as<double>;

@@ -290,9 +290,7 @@ template <ContactLaw L>
 inline bool BasicWorld<L>::pair_force(std::size_t i, std::uint32_t e, double dt_s,
                                       ContactForce& out) {
   const std::uint32_t j = pairs_.partner[e];
-  const BodyMotion b1{p_.velocity[i], p_.angular_velocity[i], p_.radius[i]};
-  const BodyMotion b2{p_.velocity[j], p_.angular_velocity[j], p_.radius[j]};
-  return law_.particle_contact(pair_k_[e], p_.position[j] - p_.position[i], b1, b2, dt_s,
+  return law_.particle_contact(pair_k_[e], p_.position[j] - p_.position[i], p_, i, j, dt_s,
                                pairs_.history[e], out);
 }
 
@@ -300,12 +298,11 @@ inline bool BasicWorld<L>::pair_force(std::size_t i, std::uint32_t e, double dt_
 template <ContactLaw L>
 void BasicWorld<L>::wall_forces_of(std::size_t i, double dt_s, Vec& force, double& torque) {
   const Vec xi = p_.position[i];
-  const BodyMotion particle{p_.velocity[i], p_.angular_velocity[i], p_.radius[i]};
   for (std::uint32_t e = wall_pairs_.offsets[i]; e < wall_pairs_.offsets[i + 1]; ++e) {
     const Wall& wall = walls_[wall_pairs_.partner[e]];
     ContactForce out;
     wall_active_[e] = 0;
-    if (!law_.wall_contact(wall_k_[e], xi - wall.closest_point(xi), wall, particle, dt_s,
+    if (!law_.wall_contact(wall_k_[e], xi - wall.closest_point(xi), wall, p_, i, dt_s,
                            wall_pairs_.history[e], out)) {
       continue;
     }

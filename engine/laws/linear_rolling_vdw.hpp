@@ -226,10 +226,9 @@ class LinearRollingVdw {
   bool touches(double overlap_m) const { return overlap_m > 0; }
 
   // Particle i (body 1) and particle j (body 2), branch = x_j - x_i. Inline: it is the engine's
-  // innermost loop.
-  bool particle_contact(const Pair& pc, const Vec& branch_m, const BodyMotion& body_1,
-                        const BodyMotion& body_2, double dt_s, History& history,
-                        ContactForce& out) const {
+  // innermost loop. The bodies' motion is read only for a touching pair.
+  bool particle_contact(const Pair& pc, const Vec& branch_m, const Particles& p, std::size_t i,
+                        std::size_t j, double dt_s, History& history, ContactForce& out) const {
     const double dist_sq = branch_m.squaredNorm();
     if (!(dist_sq < pc.range_sq_m2)) {
       history = History{};  // out of range: the springs are released
@@ -240,8 +239,8 @@ class LinearRollingVdw {
     const double overlap = pc.radius_sum_m - dist;
     if (touches(overlap)) {
       // The contact point lies midway through the overlap.
-      const ContactBody b1{body_1.velocity, body_1.omega, body_1.radius_m - 0.5 * overlap};
-      const ContactBody b2{body_2.velocity, body_2.omega, body_2.radius_m - 0.5 * overlap};
+      const ContactBody b1{p.velocity[i], p.angular_velocity[i], p.radius[i] - 0.5 * overlap};
+      const ContactBody b2{p.velocity[j], p.angular_velocity[j], p.radius[j] - 0.5 * overlap};
       out = touching_contact(n, overlap, pc.effective_radius_m, pc.k, b1, b2, dt_s, history);
       // Touching, the gap is below Z0: eq. 6 at Z = Z0, computed at the rebuild.
       if (pc.vdw_n_m2 > 0) out.force_on_2 -= pc.vdw_touching_n * n;
@@ -254,12 +253,11 @@ class LinearRollingVdw {
     return true;
   }
 
-  // The wall (body 1: infinite mass, no spin) and a particle (body 2), branch = x - the wall's
+  // The wall (body 1: infinite mass, no spin) and particle i (body 2), branch = x_i - the wall's
   // closest point. The range test reads "not at or beyond range", so that a particle whose
   // position is not a number still meets the wall (and the blow-up shows in the wall's force).
-  bool wall_contact(const Pair& pc, const Vec& branch_m, const Wall& wall,
-                    const BodyMotion& particle, double dt_s, History& history,
-                    ContactForce& out) const {
+  bool wall_contact(const Pair& pc, const Vec& branch_m, const Wall& wall, const Particles& p,
+                    std::size_t i, double dt_s, History& history, ContactForce& out) const {
     const double dist_sq = branch_m.squaredNorm();
     if (dist_sq >= pc.range_sq_m2) {
       history = History{};
@@ -272,7 +270,7 @@ class LinearRollingVdw {
     if (touches(overlap)) {
       const ContactBody b1{wall.velocity, 0.0, 0.0};
       // The contact point is on the wall.
-      const ContactBody b2{particle.velocity, particle.omega, dist};
+      const ContactBody b2{p.velocity[i], p.angular_velocity[i], dist};
       out = touching_contact(n, overlap, pc.effective_radius_m, pc.k, b1, b2, dt_s, history);
     } else {
       history = History{};
