@@ -54,31 +54,28 @@ struct ContactForce {
 //  - wall_contact(pair, branch, wall, particles, i, dt, history, out): the same for particle i
 //    and a wall;
 //  - elastic_energy(pair, overlap_m, history): the energy stored in a touching contact (J);
-//  - stiffest_mode_rad2_s2(radius, mass, inertia, with_walls): the largest squared angular frequency of
-//    the contacts a particle can have, for the stability limit (time_step.hpp);
+//  - stiffest_mode_rad2_s2(radius, mass, inertia, with_walls): the largest squared angular
+//    frequency of the contacts a particle can have, for the stability limit (time_step.hpp);
 //  - shortest_duration_s(radius, mass, with_walls): the shortest duration of its contacts.
 template <class L>
-concept ContactLaw =
-    std::constructible_from<L, const WorldDef&> && std::default_initializable<typename L::History> &&
+concept ContactLaw = std::constructible_from<L, const WorldDef&> &&
+    std::default_initializable<typename L::History> &&
     std::default_initializable<typename L::Pair> &&
     requires(const L law, typename L::History& history, const typename L::Pair& pair,
              const Particles& particles, const Vec& branch, const Wall& wall, std::size_t i,
              ContactForce& out) {
-      { L::History::kFields.size() } -> std::convertible_to<std::size_t>;
-      { *L::History::kFields.begin() } -> std::convertible_to<double L::History::*>;
-      { history.swapped_bodies() } -> std::same_as<typename L::History>;
-      { law.particle_pair(particles, std::size_t{}, std::size_t{}) }
-          -> std::same_as<typename L::Pair>;
-      { law.wall_pair(particles, std::size_t{}) } -> std::same_as<typename L::Pair>;
-      { law.reach_m() } -> std::same_as<double>;
-      { law.touches(0.0) } -> std::same_as<bool>;
-      { law.particle_contact(pair, branch, particles, i, i, 0.0, history, out) }
-          -> std::same_as<bool>;
-      { law.wall_contact(pair, branch, wall, particles, i, 0.0, history, out) }
-          -> std::same_as<bool>;
-      { law.elastic_energy(pair, 0.0, history) } -> std::same_as<double>;
-      { law.stiffest_mode_rad2_s2(0.0, 0.0, 0.0, true) } -> std::same_as<double>;
-      { law.shortest_duration_s(0.0, 0.0, true) } -> std::same_as<double>;
-    };
+  { L::History::kFields.size() } -> std::convertible_to<std::size_t>;
+  { *L::History::kFields.begin() } -> std::convertible_to<double L::History::*>;
+  { history.swapped_bodies() } -> std::same_as<typename L::History>;
+  { law.particle_pair(particles, std::size_t{}, std::size_t{}) } -> std::same_as<typename L::Pair>;
+  { law.wall_pair(particles, std::size_t{}) } -> std::same_as<typename L::Pair>;
+  { law.reach_m() } -> std::same_as<double>;
+  { law.touches(0.0) } -> std::same_as<bool>;
+  { law.particle_contact(pair, branch, particles, i, i, 0.0, history, out) } -> std::same_as<bool>;
+  { law.wall_contact(pair, branch, wall, particles, i, 0.0, history, out) } -> std::same_as<bool>;
+  { law.elastic_energy(pair, 0.0, history) } -> std::same_as<double>;
+  { law.stiffest_mode_rad2_s2(0.0, 0.0, 0.0, true) } -> std::same_as<double>;
+  { law.shortest_duration_s(0.0, 0.0, true) } -> std::same_as<double>;
+};
 
 }  // namespace repose::engine

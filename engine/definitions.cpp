@@ -14,7 +14,9 @@ const char* to_string(MassModel model) {
 
 namespace {
 
-std::string format(double value) { return detail::number_text(value, 6); }
+std::string format(double value) {
+  return detail::number_text(value, 6);
+}
 
 void require_finite(const std::string& field, double value) {
   if (!std::isfinite(value)) throw DefinitionError(field, "must be a finite number");

@@ -14,8 +14,8 @@ void NeighborSearch::note_rebuild(const std::vector<Vec>& position,
   ++rebuilds_;
 }
 
-void NeighborSearch::find_pairs(const std::vector<Vec>& position,
-                                const std::vector<double>& radius, PairRows& found) {
+void NeighborSearch::find_pairs(const std::vector<Vec>& position, const std::vector<double>& radius,
+                                PairRows& found) {
   const std::size_t n = position.size();
   found.offsets.assign(1, 0);
   found.partner.clear();

@@ -135,8 +135,8 @@ void NeighborList<History>::take_rows(PairRows& found) {
 }
 
 template <class History>
-void NeighborList<History>::remap(const std::vector<std::int64_t>& new_index,
-                                  std::size_t new_count, bool partners_are_particles) {
+void NeighborList<History>::remap(const std::vector<std::int64_t>& new_index, std::size_t new_count,
+                                  bool partners_are_particles) {
   NeighborList out;
   out.offsets.assign(new_count + 1, 0);
   out.partner.reserve(partner.size());

@@ -13,8 +13,12 @@ namespace repose::engine {
 namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-std::string seconds(double value) { return detail::number_text(value, 4) + " s"; }
-std::string number(double value) { return detail::number_text(value, 4); }
+std::string seconds(double value) {
+  return detail::number_text(value, 4) + " s";
+}
+std::string number(double value) {
+  return detail::number_text(value, 4);
+}
 }  // namespace
 
 template <class Law>
@@ -23,8 +27,8 @@ StabilityLimit stability_limit(const Law& law, const WorldDef& def) {
   for (const ParticleDef& p : def.particles) {
     const MassProperties mp =
         mass_properties(*def.mass_model, p.radius_m, p.density_kg_m3, def.thickness_m);
-    const double omega_sq = law.stiffest_mode_rad2_s2(p.radius_m, mp.mass_kg, mp.inertia_kg_m2,
-                                                      !def.walls.empty());
+    const double omega_sq =
+        law.stiffest_mode_rad2_s2(p.radius_m, mp.mass_kg, mp.inertia_kg_m2, !def.walls.empty());
     const double dt = 1.0 / std::sqrt(omega_sq);
     if (dt < limit.time_step_s) limit = {dt, p.radius_m};
   }
@@ -87,10 +91,14 @@ template StabilityLimit stability_limit(const ChosenLaw&, const WorldDef&);
 template ContactDuration shortest_contact_duration(const ChosenLaw&, const WorldDef&);
 template double checked_time_step(const ChosenLaw&, const WorldDef&);
 
-StabilityLimit stability_limit(const WorldDef& def) { return stability_limit(ChosenLaw(def), def); }
+StabilityLimit stability_limit(const WorldDef& def) {
+  return stability_limit(ChosenLaw(def), def);
+}
 ContactDuration shortest_contact_duration(const WorldDef& def) {
   return shortest_contact_duration(ChosenLaw(def), def);
 }
-double checked_time_step(const WorldDef& def) { return checked_time_step(ChosenLaw(def), def); }
+double checked_time_step(const WorldDef& def) {
+  return checked_time_step(ChosenLaw(def), def);
+}
 
 }  // namespace repose::engine

@@ -90,7 +90,8 @@ void BasicWorld<L>::set_threads(int threads) {
 }
 
 template <ContactLaw L>
-void BasicWorld<L>::kick_and_drift(std::size_t begin, std::size_t end, double& max_move_sq, bool& fell) {
+void BasicWorld<L>::kick_and_drift(std::size_t begin, std::size_t end, double& max_move_sq,
+                                   bool& fell) {
   // Everything the loop reads besides the arrays' elements is held in locals: a store of an
   // Eigen vector (an SSE store, which may alias anything) would otherwise make the compiler
   // reload the time step and every array's data pointer from the World after each store.
@@ -315,8 +316,8 @@ void BasicWorld<L>::wall_forces_of(std::size_t i, double dt_s, Vec& force, doubl
 
 // Body forces and damping of the motion (eq. 3 and local damping), then the second half kick.
 template <ContactLaw L>
-inline void BasicWorld<L>::finish_particle(std::size_t i, Vec contact_force, double torque, double dt_s,
-                                   bool kick) {
+inline void BasicWorld<L>::finish_particle(std::size_t i, Vec contact_force, double torque,
+                                           double dt_s, bool kick) {
   const double alpha = damping_.local;
   const double rate = damping_.global_rate_per_s;
   p_.contact_force[i] = contact_force;

@@ -121,7 +121,7 @@ class BasicWorld {
   std::string save_state() const;
   void restore_state(std::string_view bytes);
   std::int64_t neighbor_rebuilds() const { return search_.rebuild_count(); }
-  const List& neighbor_pairs() const { return pairs_; }  // particle-particle Verlet list
+  const List& neighbor_pairs() const { return pairs_; }          // particle-particle Verlet list
   double interaction_reach_m() const { return law_.reach_m(); }  // range beyond touching
   const Law& contact_law() const { return law_; }
 

@@ -24,7 +24,9 @@ constexpr std::uint32_t kByteOrderMark = 0x01020304;
 
 // A contact history (ContactLaw::History): written as its kFields.
 template <class T>
-constexpr bool kIsHistory = requires { T::kFields; };
+constexpr bool kIsHistory = requires {
+  T::kFields;
+};
 
 class StateWriter {
  public:

@@ -76,7 +76,8 @@ double LinearRollingVdw::stiffest_mode_rad2_s2(double radius_m, double mass_kg,
                                                double inertia_kg_m2, bool with_walls) const {
   SpringStiffness k = spring_stiffness(def_, mass_model_, thickness_m_, radius_m, radius_m);
   if (with_walls) {
-    const SpringStiffness kw = spring_stiffness(def_, mass_model_, thickness_m_, radius_m, kInfinity);
+    const SpringStiffness kw =
+        spring_stiffness(def_, mass_model_, thickness_m_, radius_m, kInfinity);
     k = {std::max(k.kn, kw.kn), std::max(k.ks, kw.ks)};
   }
   const double r2 = radius_m * radius_m;
@@ -90,8 +91,8 @@ double LinearRollingVdw::shortest_duration_s(double radius_m, double mass_kg,
   const auto duration = [damped](double kn, double m_eff) {
     return std::numbers::pi / (std::sqrt(kn / m_eff) * damped);
   };
-  double t_c = duration(
-      spring_stiffness(def_, mass_model_, thickness_m_, radius_m, radius_m).kn, 0.5 * mass_kg);
+  double t_c = duration(spring_stiffness(def_, mass_model_, thickness_m_, radius_m, radius_m).kn,
+                        0.5 * mass_kg);
   if (with_walls) {
     t_c = std::min(
         t_c, duration(spring_stiffness(def_, mass_model_, thickness_m_, radius_m, kInfinity).kn,

@@ -4,7 +4,8 @@
 // One contact is evaluated in a fixed order (as MercuryDPM's Interaction::computeForce does):
 // geometry (from the branch vector the world passes), then the normal part, then friction and
 // rolling, which read the normal spring force (touching_contact), then van der Waals
-// (van_der_waals_force), which acts across small gaps as well as in contact. Each part is a few lines with the paper's equation next to it.
+// (van_der_waals_force), which acts across small gaps as well as in contact. Each part is a few
+// lines with the paper's equation next to it.
 //
 // Conventions. A contact joins body 1 and body 2 (for a particle-wall contact body 1 is the wall);
 // n is the unit normal from body 1 to body 2 and t = perpendicular(n). The force returned acts on
