@@ -4,6 +4,7 @@
 // is accepted is analysed. Refusals are ConfigError.
 #include "fuzz/fuzz_input.hpp"
 #include "study/analysis/analysis.hpp"
+#include "study/runner/study_analysis.hpp"
 
 namespace {
 
@@ -23,14 +24,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     std::string name;
     const auto y = read_responses_csv(path, 8, &name);
-    (void)analyze(design("l8"), y, name);
+    (void)analyze_study(analysis_input(design("l8"), y, name));
   } catch (const ConfigError&) {
   }
   for (MissingPolicy policy : {MissingPolicy::refuse, MissingPolicy::run_mean}) {
     try {
       std::vector<MissingValue> missing;
       const auto y = responses_from_runs_csv(design("tiny"), path, policy, &missing);
-      (void)analyze(design("tiny"), y, "response", {}, missing);
+      (void)analyze_study(analysis_input(design("tiny"), y, "response", missing));
     } catch (const ConfigError&) {
     }
   }

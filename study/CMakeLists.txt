@@ -3,6 +3,7 @@
 add_library(repose_study
   # common/: files written atomically, CSV, TOML reading, the input error, the build fingerprint
   common/atomic_file.cpp
+  common/csv.cpp
   # stats/: the F distribution, measurements with their intervals, root finding on noisy responses
   stats/f_distribution.cpp
   stats/measurements.cpp
@@ -22,6 +23,11 @@ add_library(repose_study
   # runner/: design files and the study runner
   runner/design.cpp
   runner/study_runner.cpp
+  runner/runs_table.cpp
+  runner/study_directory.cpp
+  runner/study_jobs.cpp
+  runner/checkpointed_run.cpp
+  runner/study_analysis.cpp
   # analysis/: range analysis, ANOVA and their report
   analysis/analysis.cpp
   analysis/analysis_report.cpp
@@ -56,7 +62,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(repose_study PUBLIC repose_engine GSL::gsl tomlplusplus::tomlplusplus
                       Threads::Threads PRIVATE repose_warnings)
 
-add_executable(repose cli/main.cpp)
+add_executable(repose cli/main.cpp cli/aor_command.cpp cli/study_commands.cpp cli/data_commands.cpp)
 target_link_libraries(repose PRIVATE repose_study CLI11::CLI11 repose_warnings)
 
 # -DREPOSE_MPI=ON: mpirun -n N repose run DESIGN spreads a study's jobs over the ranks.

@@ -19,6 +19,7 @@ add_executable(study_tests
   test_aor_measure.cpp
   test_blowup_guard.cpp
   test_config.cpp
+  test_csv.cpp
   test_design.cpp
   test_calibration_file.cpp
   test_measurements.cpp

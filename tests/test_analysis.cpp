@@ -9,12 +9,29 @@
 #include <random>
 
 #include "study/analysis/analysis.hpp"
+#include "study/runner/study_analysis.hpp"
+#include "study/runner/study_runner.hpp"
 #include "study/stats/f_distribution.hpp"
 
 namespace repose::test {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The analysis of a design's responses (study/runner/study_analysis.hpp builds its input).
+study::Analysis analyze(const study::StudyDesign& d, const std::vector<std::vector<double>>& y,
+                        const std::string& response, const study::PoolRequest& pool = {},
+                        const std::vector<study::MissingValue>& missing = {}) {
+  return study::analyze(study::analysis_input(d, y, response, missing), pool);
+}
+
+// The report of a design's responses in dir.
+void report(const study::StudyDesign& d, const std::vector<std::vector<double>>& y,
+            const std::string& response, const study::PoolRequest& pool,
+            const std::vector<study::MissingValue>& missing, const fs::path& dir) {
+  study::write_analysis(study::analyze_study(study::analysis_input(d, y, response, missing), pool),
+                        study::report_heading(d), dir.string());
+}
 
 study::StudyDesign paper_l8() {
   return study::load_design(REPOSE_SOURCE_DIR "/designs/pa3200_l8.toml");
@@ -26,7 +43,7 @@ std::vector<std::vector<double>> table8() {
 
 TEST(Analysis, PapersTable8GivesTheCorrectRangesAndAnova) {
   const study::StudyDesign d = paper_l8();
-  const study::Analysis a = study::analyze(d, table8(), "aor_deg");
+  const study::Analysis a = analyze(d, table8(), "aor_deg");
   const study::ColumnRange& A = a.ranges[0];
   const study::ColumnRange& B = a.ranges[1];
   const std::vector<double> kA = {33.085, 32.695, 32.290, 34.905};
@@ -52,13 +69,13 @@ TEST(Analysis, PapersTable8GivesTheCorrectRangesAndAnova) {
   EXPECT_LT(*t.factors[0].f, (*t.factors[0].critical)[2]);
   EXPECT_TRUE(d.full_factorial);
   // B pooled into the error (4 df): F_A = 5.64, p = 0.064.
-  const study::Analysis pooled = study::analyze(d, table8(), "aor_deg", {{"B"}, false});
+  const study::Analysis pooled = analyze(d, table8(), "aor_deg", {{"B"}, false});
   ASSERT_TRUE(pooled.pooled);
   EXPECT_EQ(pooled.pooled->error.df, 4);
   EXPECT_NEAR(*pooled.pooled->factors[0].f, 5.64, 5e-3);
   EXPECT_NEAR(*pooled.pooled->factors[0].p, 0.064, 5e-4);
   // The rule F < 1 pools B as well.
-  const study::Analysis rule = study::analyze(d, table8(), "aor_deg", {{}, true});
+  const study::Analysis rule = analyze(d, table8(), "aor_deg", {{}, true});
   ASSERT_TRUE(rule.pooled);
   EXPECT_EQ(rule.pooled->pooled, (std::vector<std::string>{"B"}));
 }
@@ -67,8 +84,7 @@ TEST(Analysis, ReportSaysWhatTheNumbersSay) {
   const study::StudyDesign d = paper_l8();
   const fs::path dir = fs::temp_directory_path() / "repose_analysis_report";
   fs::remove_all(dir);
-  study::write_analysis(d, table8(), study::analyze(d, table8(), "aor_deg", {{"B"}, false}),
-                        dir.string());
+  report(d, table8(), "aor_deg", {{"B"}, false}, {}, dir);
   std::ifstream in(dir / "report.md");
   const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(report.find("not at alpha = 0.1 (F_0.10(3, 3) = 5.391)"), std::string::npos) << report;
@@ -93,7 +109,7 @@ TEST(Analysis, NoErrorDegreesOfFreedomIsExplainedNotPrinted) {
   }
   std::ofstream(dir / "full.toml") << text;
   const study::StudyDesign d = study::load_design((dir / "full.toml").string());
-  const study::Analysis a = study::analyze(d, {{1.0}, {2.0}, {4.0}, {3.5}}, "y");
+  const study::Analysis a = analyze(d, {{1.0}, {2.0}, {4.0}, {3.5}}, "y");
   EXPECT_FALSE(a.unpooled.factors[0].f.has_value());
   EXPECT_NE(a.unpooled.error_note.find("no degrees of freedom"), std::string::npos);
   EXPECT_NE(a.unpooled.error_note.find("replicates"), std::string::npos);
@@ -167,7 +183,7 @@ TEST(Analysis, SumsOfSquaresAgreeWithLeastSquaresOnRandomData) {
     for (auto& run : y) {
       for (std::size_t q = 0; q < replicates; ++q) run.push_back(noise(rng));
     }
-    const study::Analysis a = study::analyze(d, y, "y");
+    const study::Analysis a = analyze(d, y, "y");
     std::vector<std::size_t> all(factors);
     std::iota(all.begin(), all.end(), 0);
     const double full = rss(d, y, all);
@@ -271,6 +287,20 @@ TEST(Analysis, MalformedResponseFilesAreRefused) {
 namespace repose::test {
 namespace {
 
+// A runs.csv row of job (run, replicate) of d, ok, its response `value` (text as written).
+study::RunsRow job_row(const study::StudyDesign& d, std::size_t run, std::size_t replicate,
+                       const std::string& value) {
+  study::RunsRow row;
+  row.run = run;
+  row.replicate = replicate;
+  row.seed = 7;
+  for (std::size_t f = 0; f < d.factors.size(); ++f)
+    row.levels.push_back(d.factors[f].levels[d.run_levels(run)[f]].label);
+  const std::vector<std::string> columns = study::recorded_result_columns();
+  for (const std::string& c : columns) row.results.push_back(c == d.response ? value : "");
+  return row;
+}
+
 TEST(Analysis, AMissingJobIsRefusedOrEstimatedByItsRunMeanWithOneDegreeOfFreedomLess) {
   // The tiny study: L4, mu in column 1, mu_r in column 2, column 3 empty; 2 replicates.
   const study::StudyDesign d = study::load_design(REPOSE_SOURCE_DIR "/tests/data/tiny_study.toml");
@@ -280,18 +310,20 @@ TEST(Analysis, AMissingJobIsRefusedOrEstimatedByItsRunMeanWithOneDegreeOfFreedom
   const fs::path dir = fs::temp_directory_path() / "repose_missing_test";
   fs::create_directories(dir);
   const std::string path = (dir / "runs.csv").string();
-  {
-    std::ofstream out(path);
-    out << "run,replicate,status," << d.response << ",failure\n";
-    for (int r = 0; r < 4; ++r) {
-      for (int q = 0; q < 2; ++q) {
-        if (r == 2 && q == 1)
-          out << "3,2,failed,,\"numerical blow-up\"\n";
-        else
-          out << r + 1 << "," << q + 1 << ",ok," << y[r][q] << ",\n";
+  study::RunsTable runs;
+  runs.factors = study::factor_names(d);
+  runs.result_columns = study::recorded_result_columns();
+  for (std::size_t r = 0; r < 4; ++r) {
+    for (std::size_t q = 0; q < 2; ++q) {
+      const bool failed = r == 2 && q == 1;
+      runs.rows.push_back(job_row(d, r, q, failed ? std::string() : std::to_string(y[r][q])));
+      if (failed) {
+        runs.rows.back().status = study::RunStatus::failed;
+        runs.rows.back().failure = "numerical blow-up";
       }
     }
   }
+  std::ofstream(path) << study::runs_csv_text(runs);
   try {
     study::responses_from_runs_csv(d, path);
     FAIL() << "a missing job was accepted";
@@ -305,7 +337,7 @@ TEST(Analysis, AMissingJobIsRefusedOrEstimatedByItsRunMeanWithOneDegreeOfFreedom
   EXPECT_EQ(missing[0].run, 2u);
   EXPECT_EQ(missing[0].replicate, 1u);
   EXPECT_DOUBLE_EQ(filled[2][1], 28.4);  // the mean of the one other replicate
-  const study::Analysis a = study::analyze(d, filled, d.response, {}, missing);
+  const study::Analysis a = analyze(d, filled, d.response, {}, missing);
 
   // Independently: sums of squares of the filled table; degrees of freedom less one each for the
   // replicate error and the total.
@@ -337,7 +369,7 @@ TEST(Analysis, AMissingJobIsRefusedOrEstimatedByItsRunMeanWithOneDegreeOfFreedom
   EXPECT_EQ(a.missing.size(), 1u);
 
   // The report says so.
-  study::write_analysis(d, filled, a, dir.string());
+  report(d, filled, d.response, {}, missing, dir);
   std::ifstream in(dir / "report.md");
   const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(report.find("**Missing values.** 1 job(s)"), std::string::npos);
@@ -346,14 +378,18 @@ TEST(Analysis, AMissingJobIsRefusedOrEstimatedByItsRunMeanWithOneDegreeOfFreedom
 
   // runs.csv lines that name no valid job are refused with file and line (fuzzing found an
   // unchecked number conversion here).
+  const std::string header = study::runs_csv_header(d) + "\n";
+  const std::string ok = study::runs_csv_row(job_row(d, 0, 0, "30"));
+  const std::string fields = std::to_string(std::count(ok.begin(), ok.end(), ',') + 1);
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {",1,ok,30\n", "runs.csv:2: run ''"},
-      {"5,1,ok,30\n", "runs.csv:2: run '5' is not between 1 and 4"},
-      {"1,x,ok,30\n", "runs.csv:2: replicate 'x'"},
-      {"1,1,ok,30\n1,1,ok,31\n", "runs.csv:3: run 1, replicate 1 is listed twice"},
-      {"1,1\n", "runs.csv:2: 2 cells"}};
+      {"," + ok.substr(2), "runs.csv:2: column 1 (run): run '' is not a whole number"},
+      {"5" + ok.substr(1), "runs.csv:2: run 5, replicate 1 is not a job of the design"},
+      {"1,x" + ok.substr(3), "runs.csv:2: column 2 (replicate): replicate 'x'"},
+      {ok + ok, "runs.csv:3: run 1, replicate 1 is listed twice"},
+      {"1,1\n", "runs.csv:2: 2 fields, the header has " + fields},
+      {"1,1,\"x\"y" + ok.substr(3), "runs.csv:2:8: text after the closing quote"}};
   for (const auto& [row, message] : bad) {
-    std::ofstream(path) << "run,replicate,status," << d.response << "\n" << row;
+    std::ofstream(path) << header << row;
     try {
       study::responses_from_runs_csv(d, path);
       FAIL() << "accepted: " << row;

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "study/analysis/analysis.hpp"
+#include "study/runner/study_analysis.hpp"
 #include "study/runner/study_runner.hpp"
 
 namespace repose::test {
@@ -335,6 +336,61 @@ TEST(StudyRunner, ProgressShowsThePhaseItsTimeLeftAndTheThreads) {
             "lift ~25 s, 2 threads");
   EXPECT_EQ(study::job_progress({study::AorPhase::rest, 0.2, 100, 1000, 7.6, 1}), "rest <8 s");
   EXPECT_EQ(study::job_progress({study::AorPhase::fill, 0, 0, 0, 0, 1}), "fill");
+}
+
+}  // namespace
+}  // namespace repose::test
+
+namespace repose::test {
+namespace {
+
+// Level labels with a comma and quotes, and one labelled "failed", on short jobs
+// (tests/data/labels_study.toml): runs.csv quotes them and reads back equal, no job is counted
+// failed for its label, and the analysis finds every run.
+TEST(StudyRunner, LabelsWithCommasQuotesOrFailedRunAndAnalyseCorrectly) {
+  const study::StudyDesign d =
+      study::load_design(REPOSE_SOURCE_DIR "/tests/data/labels_study.toml");
+  const fs::path dir = fresh("labels");
+  const study::StudyRunSummary s = run(d, dir, 2);
+  EXPECT_EQ(s.finished, 8u);
+  EXPECT_EQ(s.failed, 0u) << "a level labelled failed is not a failed job";
+  const std::string csv = read(dir / "runs.csv");
+  EXPECT_NE(csv.find(",\"20-40 um, sieved\",failed,ok,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",\"the \"\"fine\"\" cut\",ok,ok,"), std::string::npos) << csv;
+
+  // Write -> read -> equal, field by field and byte for byte.
+  const study::RunsTable table = study::read_runs_csv((dir / "runs.csv").string());
+  EXPECT_EQ(study::runs_csv_text(table), csv);
+  EXPECT_EQ(table.factors, (std::vector<std::string>{"size", "grade"}));
+  EXPECT_EQ(table.result_columns, study::recorded_result_columns());
+  ASSERT_EQ(table.rows.size(), 8u);
+  for (std::size_t j = 0; j < 8; ++j) {
+    const study::RunsRow& row = table.rows[j];
+    EXPECT_EQ(row.run, j / 2);
+    EXPECT_EQ(row.replicate, j % 2);
+    EXPECT_EQ(row.status, study::RunStatus::ok);
+    const std::vector<std::size_t> levels = d.run_levels(row.run);
+    EXPECT_EQ(row.levels[0], d.factors[0].levels[levels[0]].label);
+    EXPECT_EQ(row.levels[1], d.factors[1].levels[levels[1]].label);
+    EXPECT_EQ(row.seed, d.run_config(row.run, row.replicate).solver.seed);
+  }
+  EXPECT_EQ(study::parse_runs_row(study::runs_csv_row(table.rows[5]), "row 6").levels,
+            table.rows[5].levels);
+
+  // The analysis has a response for every job, and the report names the levels as labelled.
+  const std::vector<std::vector<double>> y =
+      study::responses_from_runs_csv(d, (dir / "runs.csv").string());
+  ASSERT_EQ(y.size(), 4u);
+  for (const auto& run_y : y) EXPECT_EQ(run_y.size(), 2u);
+  const study::StudyAnalysis a = study::analyze_study(study::analysis_input(d, y, d.response));
+  study::write_analysis(a, study::report_heading(d), dir.string());
+  const std::string report = read(dir / "report.md");
+  EXPECT_NE(report.find("| 1 | 20-40 um, sieved | failed |"), std::string::npos) << report;
+  EXPECT_NE(read(dir / "range.csv").find("1,size,\"20-40 um, sieved\","), std::string::npos)
+      << read(dir / "range.csv");
+  EXPECT_NE(read(dir / "summary.md").find("| 4 | 2 | the \"fine\" cut | ok |"),
+            std::string::npos)
+      << read(dir / "summary.md");
 }
 
 }  // namespace

@@ -6,7 +6,8 @@
 #include <numeric>
 #include <sstream>
 
-#include "study/common/atomic_file.hpp"
+#include "study/common/config_error.hpp"
+#include "study/common/csv.hpp"
 #include "study/stats/f_distribution.hpp"
 
 namespace repose::study {
@@ -78,98 +79,84 @@ MissingPolicy parse_missing_policy(const std::string& text) {
   throw ConfigError("--missing takes refuse or run-mean, got '" + text + "'");
 }
 
-Analysis analyze(const StudyDesign& d, const std::vector<std::vector<double>>& y,
-                 const std::string& response_name, const PoolRequest& pool,
-                 const std::vector<MissingValue>& missing) {
-  Analysis a;
-  a.response_name = response_name;
-  a.missing = missing;
-  const auto estimated = static_cast<double>(missing.size());
-  a.runs = d.array.runs();
-  if (y.size() != a.runs) {
-    throw ConfigError("the responses have " + std::to_string(y.size()) + " runs, the array " +
-                      std::to_string(a.runs));
-  }
-  a.replicates = y.front().size();
+namespace {
+
+// Sums over the responses: T, sum y^2 and the between-run sum (sum_runs T_run^2 / r).
+struct ResponseSums {
+  double total = 0, squares = 0, between = 0;
+};
+
+ResponseSums response_sums(const std::vector<std::vector<double>>& y, double r) {
+  ResponseSums s;
   for (const auto& run : y) {
-    if (run.size() != a.replicates || run.empty()) {
-      throw ConfigError("every run needs the same number of replicates");
-    }
+    const double t = std::accumulate(run.begin(), run.end(), 0.0);
+    s.total += t;
+    s.between += t * t / r;
+    for (double v : run) s.squares += v * v;
   }
+  return s;
+}
+
+// The range analysis of column c (eq. 17): K and k per level, R, the optimal level.
+ColumnRange column_range(const AnalysisInput& in, std::size_t c, double grand_mean) {
+  ColumnRange cr;
+  cr.column = c;
+  for (const AnalysisFactor& f : in.factors) {
+    if (f.column == c) cr.factor = f.name;
+  }
+  const auto levels = static_cast<std::size_t>(in.array.levels[c]);
+  const std::size_t replicates = in.y.front().size();
+  cr.K.assign(levels, 0);
+  cr.n.assign(levels, 0);
+  for (std::size_t run = 0; run < in.y.size(); ++run) {
+    const auto level = static_cast<std::size_t>(in.array.rows[run][c] - 1);
+    for (double v : in.y[run]) cr.K[level] += v;
+    cr.n[level] += replicates;
+  }
+  for (std::size_t i = 0; i < levels; ++i) cr.k.push_back(cr.K[i] / static_cast<double>(cr.n[i]));
+  const auto [lo, hi] = std::minmax_element(cr.k.begin(), cr.k.end());
+  cr.R = *hi - *lo;
+  if (in.objective == Objective::smaller) {
+    cr.optimal_level = static_cast<std::size_t>(lo - cr.k.begin());
+  } else if (in.objective == Objective::larger) {
+    cr.optimal_level = static_cast<std::size_t>(hi - cr.k.begin());
+  } else {
+    // Nominal-the-best without a target: the level mean closest to the grand mean.
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < levels; ++i) {
+      if (std::abs(cr.k[i] - grand_mean) < std::abs(cr.k[best] - grand_mean)) best = i;
+    }
+    cr.optimal_level = best;
+  }
+  return cr;
+}
+
+// The ANOVA (eq. 18, with the correct degrees of freedom) of the factors' columns.
+AnovaTable anova_table(const Analysis& a, const std::vector<const ColumnRange*>& assigned,
+                       const ResponseSums& sums, double estimated) {
   const double r = static_cast<double>(a.replicates);
   const double n_total = static_cast<double>(a.runs) * r;
-  double total = 0, squares = 0, between = 0;
-  for (const auto& run : y) {
-    const double s = std::accumulate(run.begin(), run.end(), 0.0);
-    total += s;
-    between += s * s / r;
-    for (double v : run) squares += v * v;
-  }
-  const double cf = total * total / n_total;  // CF = T^2 / N
-  a.grand_mean = total / n_total;
-
-  // Range analysis of every column (eq. 17), K and k per level.
-  for (std::size_t c = 0; c < d.array.columns(); ++c) {
-    ColumnRange cr;
-    cr.column = c;
-    for (const FactorDef& f : d.factors) {
-      if (f.column == c) cr.factor = f.name;
-    }
-    const auto levels = static_cast<std::size_t>(d.array.levels[c]);
-    cr.K.assign(levels, 0);
-    cr.n.assign(levels, 0);
-    for (std::size_t run = 0; run < a.runs; ++run) {
-      const auto level = static_cast<std::size_t>(d.array.rows[run][c] - 1);
-      for (double v : y[run]) cr.K[level] += v;
-      cr.n[level] += a.replicates;
-    }
-    for (std::size_t i = 0; i < levels; ++i) cr.k.push_back(cr.K[i] / static_cast<double>(cr.n[i]));
-    const auto [lo, hi] = std::minmax_element(cr.k.begin(), cr.k.end());
-    cr.R = *hi - *lo;
-    if (d.objective == Objective::smaller) {
-      cr.optimal_level = static_cast<std::size_t>(lo - cr.k.begin());
-    } else if (d.objective == Objective::larger) {
-      cr.optimal_level = static_cast<std::size_t>(hi - cr.k.begin());
-    } else {
-      // Nominal-the-best without a target: the level mean closest to the grand mean.
-      std::size_t best = 0;
-      for (std::size_t i = 1; i < levels; ++i) {
-        if (std::abs(cr.k[i] - a.grand_mean) < std::abs(cr.k[best] - a.grand_mean)) best = i;
-      }
-      cr.optimal_level = best;
-    }
-    a.ranges.push_back(cr);
-  }
-  std::vector<const ColumnRange*> assigned;
-  for (const FactorDef& f : d.factors) assigned.push_back(&a.ranges[f.column]);
-  std::vector<std::size_t> order(d.factors.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t i, std::size_t j) { return assigned[i]->R > assigned[j]->R; });
-  for (std::size_t i : order) a.rank.push_back(d.factors[i].name);
-
-  // ANOVA (eq. 18, with the correct degrees of freedom).
+  const double cf = sums.total * sums.total / n_total;  // CF = T^2 / N
   AnovaTable t;
   double factor_ss = 0, factor_df = 0;
-  for (std::size_t f = 0; f < d.factors.size(); ++f) {
-    const ColumnRange& cr = *assigned[f];
+  for (const ColumnRange* cr : assigned) {
     double ss = -cf;
-    for (std::size_t i = 0; i < cr.K.size(); ++i)
-      ss += cr.K[i] * cr.K[i] / static_cast<double>(cr.n[i]);
+    for (std::size_t i = 0; i < cr->K.size(); ++i)
+      ss += cr->K[i] * cr->K[i] / static_cast<double>(cr->n[i]);
     AnovaRow row;
-    row.source = d.factors[f].name;
+    row.source = cr->factor;
     row.ss = std::max(0.0, ss);
-    row.df = static_cast<double>(cr.K.size() - 1);
+    row.df = static_cast<double>(cr->K.size() - 1);
     row.ms = row.ss / row.df;
     factor_ss += row.ss;
     factor_df += row.df;
     t.factors.push_back(row);
   }
-  const double ss_runs = between - cf;
+  const double ss_runs = sums.between - cf;
   t.empty_error = error_row("error (empty columns)", ss_runs - factor_ss,
                             static_cast<double>(a.runs - 1) - factor_df);
   // Each estimated value adds nothing to the replicate error and takes one degree of freedom.
-  t.pure_error = error_row("error (replicates)", squares - between,
+  t.pure_error = error_row("error (replicates)", sums.squares - sums.between,
                            static_cast<double>(a.runs) * (r - 1) - estimated);
   // The F tests' error: both terms combined, named after the one there is if only one has df.
   const char* error_name = t.pure_error.df <= 0    ? "error (empty columns)"
@@ -177,11 +164,15 @@ Analysis analyze(const StudyDesign& d, const std::vector<std::vector<double>>& y
                                                    : "error (combined)";
   t.error =
       error_row(error_name, t.empty_error.ss + t.pure_error.ss, t.empty_error.df + t.pure_error.df);
-  t.total = error_row("total", squares - cf, n_total - 1 - estimated);
+  t.total = error_row("total", sums.squares - cf, n_total - 1 - estimated);
   finish_table(t, a.runs, a.replicates);
-  a.unpooled = t;
+  return t;
+}
 
-  // Pooling.
+// The table with the factors asked for (by name, or by F < 1) moved into the error; none when
+// none is.
+std::optional<AnovaTable> pooled_table(const AnovaTable& t, const PoolRequest& pool,
+                                       std::size_t runs, std::size_t replicates) {
   std::vector<std::string> to_pool = pool.factors;
   for (const std::string& name : to_pool) {
     if (std::none_of(t.factors.begin(), t.factors.end(),
@@ -197,36 +188,39 @@ Analysis analyze(const StudyDesign& d, const std::vector<std::vector<double>>& y
       }
     }
   }
-  if (!to_pool.empty()) {
-    AnovaTable p = t;
-    p.factors.clear();
-    double ss = t.error.ss, df = t.error.df;
-    for (const AnovaRow& row : t.factors) {
-      if (std::find(to_pool.begin(), to_pool.end(), row.source) != to_pool.end()) {
-        ss += row.ss;
-        df += row.df;
-        p.pooled.push_back(row.source);
-      } else {
-        p.factors.push_back(row);
-      }
+  if (to_pool.empty()) return std::nullopt;
+  AnovaTable p = t;
+  p.factors.clear();
+  double ss = t.error.ss, df = t.error.df;
+  for (const AnovaRow& row : t.factors) {
+    if (std::find(to_pool.begin(), to_pool.end(), row.source) != to_pool.end()) {
+      ss += row.ss;
+      df += row.df;
+      p.pooled.push_back(row.source);
+    } else {
+      p.factors.push_back(row);
     }
-    std::string name = "error (pooled:";
-    for (const std::string& s : p.pooled) name += " " + s;
-    p.error = error_row(name + ")", ss, df);
-    finish_table(p, a.runs, a.replicates);
-    a.pooled = p;
   }
+  std::string name = "error (pooled:";
+  for (const std::string& s : p.pooled) name += " " + s;
+  p.error = error_row(name + ")", ss, df);
+  finish_table(p, runs, replicates);
+  return p;
+}
 
-  // Predicted optimum (DOMAIN.md section 4) from the factors tested in the table used.
+// The predicted optimum (DOMAIN.md section 4) from the factors tested in the table used for F,
+// and with replicates the 95 % half-width of each level mean.
+void optimum_and_intervals(Analysis& a, const std::vector<const ColumnRange*>& assigned) {
   const AnovaTable& used = a.pooled ? *a.pooled : a.unpooled;
+  const double n_total = static_cast<double>(a.runs * a.replicates);
   if (used.error.df > 0 && used.error.ms > 0) {
     double value = 0, df_used = 0;
     for (const AnovaRow& row : used.factors) {
-      const auto f = static_cast<std::size_t>(
-          std::find_if(d.factors.begin(), d.factors.end(),
-                       [&row](const FactorDef& fd) { return fd.name == row.source; }) -
-          d.factors.begin());
-      value += assigned[f]->k[assigned[f]->optimal_level];
+      const ColumnRange* cr = *std::find_if(assigned.begin(), assigned.end(),
+                                            [&row](const ColumnRange* c) {
+                                              return c->factor == row.source;
+                                            });
+      value += cr->k[cr->optimal_level];
       df_used += row.df;
     }
     value -= (static_cast<double>(used.factors.size()) - 1) * a.grand_mean;
@@ -243,19 +237,64 @@ Analysis analyze(const StudyDesign& d, const std::vector<std::vector<double>>& y
       a.level_mean_half_width.push_back(half);
     }
   }
+}
+
+// Responses that fit the array: one row per run, the same number of replicates (>= 1) in each.
+void check_responses(const AnalysisInput& in) {
+  if (in.y.size() != in.array.runs()) {
+    throw ConfigError("the responses have " + std::to_string(in.y.size()) + " runs, the array " +
+                      std::to_string(in.array.runs()));
+  }
+  for (const auto& run : in.y) {
+    if (run.size() != in.y.front().size() || run.empty()) {
+      throw ConfigError("every run needs the same number of replicates");
+    }
+  }
+}
+
+}  // namespace
+
+Analysis analyze(const AnalysisInput& in, const PoolRequest& pool) {
+  check_responses(in);
+  Analysis a;
+  a.response_name = in.response_name;
+  a.missing = in.missing;
+  a.runs = in.array.runs();
+  a.replicates = in.y.front().size();
+  const ResponseSums sums = response_sums(in.y, static_cast<double>(a.replicates));
+  a.grand_mean = sums.total / static_cast<double>(a.runs * a.replicates);
+  for (std::size_t c = 0; c < in.array.columns(); ++c)
+    a.ranges.push_back(column_range(in, c, a.grand_mean));
+  std::vector<const ColumnRange*> assigned;
+  for (const AnalysisFactor& f : in.factors) assigned.push_back(&a.ranges[f.column]);
+  std::vector<std::size_t> order(in.factors.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t i, std::size_t j) { return assigned[i]->R > assigned[j]->R; });
+  for (std::size_t i : order) a.rank.push_back(in.factors[i].name);
+  a.unpooled = anova_table(a, assigned, sums, static_cast<double>(in.missing.size()));
+  a.pooled = pooled_table(a.unpooled, pool, a.runs, a.replicates);
+  optimum_and_intervals(a, assigned);
   return a;
 }
 
-namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream s(line);
-  std::string cell;
-  while (std::getline(s, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
+StudyAnalysis analyze_study(AnalysisInput input, const PoolRequest& pool) {
+  StudyAnalysis s;
+  s.response = analyze(input, pool);
+  if (s.response.replicates > 1) {
+    AnalysisInput sn = input;
+    sn.objective = Objective::larger;
+    sn.response_name = "S/N (dB)";
+    sn.missing.clear();
+    sn.y.clear();
+    for (const auto& run : input.y) sn.y.push_back({signal_to_noise(input.objective, run)});
+    s.signal_to_noise = analyze(sn);
+  }
+  s.input = std::move(input);
+  return s;
 }
+
+namespace {
 
 bool parse_number(const std::string& text, double& value) {
   const std::size_t start = text.find_first_not_of(" \t\"");
@@ -268,23 +307,55 @@ bool parse_number(const std::string& text, double& value) {
 
 }  // namespace
 
+namespace {
+
+// One response row: its run (0-based) and the values of the other columns.
+std::pair<std::size_t, std::vector<double>> response_row(const std::vector<std::string>& header,
+                                                         std::size_t run_column,
+                                                         const std::vector<std::string>& cells,
+                                                         std::size_t runs, const std::string& at) {
+  if (cells.size() != header.size()) {
+    throw ConfigError(at + ": " + std::to_string(cells.size()) + " cells, the header has " +
+                      std::to_string(header.size()));
+  }
+  double run_value = 0;
+  if (!parse_number(cells[run_column], run_value) || run_value != std::floor(run_value) ||
+      run_value < 1 || run_value > static_cast<double>(runs)) {
+    throw ConfigError(at + ": run \"" + cells[run_column] + "\" is not a run number from 1 to " +
+                      std::to_string(runs));
+  }
+  std::vector<double> values;
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    if (c == run_column) continue;
+    double v = 0;
+    if (!parse_number(cells[c], v)) {
+      throw ConfigError(at + ": column " + header[c] + ": \"" + cells[c] + "\" is not a number");
+    }
+    values.push_back(v);
+  }
+  return {static_cast<std::size_t>(run_value) - 1, values};
+}
+
+bool blank(const std::vector<std::string>& cells) {
+  return cells.size() == 1 && cells[0].find_first_not_of(" \t\r") == std::string::npos;
+}
+
+}  // namespace
+
 std::vector<std::vector<double>> read_responses_csv(const std::string& path, std::size_t runs,
                                                     std::string* response_name) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot open the responses file");
-  std::string line;
-  std::size_t line_number = 0;
+  std::ostringstream text;
+  text << in.rdbuf();
   std::vector<std::string> header;
   std::vector<std::optional<std::vector<double>>> y(runs);
   std::size_t run_column = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    const std::vector<std::string> cells = split(line);
-    const std::string at = path + ":" + std::to_string(line_number);
+  for (const CsvRecord& record : parse_csv(text.str(), path)) {
+    if (blank(record.fields)) continue;
+    const std::string at = path + ":" + std::to_string(record.line);
     if (header.empty()) {
-      header = cells;
+      header = record.fields;
       const auto it = std::find(header.begin(), header.end(), "run");
       if (it == header.end()) throw ConfigError(at + ": the header needs a 'run' column");
       run_column = static_cast<std::size_t>(it - header.begin());
@@ -292,28 +363,9 @@ std::vector<std::vector<double>> read_responses_csv(const std::string& path, std
       if (response_name) *response_name = header[run_column == 0 ? 1 : 0];
       continue;
     }
-    if (cells.size() != header.size()) {
-      throw ConfigError(at + ": " + std::to_string(cells.size()) + " cells, the header has " +
-                        std::to_string(header.size()));
-    }
-    double run_value = 0;
-    if (!parse_number(cells[run_column], run_value) || run_value != std::floor(run_value) ||
-        run_value < 1 || run_value > static_cast<double>(runs)) {
-      throw ConfigError(at + ": run \"" + cells[run_column] + "\" is not a run number from 1 to " +
-                        std::to_string(runs));
-    }
-    const auto run = static_cast<std::size_t>(run_value) - 1;
+    auto [run, values] = response_row(header, run_column, record.fields, runs, at);
     if (y[run]) throw ConfigError(at + ": run " + std::to_string(run + 1) + " appears twice");
-    std::vector<double> values;
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      if (c == run_column) continue;
-      double v = 0;
-      if (!parse_number(cells[c], v)) {
-        throw ConfigError(at + ": column " + header[c] + ": \"" + cells[c] + "\" is not a number");
-      }
-      values.push_back(v);
-    }
-    y[run] = values;
+    y[run] = std::move(values);
   }
   if (header.empty()) throw ConfigError(path + ": the file is empty");
   std::vector<std::vector<double>> out;
@@ -328,97 +380,6 @@ std::vector<std::vector<double>> read_responses_csv(const std::string& path, std
     throw ConfigError(path + ": runs " + missing + " are missing (the array has " +
                       std::to_string(runs) + " runs)");
   }
-  return out;
-}
-
-std::vector<std::vector<double>> responses_from_runs_csv(const StudyDesign& d,
-                                                         const std::string& path,
-                                                         MissingPolicy policy,
-                                                         std::vector<MissingValue>* missing) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": no results (run the study first)");
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = split(line);
-  auto column = [&](const std::string& name) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw ConfigError(path + ": no column " + name);
-    return static_cast<std::size_t>(it - header.begin());
-  };
-  const std::size_t run_c = column("run"), rep_c = column("replicate"), status_c = column("status"),
-                    value_c = column(d.response);
-  std::vector<std::vector<std::optional<double>>> y(
-      d.array.runs(), std::vector<std::optional<double>>(d.replicates));
-  std::vector<std::vector<bool>> seen(d.array.runs(), std::vector<bool>(d.replicates, false));
-  std::size_t line_number = 1;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string at = path + ":" + std::to_string(line_number);
-    // The response columns never hold quoted text; a quoted failure reason comes last.
-    const std::vector<std::string> cells = split(line);
-    if (cells.size() <= std::max({run_c, rep_c, status_c, value_c})) {
-      throw ConfigError(at + ": " + std::to_string(cells.size()) + " cells, fewer than the " +
-                        std::to_string(header.size()) + " columns of the header");
-    }
-    // A 1-based index within 1..count (fuzzing found an unchecked std::stoul here).
-    auto index = [&at](const std::string& text, std::size_t count, const char* what) {
-      double v = 0;
-      if (!parse_number(text, v) || v != std::floor(v) || v < 1 || v > static_cast<double>(count)) {
-        throw ConfigError(at + ": " + what + " '" + text + "' is not between 1 and " +
-                          std::to_string(count) + " (the design's " + what + "s)");
-      }
-      return static_cast<std::size_t>(v) - 1;
-    };
-    const std::size_t run = index(cells[run_c], y.size(), "run");
-    const std::size_t rep = index(cells[rep_c], d.replicates, "replicate");
-    if (seen[run][rep]) {
-      throw ConfigError(at + ": run " + cells[run_c] + ", replicate " + cells[rep_c] +
-                        " is listed twice");
-    }
-    seen[run][rep] = true;
-    double v = 0;
-    if (cells[status_c] == "ok" && parse_number(cells[value_c], v)) y[run][rep] = v;
-  }
-  std::vector<std::vector<double>> out;
-  std::string absent, hopeless;
-  std::vector<MissingValue> estimated;
-  for (std::size_t r = 0; r < y.size(); ++r) {
-    std::vector<double> row;
-    double sum = 0;
-    std::size_t have = 0;
-    for (const std::optional<double>& v : y[r]) {
-      if (v) {
-        sum += *v;
-        ++have;
-      }
-    }
-    for (std::size_t q = 0; q < y[r].size(); ++q) {
-      if (y[r][q]) {
-        row.push_back(*y[r][q]);
-        continue;
-      }
-      if (!absent.empty()) absent.append(", ");
-      absent.append(std::to_string(r + 1)).append("/").append(std::to_string(q + 1));
-      const double estimate = have > 0 ? sum / static_cast<double>(have) : 0.0;
-      estimated.push_back({r, q, estimate});
-      row.push_back(estimate);
-    }
-    if (have == 0) hopeless.append(hopeless.empty() ? "" : ", ").append(std::to_string(r + 1));
-    out.push_back(row);
-  }
-  if (!absent.empty() && policy == MissingPolicy::refuse) {
-    throw ConfigError(path + ": no " + d.response + " for run/replicate " + absent +
-                      " (missing or failed); the ANOVA needs every job. Re-run the study to "
-                      "resume it, analyse the others with --missing run-mean (each missing "
-                      "value replaced by its run's mean, one error degree of freedom less "
-                      "each), or give the responses with --responses FILE.csv");
-  }
-  if (!hopeless.empty()) {
-    throw ConfigError(path + ": run(s) " + hopeless + " have no " + d.response +
-                      " in any replicate, so no missing-value estimate exists; re-run them");
-  }
-  if (missing) *missing = estimated;
   return out;
 }
 

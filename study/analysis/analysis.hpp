@@ -1,6 +1,8 @@
 // Range analysis and ANOVA of an orthogonal experiment (paper section 5; DOMAIN.md sections 1, 4).
 //
-// Responses y[run][replicate] on an array's rows. Range analysis for every column, assigned or
+// Responses y[run][replicate] on an array's rows, factors assigned to some of its columns; the
+// analysis knows nothing of how the responses were obtained (study/runner/study_analysis.hpp
+// turns a study design and its runs.csv into an AnalysisInput). Range analysis for every column, assigned or
 // empty: K (sum per level), k (mean per level), R = max k - min k. ANOVA with CF = T^2 / N,
 // SS_T = sum y^2 - CF, SS_j = sum_i K_ji^2 / n_ji - CF; the error from the empty columns
 // (computed as the between-run sum of squares less the factors', so that an unsaturated array's
@@ -15,7 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "study/runner/design.hpp"
+#include "study/analysis/objective.hpp"
+#include "study/common/config_error.hpp"
 #include "study/doe/orthogonal_array.hpp"
 
 namespace repose::study {
@@ -63,6 +66,23 @@ struct MissingValue {
   double estimate;             // the mean of the run's other replicates
 };
 
+// A factor as the analysis sees it: the array column it is assigned to and its levels.
+struct AnalysisFactor {
+  std::string name;                 // "A"
+  std::string label;                // "Particle size range (um)"
+  std::size_t column = 0;           // 0-based column of the array
+  std::vector<std::string> levels;  // the label of each level, level 1 first
+};
+
+struct AnalysisInput {
+  OrthogonalArray array;
+  std::vector<AnalysisFactor> factors;
+  Objective objective = Objective::smaller;
+  std::string response_name;
+  std::vector<std::vector<double>> y;  // y[run][replicate], in the array's row order
+  std::vector<MissingValue> missing;   // the entries of y that are estimates
+};
+
 struct Analysis {
   std::string response_name;
   std::size_t runs = 0, replicates = 0;
@@ -91,12 +111,20 @@ enum class MissingPolicy {
 };
 MissingPolicy parse_missing_policy(const std::string& text);  // "refuse" | "run-mean"
 
-// y[run][replicate]; every run needs the same number of replicates (>= 1). `missing` lists the
-// entries of y that are estimates (MissingPolicy::run_mean): each takes one degree of freedom
-// from the replicate error and the total, and the report names them.
-Analysis analyze(const StudyDesign& design, const std::vector<std::vector<double>>& y,
-                 const std::string& response_name, const PoolRequest& pool = {},
-                 const std::vector<MissingValue>& missing = {});
+// Every run needs the same number of replicates (>= 1). input.missing lists the entries of y
+// that are estimates (MissingPolicy::run_mean): each takes one degree of freedom from the
+// replicate error and the total, and the report names them. Throws ConfigError for responses
+// that do not fit the array and for a pooled factor the input does not have.
+Analysis analyze(const AnalysisInput& input, const PoolRequest& pool = {});
+
+// The analysis of a study's responses and, with replicates, of each run's signal-to-noise ratio
+// (analysed the same way; a larger S/N is always better): what the report shows.
+struct StudyAnalysis {
+  AnalysisInput input;
+  Analysis response;
+  std::optional<Analysis> signal_to_noise;  // with replicates
+};
+StudyAnalysis analyze_study(AnalysisInput input, const PoolRequest& pool = {});
 
 // Taguchi signal-to-noise ratio of one run's replicates, in dB.
 double signal_to_noise(Objective objective, const std::vector<double>& replicates);
@@ -106,17 +134,16 @@ double signal_to_noise(Objective objective, const std::vector<double>& replicate
 // response_name receives the header of the first response column.
 std::vector<std::vector<double>> read_responses_csv(const std::string& path, std::size_t runs,
                                                     std::string* response_name = nullptr);
-// Responses of a finished study from DIR/runs.csv (the design's response column). Missing or
-// failed jobs are refused, naming them, unless the policy is run_mean: each is then replaced by
-// the mean of its run's other replicates and listed in *missing (a run with none left is
-// refused).
-std::vector<std::vector<double>> responses_from_runs_csv(
-    const StudyDesign& design, const std::string& runs_csv_path,
-    MissingPolicy policy = MissingPolicy::refuse, std::vector<MissingValue>* missing = nullptr);
+// What the report says of the study beyond its numbers.
+struct ReportHeading {
+  std::string study_name;
+  std::string plan;             // the plan in words (describe_plan)
+  bool full_factorial = false;  // the empty columns hold the factors' interactions
+};
 
 // Outputs: range.csv, anova.csv, report.md, main_effects.svg in dir; the console summary.
-void write_analysis(const StudyDesign& design, const std::vector<std::vector<double>>& y,
-                    const Analysis& analysis, const std::string& dir);
-std::string console_summary(const StudyDesign& design, const Analysis& analysis);
+void write_analysis(const StudyAnalysis& analysis, const ReportHeading& heading,
+                    const std::string& dir);
+std::string console_summary(const StudyAnalysis& analysis);
 
 }  // namespace repose::study

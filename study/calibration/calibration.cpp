@@ -4,13 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "study/aor/aor_test.hpp"
 #include "study/calibration/calibration_report.hpp"
-#include "study/common/csv.hpp"
+#include "study/runner/runs_table.hpp"
 #include "study/runner/study_runner.hpp"
 #include "study/common/toml_file.hpp"
 
@@ -54,29 +53,20 @@ bool run_points(const CalibrationDef& c, std::vector<CalibrationPoint>& points,
   if (s.interrupted) return false;
   // Responses per level, from runs.csv.
   const std::string path = dir + "/runs.csv";
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = split_csv(line);
-  auto column = [&](const std::string& n) {
-    const auto it = std::find(header.begin(), header.end(), n);
-    if (it == header.end()) throw std::runtime_error(path + ": no column " + n);
-    return static_cast<std::size_t>(it - header.begin());
-  };
-  const std::size_t run_c = column("run"), status_c = column("status"),
-                    value_c = column(c.response), failure_c = column("failure");
+  const RunsTable runs = read_runs_csv(path);
+  const std::optional<std::size_t> value_c = runs.result_column(c.response);
+  if (!value_c) throw std::runtime_error(path + ": no column " + c.response);
   std::vector<std::vector<double>> values(d.factors[0].levels.size());
   std::vector<std::size_t> failed(values.size(), 0);
   std::vector<std::string> failure(values.size());
-  while (std::getline(in, line)) {
-    const std::vector<std::string> cells = split_csv(line);
-    if (cells.size() != header.size()) throw std::runtime_error(path + ": a malformed row");
-    const std::size_t level = d.run_levels(std::stoul(cells[run_c]) - 1)[0];
-    if (cells[status_c] == "ok") {
-      values[level].push_back(std::stod(cells[value_c]));
+  for (const RunsRow& row : runs.rows) {
+    if (row.run >= d.array.runs()) throw std::runtime_error(path + ": a run not of " + name);
+    const std::size_t level = d.run_levels(row.run)[0];
+    if (row.status == RunStatus::ok) {
+      values[level].push_back(std::stod(row.results[*value_c]));
     } else {
       ++failed[level];
-      if (failure[level].empty()) failure[level] = cells[failure_c];
+      if (failure[level].empty()) failure[level] = row.failure;
     }
   }
   // Map points to levels by label (one_at_a_time points may repeat).

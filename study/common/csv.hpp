@@ -1,5 +1,5 @@
-// The CSV dialect of Repose's outputs: comma-separated, a field quoted when it holds a comma, a
-// quote or a newline, quotes doubled inside.
+// The CSV dialect of Repose's outputs (RFC 4180): comma-separated, a field quoted when it holds a
+// comma, a quote or a line break, quotes doubled inside; a quoted field may span lines.
 #pragma once
 
 #include <string>
@@ -9,7 +9,7 @@ namespace repose::study {
 
 // A field as written: quoted only when it must be.
 inline std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string out = "\"";
   for (char c : s) {
     if (c == '"') out += '"';
@@ -18,30 +18,22 @@ inline std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
-// Splits one line into fields, unquoting them.
-inline std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        fields.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.emplace_back();
-    } else if (c != '\r') {
-      fields.back() += c;
-    }
-  }
-  return fields;
-}
+// Fields joined into one record, without the line end.
+std::string csv_record(const std::vector<std::string>& fields);
+
+// One record of a CSV text and the line (1-based) it starts on.
+struct CsvRecord {
+  std::size_t line = 0;
+  std::vector<std::string> fields;
+};
+
+// Every record of `text`, unquoted; a line end is "\n" or "\r\n", and blank lines (outside quotes)
+// are skipped. Malformed quoting (text after a closing quote, a quote inside an unquoted field,
+// an unterminated quoted field) throws ConfigError naming where: "PATH:LINE:COLUMN: ...".
+std::vector<CsvRecord> parse_csv(const std::string& text, const std::string& path);
+
+// parse_csv of a file's contents; a file that cannot be opened throws ConfigError
+// "PATH: cannot open it".
+std::vector<CsvRecord> read_csv_file(const std::string& path);
 
 }  // namespace repose::study

@@ -13,18 +13,6 @@
 
 namespace repose::study {
 
-const char* to_string(Objective objective) {
-  switch (objective) {
-    case Objective::smaller:
-      return "smaller";
-    case Objective::larger:
-      return "larger";
-    case Objective::nominal:
-      return "nominal";
-  }
-  return "?";
-}
-
 unsigned long job_seed(unsigned long study_seed, std::size_t run, std::size_t replicate) {
   // splitmix64 steps over (seed, run, replicate); 32 bits, what GSL's mt19937 uses.
   auto mix = [](std::uint64_t z) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "study/analysis/objective.hpp"
 #include "study/doe/orthogonal_array.hpp"
 #include "study/aor/test_config.hpp"
 
@@ -26,9 +27,6 @@ struct FactorDef {
   std::vector<LevelDef> levels;
   std::size_t column = 0;  // 0-based column of the array
 };
-
-enum class Objective { smaller, larger, nominal };
-const char* to_string(Objective objective);
 
 struct StudyDesign {
   std::string path;  // the design file

@@ -75,7 +75,10 @@ class Ranks final : public RemoteWorkers {
                                    std::to_string(st.MPI_SOURCE));
         }
         outcome.cancelled = cancelled != 0;
-        outcome.row = text.substr(eol + 1);
+        if (!outcome.cancelled) {
+          outcome.row = parse_runs_row(text.substr(eol + 1),
+                                       "MPI: the result from rank " + std::to_string(st.MPI_SOURCE));
+        }
         queue.finish(index, outcome, st.MPI_SOURCE);
       } else if (st.MPI_TAG == kBye) {
         int who = 0;
@@ -138,7 +141,8 @@ void serve(const Session& session, const StudyDesign& design, unsigned threads,
         char head[96];
         std::snprintf(head, sizeof head, "%ld %.6f %d\n", slot->index, slot->outcome.wall_time_s,
                       slot->outcome.cancelled ? 1 : 0);
-        std::string text = head + slot->outcome.row;
+        std::string text =
+            head + (slot->outcome.cancelled ? std::string() : runs_csv_row(slot->outcome.row));
         check(MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kResult,
                        MPI_COMM_WORLD),
               "MPI_Send");

@@ -16,13 +16,14 @@
 
 #include "study/aor/aor_test.hpp"
 #include "study/runner/design.hpp"
+#include "study/runner/runs_table.hpp"
 
 namespace repose::study {
 
-// One job's outcome: its runs.csv row (without the header, ending in a newline) and wall time
-// (including the wall time before the checkpoint it resumed from).
+// One job's outcome: its runs.csv row and wall time (including the wall time before the
+// checkpoint it resumed from).
 struct JobOutcome {
-  std::string row;
+  RunsRow row;
   double wall_time_s = 0;
   bool cancelled = false;  // stopped by the interrupt: nothing to record
 };
@@ -123,6 +124,8 @@ std::vector<std::size_t> shard_assignment(const StudyDesign& design, std::size_t
 StudyRunSummary merge_shards(const StudyDesign& design, const std::vector<std::string>& shard_dirs,
                              const std::string& out_dir);
 
+// The factor names of the design, the factor columns of runs.csv.
+std::vector<std::string> factor_names(const StudyDesign& design);
 // The header of runs.csv.
 std::string runs_csv_header(const StudyDesign& design);
 

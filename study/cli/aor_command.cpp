@@ -1,0 +1,192 @@
+// repose aor: one cylinder-lift angle-of-repose test into DIR (result.csv, profile.csv,
+// pile.svg, config.toml, log.txt, the VTK frames), resuming from DIR/checkpoint.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "study/aor/aor_output.hpp"
+#include "study/aor/progress.hpp"
+#include "study/cli/commands.hpp"
+#include "study/common/atomic_file.hpp"
+#include "study/runner/checkpointed_run.hpp"
+#include "study/runner/study_runner.hpp"
+
+namespace repose::cli {
+
+using namespace repose::study;
+
+namespace {
+
+struct AorRequest {
+  std::string config_path;
+  std::vector<std::string> sets;
+  std::optional<unsigned long> seed;
+  std::string out_dir;
+  std::int64_t vtk_every = 0;
+  unsigned threads = 0;
+  double checkpoint_every_s = kDefaultCheckpointEvery_s;
+  bool quiet = false, defaults = false;
+};
+
+// The run's header (mass model, Bond numbers, PSD, time step) goes to stderr as soon as the world
+// is built, and into DIR/log.txt.
+struct Tee : std::streambuf {
+  std::ostringstream copy;
+  int overflow(int c) override {
+    if (c != EOF) {
+      std::cerr.put(static_cast<char>(c));
+      copy.put(static_cast<char>(c));
+    }
+    return c;
+  }
+};
+
+// The test's options: threads, progress, checkpoints to DIR/checkpoint, the interrupt.
+AorOptions aor_options(const AorRequest& request, const std::string& checkpoint_path,
+                       ProgressPrinter& printer) {
+  AorOptions options;
+  const int run_threads = static_cast<int>(
+      request.threads > 0 ? request.threads : std::max(1u, std::thread::hardware_concurrency()));
+  options.threads = [run_threads] { return run_threads; };
+  if (!request.quiet) options.progress = [&printer](const AorProgress& p) { printer(p); };
+  if (request.checkpoint_every_s > 0) {
+    std::filesystem::create_directories(request.out_dir);
+    options.checkpoint_every_s = request.checkpoint_every_s;
+    options.checkpoint = checkpoint_writer(checkpoint_path);
+  }
+  catch_interrupts();
+  options.cancelled = [] { return g_interrupt.load(); };
+  return options;
+}
+
+void print_result(const AorResult& result) {
+  std::printf(
+      "AOR %.2f deg (left %.2f, right %.2f; fit r2 %.3f / %.3f); heap height %.3f mm; "
+      "fixed-base atan(2h/L) %.2f deg\n%zu particles generated, %zu retained; %lld steps, "
+      "%.4f s simulated, %.1f s wall\n",
+      result.heap.aor_mean_deg, result.heap.left.angle_deg, result.heap.right.angle_deg,
+      result.heap.left.r2, result.heap.right.r2, result.heap.heap_height_m * 1e3,
+      result.heap.fixed_base_angle_deg, result.particles_generated, result.particles_retained,
+      static_cast<long long>(result.steps), result.simulated_time_s, result.wall_time_s);
+  if (!result.settled || !result.lifted || !result.at_rest) {
+    std::cerr << "warning:"
+              << (result.settled ? ""
+                                 : " the fill did not settle within "
+                                   "solver.settle_time_limit;")
+              << (result.lifted ? ""
+                                : " the walls did not clear the powder within "
+                                  "solver.lift_time_limit;")
+              << (result.at_rest ? "" : " the heap was not at rest at solver.rest_time_limit;")
+              << " see the settled/lifted/at_rest columns of result.csv\n";
+  }
+}
+
+// DIR's files once the run has ended; a heap that could not be measured leaves no result.
+int write_outputs(const AorRequest& request, const TestConfig& config, const AorResult& result,
+                  const std::string& log) {
+  const std::string& dir = request.out_dir;
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir + "/config.toml",
+                        to_toml(config, "# Effective configuration of this run (" +
+                                            request.config_path + " with overrides)\n"));
+  write_file_atomically(dir + "/log.txt", log);
+  write_file_atomically(dir + "/profile.csv", profile_csv(result.heap));
+  if (!result.heap.ok) {
+    // An earlier run's result in DIR would now be mistaken for this one's.
+    std::filesystem::remove(dir + "/result.csv");
+    std::filesystem::remove(dir + "/pile.svg");
+    std::cerr << "error: the heap could not be measured: " << result.heap.problem << "\n"
+              << "no result.csv was written.\n";
+    std::filesystem::remove(dir + "/checkpoint");  // the run has ended
+    return kExitRunFailed;
+  }
+  write_file_atomically(dir + "/pile.svg", pile_svg(result, config));
+  write_file_atomically(dir + "/result.csv", result_csv(result, config));
+  print_result(result);
+  std::filesystem::remove(dir + "/checkpoint");  // the result is written: nothing to resume
+  std::printf("wrote %s/result.csv, profile.csv, pile.svg\n", dir.c_str());
+  return kExitOk;
+}
+
+int run_aor(AorRequest request) {
+  std::vector<Override> overrides;
+  for (const std::string& s : request.sets) overrides.push_back(parse_override(s));
+  if (request.seed) overrides.push_back({"solver.seed", std::to_string(*request.seed)});
+  const TestConfig config = load_test_config(request.config_path, overrides);
+  if (request.out_dir.empty()) {
+    request.out_dir = "results/" + std::filesystem::path(request.config_path).stem().string();
+  }
+  // Nothing in DIR is touched before the run has finished (a refused configuration leaves an
+  // earlier result as it was), except the VTK frames and the checkpoint, written as the run goes.
+  // DIR/checkpoint: a run interrupted before resumes from it.
+  const std::string checkpoint_path = request.out_dir + "/checkpoint";
+  const std::optional<AorCheckpoint> resume = read_checkpoint_file(checkpoint_path);
+  Tee tee;
+  std::ostream log(&tee);
+  ProgressPrinter printer;
+  AorOptions options = aor_options(request, checkpoint_path, printer);
+  options.log = &log;
+  std::optional<VtkSeries> vtk;
+  if (request.vtk_every > 0) {
+    vtk.emplace(request.out_dir + "/vtk", resume ? resume->step : -1);
+    options.frame_every = request.vtk_every;
+    options.frame = [&vtk](const repose::engine::World& w) { vtk->write_frame(w); };
+  }
+  std::cerr << "repose aor " << request.config_path << " (seed " << config.solver.seed << ") -> "
+            << request.out_dir << "\n";
+  options.resume = resume ? &*resume : nullptr;
+  if (resume) {
+    std::cerr << "resuming from " << checkpoint_path << ": " << to_string(resume->phase)
+              << " phase, t = " << resume->time_s << " s (step " << resume->step << "), "
+              << resume->wall_time_s << " s of wall time done\n";
+  }
+  try {
+    const AorResult result = run_aor_resuming(config, options, checkpoint_path);
+    return write_outputs(request, config, result, tee.copy.str());
+  } catch (const RunCancelled&) {
+    std::cerr << "interrupted"
+              << (options.checkpoint ? "; the same command continues from " + checkpoint_path
+                                     : std::string(" (no checkpoint: --checkpoint-every 0)"))
+              << "\n";
+    return kExitInterrupted;
+  }
+}
+
+}  // namespace
+
+Command add_aor_command(CLI::App& app) {
+  CLI::App* aor = app.add_subcommand("aor", "Run one cylinder-lift angle-of-repose test");
+  auto r = std::make_shared<AorRequest>();
+  aor->add_option("config", r->config_path, "test configuration (TOML), e.g. designs/quick.toml");
+  aor->add_option("--set", r->sets, "override a key: --set material.friction=0.4 (repeatable)")
+      ->allow_extra_args(false);
+  aor->add_option("--seed", r->seed, "random seed (overrides solver.seed)");
+  aor->add_option("--out", r->out_dir, "output directory (default results/<config name>)");
+  aor->add_option("--vtk-every", r->vtk_every,
+                  "write a VTK frame every N steps (ParaView: "
+                  "DIR/vtk/series.pvd)")
+      ->check(CLI::NonNegativeNumber);
+  aor->add_option("--threads", r->threads,
+                  "threads for the run (default: all cores; at most one per 1000 disks); the "
+                  "result does not depend on it");
+  add_checkpoint_option(aor, r->checkpoint_every_s, "DIR/checkpoint");
+  aor->add_flag("--quiet", r->quiet, "no progress lines");
+  aor->add_flag("--defaults", r->defaults,
+                "print every configuration key with its default and exit");
+  return {aor, [r] {
+            if (r->defaults) {
+              std::cout << documented_defaults();
+              return kExitOk;
+            }
+            if (r->config_path.empty()) {
+              std::cerr << "error: give a test configuration, e.g. repose aor designs/quick.toml\n";
+              return kExitBadInput;
+            }
+            return run_aor(*r);
+          }};
+}
+
+}  // namespace repose::cli

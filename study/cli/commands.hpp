@@ -1,0 +1,43 @@
+// The subcommands of the repose command line: each adds itself (its options and help) to the
+// application, and says how it runs once the command line is parsed.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace repose::cli {
+
+// Exit codes (documented in --help and README.md).
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitRunFailed = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInterrupted = 130;
+
+// Set by SIGINT and SIGTERM once catch_interrupts() has run.
+extern std::atomic<bool> g_interrupt;
+void catch_interrupts();
+
+// A parsed subcommand runs: its exit code; input errors throw study::ConfigError (exit 2),
+// others std::exception (exit 1).
+struct Command {
+  CLI::App* app;
+  std::function<int()> run;
+};
+
+// repose aor (aor_command.cpp).
+Command add_aor_command(CLI::App& app);
+// repose run, merge and analyze (study_commands.cpp).
+std::vector<Command> add_study_commands(CLI::App& app);
+// repose calibrate (study_commands.cpp).
+Command add_calibrate_command(CLI::App& app);
+// repose measure aor|shear and design list|show (data_commands.cpp).
+std::vector<Command> add_measure_commands(CLI::App& app);
+std::vector<Command> add_design_commands(CLI::App& app);
+
+// --checkpoint-every of repose aor and repose run (study/aor/aor_checkpoint.hpp).
+void add_checkpoint_option(CLI::App* command, double& seconds, const std::string& where);
+
+}  // namespace repose::cli

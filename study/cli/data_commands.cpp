@@ -1,0 +1,156 @@
+// repose measure (statistics of measured data) and repose design (the orthogonal-array
+// catalogue).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include "study/cli/commands.hpp"
+#include "study/doe/orthogonal_array.hpp"
+#include "study/stats/measurements.hpp"
+
+namespace repose::cli {
+
+using namespace repose::study;
+
+namespace {
+
+// A reader's refusal of the data (std::invalid_argument) is bad input.
+int refusing_bad_data(const std::function<int()>& run) {
+  try {
+    return run();
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+}
+
+int run_measure_aor(const std::vector<double>& values, const std::string& file) {
+  std::vector<double> v = values;
+  if (!file.empty()) {
+    for (const std::vector<double>& row : read_number_rows(file))
+      v.insert(v.end(), row.begin(), row.end());
+  }
+  if (v.size() < 2) {
+    std::cerr << "error: give two or more readings: repose measure aor 36.1 35.3 35.3 ... or "
+                 "--file FILE\n";
+    return kExitBadInput;
+  }
+  const SampleStats s = sample_stats(v);
+  std::printf(
+      "n = %zu readings\nmean = %.4f deg\nsd = %.4f deg (n - 1)\nstandard error = %.4f deg\n95 %% "
+      "interval of the mean = [%.4f, %.4f] deg (+- %.4f, t with %zu df)\n",
+      s.n, s.mean, s.sd, s.se, s.mean - s.half_width, s.mean + s.half_width, s.half_width, s.n - 1);
+  return kExitOk;
+}
+
+// "NORMAL,SHEAR" of --pair, or none.
+std::optional<std::pair<double, double>> parse_pair(const std::string& p) {
+  const auto comma = p.find(',');
+  if (comma == std::string::npos) return std::nullopt;
+  const std::string a = p.substr(0, comma), b = p.substr(comma + 1);
+  char* end1 = nullptr;
+  char* end2 = nullptr;
+  const double s = std::strtod(a.c_str(), &end1), t = std::strtod(b.c_str(), &end2);
+  if (end1 == a.c_str() || *end1 || end2 == b.c_str() || *end2) return std::nullopt;
+  return std::pair{s, t};
+}
+
+int run_measure_shear(const std::vector<std::string>& pairs, const std::string& file) {
+  std::vector<std::pair<double, double>> data;
+  for (const std::string& p : pairs) {
+    const std::optional<std::pair<double, double>> pair = parse_pair(p);
+    if (!pair) {
+      std::cerr << "error: --pair takes NORMAL,SHEAR (two numbers), got '" << p << "'\n";
+      return kExitBadInput;
+    }
+    data.push_back(*pair);
+  }
+  if (!file.empty()) {
+    for (const std::vector<double>& row : read_number_rows(file)) {
+      if (row.size() != 2) {
+        std::cerr << "error: " << file
+                  << ": each line needs two numbers (normal stress, shear "
+                     "stress)\n";
+        return kExitBadInput;
+      }
+      data.emplace_back(row[0], row[1]);
+    }
+  }
+  const ShearFit f = fit_shear(data);
+  std::printf(
+      "n = %zu (normal, shear) pairs; least-squares line tau = mu sigma + c (paper eq. 2)\nmu "
+      "(internal friction coefficient) = %.4f +- %.4f (standard error)\nangle of internal "
+      "friction = atan(mu) = %.2f +- %.2f deg\nc (intercept, the unit of the stresses) = %.4g +- "
+      "%.3g\nr2 = %.5f\n",
+      f.n, f.mu, f.mu_se, f.angle_deg, f.angle_se_deg, f.cohesion, f.cohesion_se, f.r2);
+  return kExitOk;
+}
+
+void print_array(const OrthogonalArray& a) {
+  std::printf("%s: %zu runs, %zu columns\nrun", a.name.c_str(), a.runs(), a.columns());
+  for (std::size_t c = 0; c < a.columns(); ++c) std::printf(" %3zu", c + 1);
+  std::printf("\n");
+  for (std::size_t r = 0; r < a.runs(); ++r) {
+    std::printf("%3zu", r + 1);
+    for (int v : a.rows[r]) std::printf(" %3d", v);
+    std::printf("\n");
+  }
+}
+
+int print_catalogue() {
+  for (const std::string& name : catalogue_names()) {
+    const OrthogonalArray a = catalogue_array(name);
+    std::printf("%-16s %3zu runs, %2zu columns\n", name.c_str(), a.runs(), a.columns());
+  }
+  std::printf(
+      "also: \"full_factorial\" (any level counts), \"auto\" (the smallest array "
+      "that holds the factors), or a CSV file of levels\n");
+  return kExitOk;
+}
+
+}  // namespace
+
+std::vector<Command> add_measure_commands(CLI::App& app) {
+  CLI::App* measure = app.add_subcommand("measure", "Statistics of measured data");
+  measure->require_subcommand(1);
+  CLI::App* aor =
+      measure->add_subcommand("aor", "Mean, sd and 95 % interval of repeated AOR readings (deg)");
+  auto readings = std::make_shared<std::vector<double>>();
+  auto readings_file = std::make_shared<std::string>();
+  aor->add_option("readings", *readings, "readings in degrees, e.g. 36.1 35.3 35.3");
+  aor->add_option("--file", *readings_file,
+                  "a file of readings (spaces, commas or lines; # comments)");
+  CLI::App* shear = measure->add_subcommand(
+      "shear", "Fit tau = mu sigma + c to direct shear data: internal friction and its angle");
+  auto pairs = std::make_shared<std::vector<std::string>>();
+  auto shear_file = std::make_shared<std::string>();
+  shear->add_option("--pair", *pairs,
+                    "NORMAL,SHEAR stresses of one test in one unit, e.g. --pair 100,52 "
+                    "(repeatable)");
+  shear->add_option("--file", *shear_file,
+                    "a file with two numbers per line: normal stress, shear stress");
+  return {{aor,
+           [=] { return refusing_bad_data([&] { return run_measure_aor(*readings, *readings_file); }); }},
+          {shear,
+           [=] { return refusing_bad_data([&] { return run_measure_shear(*pairs, *shear_file); }); }}};
+}
+
+std::vector<Command> add_design_commands(CLI::App& app) {
+  CLI::App* design = app.add_subcommand("design", "The orthogonal-array catalogue");
+  design->require_subcommand(1);
+  CLI::App* list = design->add_subcommand("list", "List the catalogue");
+  CLI::App* show = design->add_subcommand("show", "Print an array");
+  auto name = std::make_shared<std::string>();
+  show->add_option("name", *name, "a catalogue name, e.g. \"L8(4^1 2^4)\"")->required();
+  return {{show, [name] {
+             return refusing_bad_data([&] {
+               print_array(catalogue_array(*name));
+               return kExitOk;
+             });
+           }},
+          {list, [] { return print_catalogue(); }}};
+}
+
+}  // namespace repose::cli

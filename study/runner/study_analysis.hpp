@@ -1,0 +1,35 @@
+// A study's design and results turned into the analysis's inputs (study/analysis/analysis.hpp):
+// the array, the factors' columns and level labels, the objective, and the responses of
+// DIR/runs.csv.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "study/analysis/analysis.hpp"
+#include "study/runner/design.hpp"
+#include "study/runner/runs_table.hpp"
+
+namespace repose::study {
+
+// The analysis of responses y[run][replicate] of the design, `missing` of them estimates.
+AnalysisInput analysis_input(const StudyDesign& design, std::vector<std::vector<double>> y,
+                             const std::string& response_name,
+                             std::vector<MissingValue> missing = {});
+ReportHeading report_heading(const StudyDesign& design);
+
+// The design's response of every job in a runs table (read from `path`, named in the errors).
+// Missing or failed jobs are refused, naming them, unless the policy is run_mean: each is then
+// replaced by the mean of its run's other replicates and listed in *missing (a run with none
+// left is refused).
+std::vector<std::vector<double>> responses_from_runs(const StudyDesign& design,
+                                                     const RunsTable& runs,
+                                                     const std::string& path,
+                                                     MissingPolicy policy = MissingPolicy::refuse,
+                                                     std::vector<MissingValue>* missing = nullptr);
+// responses_from_runs of DIR/runs.csv; a missing file is refused ("run the study first").
+std::vector<std::vector<double>> responses_from_runs_csv(
+    const StudyDesign& design, const std::string& runs_csv_path,
+    MissingPolicy policy = MissingPolicy::refuse, std::vector<MissingValue>* missing = nullptr);
+
+}  // namespace repose::study

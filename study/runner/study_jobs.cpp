@@ -1,0 +1,202 @@
+#include "study/runner/study_jobs.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "study/common/atomic_file.hpp"
+#include "study/runner/checkpointed_run.hpp"
+
+namespace repose::study {
+
+namespace fs = std::filesystem;
+
+StudyJobs::StudyJobs(const StudyDesign& d, const StudyDirectory& dir, const std::vector<bool>& mine,
+                     const std::atomic<bool>* interrupt, StudyRunSummary& summary)
+    : design_(d), dir_(dir), interrupt_(interrupt), summary_(summary), cost_(d.array.runs()) {
+  for (std::size_t r = 0; r < d.array.runs(); ++r) {
+    for (std::size_t q = 0; q < d.replicates; ++q) {
+      if (mine[r * d.replicates + q] && !fs::exists(dir.runs_dir / (job_name(r, q) + ".csv")))
+        pending_.push_back({0, r, q});
+    }
+  }
+  for (std::size_t r = 0; r < d.array.runs(); ++r)
+    cost_[r] = estimate_cost(d.run_config(r, 0)).wall_time_s;
+  std::stable_sort(pending_.begin(), pending_.end(), [this](const Job& a, const Job& b) {
+    return cost_[a.run] > cost_[b.run];
+  });
+  for (std::size_t k = 0; k < pending_.size(); ++k) pending_[k].index = k;
+  status_.resize(pending_.size());
+  job_wall_.assign(pending_.size(), 0.0);
+}
+
+bool StudyJobs::is_running(const std::string& p) {
+  return p != "queued" && p != "done" && p != "failed" && p != "stopped";
+}
+
+std::optional<JobQueue::Job> StudyJobs::next_job() {
+  if (interrupted()) return std::nullopt;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!write_error_.empty()) return std::nullopt;
+  }
+  const std::size_t k = next_++;
+  if (k >= pending_.size()) return std::nullopt;
+  return pending_[k];
+}
+
+std::optional<JobQueue::Job> StudyJobs::take(int rank) {
+  std::optional<Job> job = next_job();
+  if (job) set_phase(job->index, "rank " + std::to_string(rank));
+  return job;
+}
+
+void StudyJobs::set_phase(std::size_t k, const std::string& phase) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  status_[k].phase = phase;
+}
+
+void StudyJobs::record_files(const Job& job, const JobOutcome& outcome) const {
+  const std::string base = (dir_.runs_dir / job_name(job.run, job.replicate)).string();
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3f\n", outcome.wall_time_s);
+  write_file_atomically(base + ".time", text);
+  RunsTable one;
+  for (const FactorDef& f : design_.factors) one.factors.push_back(f.name);
+  one.rows.push_back(outcome.row);
+  write_file_atomically(base + ".csv", runs_csv_text(one));  // marks it finished
+  std::error_code ignored;
+  fs::remove(base + ".checkpoint", ignored);  // nothing left to resume
+}
+
+// Records a finished job (from a local worker or a remote one): its files, then its status.
+void StudyJobs::finish(std::size_t k, const JobOutcome& outcome, int rank) {
+  if (outcome.cancelled) {
+    set_phase(k, "stopped");
+    return;
+  }
+  try {
+    record_files(pending_[k], outcome);
+  } catch (const std::exception& e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    write_error_ = e.what();
+    status_[k].phase = "stopped";
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  status_[k].phase = outcome.row.status == RunStatus::failed ? "failed" : "done";
+  job_wall_[k] = outcome.wall_time_s;
+  const auto r = static_cast<std::size_t>(rank);
+  if (summary_.busy_s_by_rank.size() <= r) {
+    summary_.busy_s_by_rank.resize(r + 1, 0.0);
+    summary_.jobs_by_rank.resize(r + 1, 0);
+  }
+  summary_.busy_s_by_rank[r] += outcome.wall_time_s;
+  ++summary_.jobs_by_rank[r];
+  ++done_now_;
+}
+
+void StudyJobs::work(const StudyRunOptions& options, unsigned cores, bool share_cores) {
+  // Cores for each running job: one while jobs are waiting; once the queue is empty, the cores
+  // of the workers that have stopped go to the jobs still running (polled at each check), which
+  // changes their speed, not their results.
+  const auto threads_per_job = [this, cores]() -> int {
+    if (next_.load() < pending_.size()) return 1;
+    return std::max(1, static_cast<int>(cores) / std::max(1, jobs_running_.load()));
+  };
+  while (const std::optional<Job> job = next_job()) {
+    const std::size_t k = job->index;
+    // A job's checkpoint: read when the job starts, written atomically while it runs, removed
+    // once its result is written (record_files).
+    const std::string checkpoint =
+        (dir_.runs_dir / (job_name(job->run, job->replicate) + ".checkpoint")).string();
+    const std::optional<AorCheckpoint> resume = read_checkpoint_file(checkpoint);
+    if (resume && !options.quiet) {
+      std::fprintf(stderr,
+                   "%s resumes from its checkpoint: %s phase, t = %.4g s, %.0f s of wall time "
+                   "done\n",
+                   job_name(job->run, job->replicate).c_str(), to_string(resume->phase),
+                   resume->time_s, resume->wall_time_s);
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      // A resumed job counts the wall time it had run before (for the time left).
+      status_[k].started =
+          Clock::now() - std::chrono::duration_cast<Clock::duration>(
+                             std::chrono::duration<double>(resume ? resume->wall_time_s : 0.0));
+    }
+    JobCheckpoints checkpoints;
+    checkpoints.resume = resume ? &*resume : nullptr;
+    if (options.checkpoint_every_s > 0) {
+      checkpoints.every_s = options.checkpoint_every_s;
+      checkpoints.save = checkpoint_writer(checkpoint);
+    }
+    ++jobs_running_;
+    const JobOutcome outcome = run_job(
+        design_, job->run, job->replicate, [this] { return interrupted(); },
+        [this, k](const std::string& phase) { set_phase(k, phase); },
+        share_cores ? std::function<int()>(threads_per_job) : std::function<int()>{},
+        checkpoints);
+    --jobs_running_;
+    finish(k, outcome, 0);
+    if (outcome.cancelled) return;
+  }
+}
+
+bool StudyJobs::all_stopped() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const bool never_to_start = interrupted() || !write_error_.empty();
+  return std::all_of(status_.begin(), status_.end(), [never_to_start](const Status& s) {
+    return !is_running(s.phase) && (s.phase != "queued" || never_to_start);
+  });
+}
+
+std::string StudyJobs::write_error() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return write_error_;
+}
+
+// Time left: the cost estimates of the unfinished jobs, scaled by how the finished ones compared
+// with their estimates, less what the running local jobs have already run (each counted at least
+// a tenth of its estimate, since a job may run longer than estimated), over the slots.
+std::string StudyJobs::time_left(Clock::time_point now, unsigned slots) const {
+  double actual = 0, estimated_done = 0, queued_left = 0, running_left = 0;
+  std::vector<std::pair<double, double>> running_jobs;  // (estimate, seconds run)
+  for (std::size_t k = 0; k < status_.size(); ++k) {
+    const std::string& p = status_[k].phase;
+    const double estimate = cost_[pending_[k].run];
+    if (p == "done" || p == "failed") {
+      actual += job_wall_[k];
+      estimated_done += estimate;
+    } else if (is_running(p) && status_[k].started != Clock::time_point{}) {
+      running_jobs.emplace_back(estimate,
+                                std::chrono::duration<double>(now - status_[k].started).count());
+    } else {
+      queued_left += estimate;
+    }
+  }
+  const double ratio = estimated_done > 0 ? actual / estimated_done : 1.0;
+  for (const auto& [estimate, run_s] : running_jobs) {
+    running_left += std::max(0.1 * ratio * estimate, ratio * estimate - run_s);
+  }
+  char eta[64];
+  std::snprintf(eta, sizeof eta, ", about %.0f s left",
+                (ratio * queued_left + running_left) / slots);
+  return eta;
+}
+
+std::string StudyJobs::progress_text(std::size_t already, std::size_t total,
+                                     unsigned slots) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::string running;
+  for (std::size_t k = 0; k < status_.size(); ++k) {
+    if (is_running(status_[k].phase)) {
+      running += " " + job_name(pending_[k].run, pending_[k].replicate) + "[" +
+                 status_[k].phase + "]";
+    }
+  }
+  return "jobs " + std::to_string(already + done_now_.load()) + "/" + std::to_string(total) +
+         " done" + time_left(Clock::now(), slots) + "; running:" + running;
+}
+
+}  // namespace repose::study
