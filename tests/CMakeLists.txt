@@ -50,6 +50,9 @@ add_test(NAME cli.bad_design_exits_2
 add_test(NAME cli.analyze_table8
          COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_analyze.cmake)
+add_test(NAME cli.labels_with_commas_quotes_and_failed
+         COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_labels.cmake)
 add_test(NAME cli.measure_and_calibrate
          COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_measure_calibrate.cmake)
@@ -63,7 +66,8 @@ add_test(NAME cli.disk_errors
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_errors.sh $<TARGET_FILE:repose>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/disk_errors)
 set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run cli.bad_design_exits_2
-                     cli.analyze_table8 cli.measure_and_calibrate cli.kill_and_resume cli.aor_interrupt_and_resume
+                     cli.analyze_table8 cli.labels_with_commas_quotes_and_failed
+                     cli.measure_and_calibrate cli.kill_and_resume cli.aor_interrupt_and_resume
                      cli.disk_errors PROPERTIES LABELS cli)
 
 # The MPI build: mpirun -np 2 on the tiny study equals the local run (tests/cli_mpi.cmake).
