@@ -30,8 +30,8 @@ TEST(Csv, FieldsAreQuotedOnlyWhenTheyMustBe) {
 }
 
 TEST(Csv, WhatIsWrittenReadsBackEqual) {
-  const std::vector<std::string> fields = {"plain", "a, b", "say \"hi\"", "", "two\nlines",
-                                           "\"", ",", "crlf\r\n"};
+  const std::vector<std::string> fields = {"plain",      "a, b", "say \"hi\"", "",
+                                           "two\nlines", "\"",   ",",          "crlf\r\n"};
   const std::string text = study::csv_record(fields) + "\n" + study::csv_record({"x"}) + "\n";
   const std::vector<study::CsvRecord> records = study::parse_csv(text, "t.csv");
   ASSERT_EQ(records.size(), 2u);
@@ -52,8 +52,7 @@ TEST(Csv, LineEndsBlankLinesAndEmptyFields) {
 }
 
 TEST(Csv, MalformedQuotingIsRefusedWithFileLineAndColumn) {
-  EXPECT_EQ(error_of("a,b\n1,\"open\n"),
-            "t.csv:3:1: a quoted field is not closed (a missing \")");
+  EXPECT_EQ(error_of("a,b\n1,\"open\n"), "t.csv:3:1: a quoted field is not closed (a missing \")");
   EXPECT_EQ(error_of("a,b\n1,\"x\"y\n"),
             "t.csv:2:6: text after the closing quote of a field (quotes inside a field are "
             "doubled: \"\")");
@@ -77,8 +76,7 @@ TEST(RunsTable, ARowRoundTripsAndBadRowsNameTheirPlace) {
   table.rows = {row};
   const std::string text = study::runs_csv_text(table);
   EXPECT_EQ(text.rfind("run,replicate,seed,size,grade,status,", 0), 0u) << text;
-  EXPECT_NE(text.find("\n3,2,4242,\"20-40 um, sieved\",failed,failed,"), std::string::npos)
-      << text;
+  EXPECT_NE(text.find("\n3,2,4242,\"20-40 um, sieved\",failed,failed,"), std::string::npos) << text;
   const study::RunsTable back = study::parse_runs_csv(text, "runs.csv");
   EXPECT_EQ(back.factors, table.factors);
   ASSERT_EQ(back.rows.size(), 1u);

@@ -388,8 +388,7 @@ TEST(StudyRunner, LabelsWithCommasQuotesOrFailedRunAndAnalyseCorrectly) {
   EXPECT_NE(report.find("| 1 | 20-40 um, sieved | failed |"), std::string::npos) << report;
   EXPECT_NE(read(dir / "range.csv").find("1,size,\"20-40 um, sieved\","), std::string::npos)
       << read(dir / "range.csv");
-  EXPECT_NE(read(dir / "summary.md").find("| 4 | 2 | the \"fine\" cut | ok |"),
-            std::string::npos)
+  EXPECT_NE(read(dir / "summary.md").find("| 4 | 2 | the \"fine\" cut | ok |"), std::string::npos)
       << read(dir / "summary.md");
 }
 

@@ -216,10 +216,9 @@ void optimum_and_intervals(Analysis& a, const std::vector<const ColumnRange*>& a
   if (used.error.df > 0 && used.error.ms > 0) {
     double value = 0, df_used = 0;
     for (const AnovaRow& row : used.factors) {
-      const ColumnRange* cr = *std::find_if(assigned.begin(), assigned.end(),
-                                            [&row](const ColumnRange* c) {
-                                              return c->factor == row.source;
-                                            });
+      const ColumnRange* cr =
+          *std::find_if(assigned.begin(), assigned.end(),
+                        [&row](const ColumnRange* c) { return c->factor == row.source; });
       value += cr->k[cr->optimal_level];
       df_used += row.df;
     }

@@ -2,9 +2,9 @@
 //
 // Responses y[run][replicate] on an array's rows, factors assigned to some of its columns; the
 // analysis knows nothing of how the responses were obtained (study/runner/study_analysis.hpp
-// turns a study design and its runs.csv into an AnalysisInput). Range analysis for every column, assigned or
-// empty: K (sum per level), k (mean per level), R = max k - min k. ANOVA with CF = T^2 / N,
-// SS_T = sum y^2 - CF, SS_j = sum_i K_ji^2 / n_ji - CF; the error from the empty columns
+// turns a study design and its runs.csv into an AnalysisInput). Range analysis for every column,
+// assigned or empty: K (sum per level), k (mean per level), R = max k - min k. ANOVA with CF = T^2
+// / N, SS_T = sum y^2 - CF, SS_j = sum_i K_ji^2 / n_ji - CF; the error from the empty columns
 // (computed as the between-run sum of squares less the factors', so that an unsaturated array's
 // hidden degrees of freedom count too) and, with replicates, the pure error between replicates;
 // both are shown and combined. p-values from GSL's upper tail, critical values F_alpha at

@@ -34,8 +34,9 @@ std::string anova_csv(const Analysis& a) {
   std::string out = "source,ss,df,ms,f,p,F_0.01,F_0.05,F_0.10,F_0.25,contribution_percent,table\n";
   auto rows = [&out](const std::string& table, const AnovaTable& t) {
     auto line = [&](const AnovaRow& r) {
-      out += csv_field(r.source) + "," + g(r.ss, 10) + "," + g(r.df) + "," + (r.df > 0 ? g(r.ms, 10) : "") +
-             "," + (r.f ? g(*r.f, 10) : "") + "," + (r.p ? g(*r.p, 10) : "") + ",";
+      out += csv_field(r.source) + "," + g(r.ss, 10) + "," + g(r.df) + "," +
+             (r.df > 0 ? g(r.ms, 10) : "") + "," + (r.f ? g(*r.f, 10) : "") + "," +
+             (r.p ? g(*r.p, 10) : "") + ",";
       for (std::size_t k = 0; k < kAlphas.size(); ++k) {
         out += (r.critical ? g((*r.critical)[k], 10) : "") + ",";
       }
@@ -346,8 +347,8 @@ void write_analysis(const StudyAnalysis& sa, const ReportHeading& heading, const
   std::ostringstream r;
   r << "# Analysis of study " << heading.study_name << "\n\n"
     << heading.plan << "\nResponse: `" << a.response_name
-    << "`, objective: " << to_string(sa.input.objective) << " is better; " << a.runs
-    << " runs x " << a.replicates << " replicate(s).\n"
+    << "`, objective: " << to_string(sa.input.objective) << " is better; " << a.runs << " runs x "
+    << a.replicates << " replicate(s).\n"
     << missing_values_note(a) << design_and_range_table(sa)
     << anova_section(a, heading.full_factorial) << signal_to_noise_section(sa)
     << level_means_section(sa);

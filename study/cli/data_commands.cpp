@@ -132,9 +132,12 @@ std::vector<Command> add_measure_commands(CLI::App& app) {
   shear->add_option("--file", *shear_file,
                     "a file with two numbers per line: normal stress, shear stress");
   return {{aor,
-           [=] { return refusing_bad_data([&] { return run_measure_aor(*readings, *readings_file); }); }},
-          {shear,
-           [=] { return refusing_bad_data([&] { return run_measure_shear(*pairs, *shear_file); }); }}};
+           [=] {
+             return refusing_bad_data([&] { return run_measure_aor(*readings, *readings_file); });
+           }},
+          {shear, [=] {
+             return refusing_bad_data([&] { return run_measure_shear(*pairs, *shear_file); });
+           }}};
 }
 
 std::vector<Command> add_design_commands(CLI::App& app) {
@@ -144,7 +147,8 @@ std::vector<Command> add_design_commands(CLI::App& app) {
   CLI::App* show = design->add_subcommand("show", "Print an array");
   auto name = std::make_shared<std::string>();
   show->add_option("name", *name, "a catalogue name, e.g. \"L8(4^1 2^4)\"")->required();
-  return {{show, [name] {
+  return {{show,
+           [name] {
              return refusing_bad_data([&] {
                print_array(catalogue_array(*name));
                return kExitOk;

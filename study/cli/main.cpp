@@ -41,9 +41,8 @@ void describe_app(CLI::App& app) {
       "checkpointed).");
   // The build fingerprint says which checkpoints this binary continues
   // (study/common/build_fingerprint.hpp).
-  app.set_version_flag("--version", "repose " + std::string(study::repose_version()) +
-                                        " (build " + std::string(study::build_fingerprint()) +
-                                        ")");
+  app.set_version_flag("--version", "repose " + std::string(study::repose_version()) + " (build " +
+                                        std::string(study::build_fingerprint()) + ")");
   app.require_subcommand(1);
 }
 

@@ -63,8 +63,7 @@ int run_analyze(const AnalyzeRequest& r) {
   } else {
     y = responses_from_runs_csv(design, out_dir + "/runs.csv", policy, &missing);
   }
-  analyze_and_report(design, std::move(y), response, {r.pool, r.pool_below_one}, out_dir,
-                     missing);
+  analyze_and_report(design, std::move(y), response, {r.pool, r.pool_below_one}, out_dir, missing);
   return kExitOk;
 }
 
@@ -87,8 +86,7 @@ int run_merge(const MergeRequest& r) {
   const StudyDesign design = load_design(r.design);
   const StudyRunSummary s = merge_shards(design, r.dirs, r.out_dir);
   std::printf("%s: merged %zu shard(s), %zu of %zu jobs (%zu failed); results in %s/runs.csv\n",
-              design.name.c_str(), r.dirs.size(), s.finished, s.total, s.failed,
-              s.out_dir.c_str());
+              design.name.c_str(), r.dirs.size(), s.finished, s.total, s.failed, s.out_dir.c_str());
   if (s.failed == 0) {
     analyze_study_dir(design, s.out_dir);
     return kExitOk;

@@ -76,8 +76,8 @@ class Ranks final : public RemoteWorkers {
         }
         outcome.cancelled = cancelled != 0;
         if (!outcome.cancelled) {
-          outcome.row = parse_runs_row(text.substr(eol + 1),
-                                       "MPI: the result from rank " + std::to_string(st.MPI_SOURCE));
+          outcome.row = parse_runs_row(
+              text.substr(eol + 1), "MPI: the result from rank " + std::to_string(st.MPI_SOURCE));
         }
         queue.finish(index, outcome, st.MPI_SOURCE);
       } else if (st.MPI_TAG == kBye) {

@@ -30,8 +30,7 @@ unsigned long whole_number(const std::string& text, const std::string& at, const
   char* end = nullptr;
   errno = 0;
   const unsigned long v = std::strtoul(text.c_str(), &end, 10);
-  if (text.empty() || text[0] == '-' || text[0] == '+' || *end != '\0' || errno != 0 ||
-      v < least) {
+  if (text.empty() || text[0] == '-' || text[0] == '+' || *end != '\0' || errno != 0 || v < least) {
     throw ConfigError(at + ": " + what + " '" + text + "' is not a whole number" +
                       (least > 0 ? " from " + std::to_string(least) : std::string()));
   }

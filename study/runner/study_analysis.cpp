@@ -43,12 +43,13 @@ Responses job_responses(const StudyDesign& d, const RunsTable& runs, const std::
   for (std::size_t i = 0; i < runs.rows.size(); ++i) {
     const RunsRow& row = runs.rows[i];
     const std::string at =
-        path + ":" + (i < runs.lines.size() ? std::to_string(runs.lines[i]) : "row " + std::to_string(i + 1));
+        path + ":" +
+        (i < runs.lines.size() ? std::to_string(runs.lines[i]) : "row " + std::to_string(i + 1));
     if (row.run >= d.array.runs() || row.replicate >= d.replicates) {
       throw ConfigError(at + ": run " + std::to_string(row.run + 1) + ", replicate " +
                         std::to_string(row.replicate + 1) + " is not a job of the design (" +
-                        std::to_string(d.array.runs()) + " runs, " +
-                        std::to_string(d.replicates) + " replicates)");
+                        std::to_string(d.array.runs()) + " runs, " + std::to_string(d.replicates) +
+                        " replicates)");
     }
     if (seen[row.run][row.replicate]) {
       throw ConfigError(at + ": run " + std::to_string(row.run + 1) + ", replicate " +
@@ -67,8 +68,7 @@ Responses job_responses(const StudyDesign& d, const RunsTable& runs, const std::
 }  // namespace
 
 std::vector<std::vector<double>> responses_from_runs(const StudyDesign& d, const RunsTable& runs,
-                                                     const std::string& path,
-                                                     MissingPolicy policy,
+                                                     const std::string& path, MissingPolicy policy,
                                                      std::vector<MissingValue>* missing) {
   const Responses y = job_responses(d, runs, path);
   std::vector<std::vector<double>> out;
@@ -117,7 +117,8 @@ std::vector<std::vector<double>> responses_from_runs_csv(const StudyDesign& d,
                                                          const std::string& path,
                                                          MissingPolicy policy,
                                                          std::vector<MissingValue>* missing) {
-  if (!std::filesystem::exists(path)) throw ConfigError(path + ": no results (run the study first)");
+  if (!std::filesystem::exists(path))
+    throw ConfigError(path + ": no results (run the study first)");
   return responses_from_runs(d, read_runs_csv(path), path, policy, missing);
 }
 

@@ -23,8 +23,7 @@ ReportHeading report_heading(const StudyDesign& design);
 // replaced by the mean of its run's other replicates and listed in *missing (a run with none
 // left is refused).
 std::vector<std::vector<double>> responses_from_runs(const StudyDesign& design,
-                                                     const RunsTable& runs,
-                                                     const std::string& path,
+                                                     const RunsTable& runs, const std::string& path,
                                                      MissingPolicy policy = MissingPolicy::refuse,
                                                      std::vector<MissingValue>* missing = nullptr);
 // responses_from_runs of DIR/runs.csv; a missing file is refused ("run the study first").

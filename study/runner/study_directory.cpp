@@ -98,7 +98,7 @@ StudyDirectory prepare_study_directory(const StudyDesign& d, const std::string& 
   s.shard = shard;
   s.shards = shards;
   s.out_dir = !out_dir.empty() ? out_dir
-              : s.sharded() ? "results/" + d.name + "_shard_" + std::to_string(shard) + "_of_" +
+              : s.sharded()    ? "results/" + d.name + "_shard_" + std::to_string(shard) + "_of_" +
                                   std::to_string(shards)
                             : "results/" + d.name;
   s.dir = s.out_dir;
@@ -115,8 +115,9 @@ StudyDirectory prepare_study_directory(const StudyDesign& d, const std::string& 
   remove_leftovers(s.runs_dir);
   describe(s.dir / "fingerprint.txt", print);
   describe(s.dir / "design.toml", read_text_file(d.path));
-  describe(s.dir / "base.toml", to_toml(d.base, "# The base configuration of study " + d.name +
-                                                    " (" + d.base_path + "), every key resolved\n"));
+  describe(s.dir / "base.toml",
+           to_toml(d.base, "# The base configuration of study " + d.name + " (" + d.base_path +
+                               "), every key resolved\n"));
   describe(s.dir / "plan.txt", describe_plan(d) + "\n" + dry_run_table(d));
   return s;
 }

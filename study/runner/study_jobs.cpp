@@ -22,9 +22,8 @@ StudyJobs::StudyJobs(const StudyDesign& d, const StudyDirectory& dir, const std:
   }
   for (std::size_t r = 0; r < d.array.runs(); ++r)
     cost_[r] = estimate_cost(d.run_config(r, 0)).wall_time_s;
-  std::stable_sort(pending_.begin(), pending_.end(), [this](const Job& a, const Job& b) {
-    return cost_[a.run] > cost_[b.run];
-  });
+  std::stable_sort(pending_.begin(), pending_.end(),
+                   [this](const Job& a, const Job& b) { return cost_[a.run] > cost_[b.run]; });
   for (std::size_t k = 0; k < pending_.size(); ++k) pending_[k].index = k;
   status_.resize(pending_.size());
   job_wall_.assign(pending_.size(), 0.0);
@@ -135,8 +134,7 @@ void StudyJobs::work(const StudyRunOptions& options, unsigned cores, bool share_
     const JobOutcome outcome = run_job(
         design_, job->run, job->replicate, [this] { return interrupted(); },
         [this, k](const std::string& phase) { set_phase(k, phase); },
-        share_cores ? std::function<int()>(threads_per_job) : std::function<int()>{},
-        checkpoints);
+        share_cores ? std::function<int()>(threads_per_job) : std::function<int()>{}, checkpoints);
     --jobs_running_;
     finish(k, outcome, 0);
     if (outcome.cancelled) return;
@@ -185,14 +183,13 @@ std::string StudyJobs::time_left(Clock::time_point now, unsigned slots) const {
   return eta;
 }
 
-std::string StudyJobs::progress_text(std::size_t already, std::size_t total,
-                                     unsigned slots) const {
+std::string StudyJobs::progress_text(std::size_t already, std::size_t total, unsigned slots) const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::string running;
   for (std::size_t k = 0; k < status_.size(); ++k) {
     if (is_running(status_[k].phase)) {
-      running += " " + job_name(pending_[k].run, pending_[k].replicate) + "[" +
-                 status_[k].phase + "]";
+      running +=
+          " " + job_name(pending_[k].run, pending_[k].replicate) + "[" + status_[k].phase + "]";
     }
   }
   return "jobs " + std::to_string(already + done_now_.load()) + "/" + std::to_string(total) +
