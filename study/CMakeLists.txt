@@ -17,8 +17,9 @@ add_library(repose_study
   aor/aor_output.cpp
   aor/aor_checkpoint.cpp
   aor/blowup_guard.cpp
-  # doe/: orthogonal arrays
+  # doe/: orthogonal arrays and the assignment of factors to their columns
   doe/orthogonal_array.cpp
+  doe/column_assignment.cpp
   # runner/: design files and the study runner
   runner/design.cpp
   runner/study_runner.cpp

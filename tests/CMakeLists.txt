@@ -21,6 +21,7 @@ add_executable(study_tests
   test_config.cpp
   test_design.cpp
   test_calibration_file.cpp
+  test_column_assignment.cpp
   test_measurements.cpp
   test_noisy_root.cpp
   test_orthogonal_array.cpp
@@ -35,8 +36,15 @@ target_link_libraries(scenario_tests PRIVATE repose_study GTest::gtest_main repo
 target_compile_definitions(scenario_tests PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT 300)
 
+# The layers of the source: engine/ never includes study/, study's sub-folders depend one way
+# (tests/layering.cmake names each include that breaks it).
+add_test(NAME study.layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                                     -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
+set_tests_properties(study.layering PROPERTIES LABELS study)
+
 # The command line end to end: help, a bad configuration refused with exit code 2, the quick test.
-add_test(NAME cli.help COMMAND repose aor --help)
+add_test(NAME cli.help
+         COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose> -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_help.cmake)
 add_test(NAME cli.bad_config_exits_2
          COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_config.cmake)

@@ -112,20 +112,42 @@ TEST(NoisyRoot, RefusesATargetOutsideTheRange) {
   EXPECT_EQ(r.evaluations.size(), 2u);  // only the ends were simulated
 }
 
-TEST(NoisyRoot, NoiseLimitedWhenTheResponseIsFlat) {
-  // A response with no slope near the target, drowned in noise: the ends' means do not differ
-  // significantly once the bracket closes in, and the finder says so instead of iterating.
-  Synthetic s(3);
-  s.b = 1.0;  // 20 .. 21 over the range, sd 2
+TEST(NoisyRoot, NoiseLimitedWhenTheNoiseHidesTheSlope) {
+  // Response 20 + x (20 .. 21 over the range) with replicate noise +-2 alternating, the same at
+  // every x: each end's mean is exact but its 95 % half-width is t(3) sd / 2 = 3.18 * 2.31 / 2
+  // = 3.67, so the ends' means (1 apart) do not differ significantly, |21 - 20| <= hypot(3.67,
+  // 3.67). The target 20.5 lies between them but 0.5 from each, more than the tolerance: the
+  // finder must stop at once, interpolate the secant root 0.5 and evaluate it once more.
+  const NoisyEvaluator flat = [](const std::vector<double>& xs, std::size_t first,
+                                 std::size_t count) {
+    std::vector<std::vector<double>> out;
+    for (double x : xs) {
+      std::vector<double> v;
+      for (std::size_t q = first; q < first + count; ++q) v.push_back(20 + x + (q % 2 ? -2 : 2));
+      out.push_back(v);
+    }
+    return out;
+  };
   NoisyRootOptions o = options();
   o.target = 20.5;
   o.tolerance = 0.01;
   o.max_replicates = 4;
-  const NoisyRootResult r = find_noisy_root(0.0, 1.0, s.evaluator(), o);
-  if (r.status != NoisyRootStatus::out_of_range) {
-    EXPECT_NE(r.status, NoisyRootStatus::converged);
-    EXPECT_LE(r.evaluations.size(), o.max_evaluations);
-  }
+  const NoisyRootResult r = find_noisy_root(0.0, 1.0, flat, o);
+  ASSERT_EQ(r.status, NoisyRootStatus::noise_limited) << r.message;
+  ASSERT_EQ(r.evaluations.size(), 3u);  // the two ends, then the interpolated root
+  EXPECT_EQ(r.evaluations[2].x, 0.5);
+  EXPECT_EQ(r.x, 0.5);
+  ASSERT_TRUE(r.at_answer.has_value());
+  EXPECT_DOUBLE_EQ(r.at_answer->response.mean, 20.5);
+  EXPECT_EQ(r.simulations, 12u);  // four replicates each, never doubled (max_replicates = 4)
+  EXPECT_DOUBLE_EQ(r.slope, 1.0);  // the fitted line through the three exact means
+  EXPECT_EQ(r.bracket_lo, 0.0);
+  EXPECT_EQ(r.bracket_hi, 1.0);
+  EXPECT_EQ(r.message.rfind("noise-limited: the bracket [0, 1] is so narrow that its ends' means "
+                            "do not differ significantly; interpolated to 0.5",
+                            0),
+            0u)
+      << r.message;
 }
 
 TEST(NoisyRoot, DoublesReplicatesWhileUndecided) {

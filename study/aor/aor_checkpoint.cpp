@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/fnv1a.hpp"
+#include "study/common/number_text.hpp"
 
 namespace repose::study {
 
@@ -17,12 +18,6 @@ namespace {
 // Version 2 added the build line.
 constexpr std::string_view kMagic = "repose aor checkpoint ";
 constexpr std::string_view kFirstLine = "repose aor checkpoint 2\n";
-
-std::string exact(double v) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%a", v);  // hexadecimal: every bit of the double
-  return text;
-}
 
 AorPhase phase_named(const std::string& name) {
   for (AorPhase p : {AorPhase::settle, AorPhase::lift, AorPhase::rest}) {
@@ -100,23 +95,23 @@ std::string checkpoint_bytes(const AorCheckpoint& c) {
   line("configuration", c.configuration);
   line("seed", std::to_string(c.seed));
   line("step", std::to_string(c.step));
-  line("time_s", exact(c.time_s));
+  line("time_s", exact_hex_text(c.time_s));
   line("phase", to_string(c.phase));
-  line("phase_start_s", exact(c.phase_start_s));
+  line("phase_start_s", exact_hex_text(c.phase_start_s));
   line("steps_into_check", std::to_string(c.steps_into_check));
   line("energy_test", c.guard.energy_test ? "1" : "0");
-  line("budget_j", exact(c.guard.budget_j));
+  line("budget_j", exact_hex_text(c.guard.budget_j));
   line("settled", c.settled ? "1" : "0");
   line("lifted", c.lifted ? "1" : "0");
-  line("settle_time_s", exact(c.settle_time_s));
-  line("lift_time_s", exact(c.lift_time_s));
+  line("settle_time_s", exact_hex_text(c.settle_time_s));
+  line("lift_time_s", exact_hex_text(c.lift_time_s));
   line("sampled_count", std::to_string(c.sampled.count));
-  line("sampled_number_mean_m", exact(c.sampled.number_mean_m));
-  line("sampled_d10_m", exact(c.sampled.d10_m));
-  line("sampled_d50_m", exact(c.sampled.d50_m));
-  line("sampled_d90_m", exact(c.sampled.d90_m));
+  line("sampled_number_mean_m", exact_hex_text(c.sampled.number_mean_m));
+  line("sampled_d10_m", exact_hex_text(c.sampled.d10_m));
+  line("sampled_d50_m", exact_hex_text(c.sampled.d50_m));
+  line("sampled_d90_m", exact_hex_text(c.sampled.d90_m));
   line("particles_generated", std::to_string(c.particles_generated));
-  line("wall_time_s", exact(c.wall_time_s));
+  line("wall_time_s", exact_hex_text(c.wall_time_s));
   line("world_state_bytes", std::to_string(c.world_state.size()));
   out += c.world_state;
   return out;

@@ -38,6 +38,10 @@ struct AorCheckpoint {
   std::size_t particles_generated = 0;
   double wall_time_s = 0;   // wall time the run had taken when the checkpoint was taken
   std::string world_state;  // engine::World::save_state
+
+  // Field by field (doubles bit for bit, but for -0 == 0): a round trip through the bytes must
+  // give an equal checkpoint, so a field added here and not saved fails the tests.
+  bool operator==(const AorCheckpoint&) const = default;
 };
 
 // Identifies a run's configuration (every key, resolved): a checkpoint resumes only the run of the

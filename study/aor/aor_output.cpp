@@ -7,49 +7,47 @@
 #include <sstream>
 
 #include "study/common/atomic_file.hpp"
+#include "study/common/number_text.hpp"
 
 namespace repose::study {
 
 namespace {
 
-std::string g(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
-}
+// runs.csv, the contour CSV, the heap SVG and the VTK frames keep ten significant digits.
+std::string ten_digits(double v) { return significant_digits_text(v, 10); }
 
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> result_fields(const AorResult& r,
                                                                const TestConfig& config) {
   const HeapMeasurement& h = r.heap;
-  return {{"aor_mean_deg", g(h.aor_mean_deg)},
-          {"aor_left_deg", g(h.left.angle_deg)},
-          {"aor_right_deg", g(h.right.angle_deg)},
-          {"fit_r2", g(std::min(h.left.r2, h.right.r2))},
-          {"fit_r2_left", g(h.left.r2)},
-          {"fit_r2_right", g(h.right.r2)},
-          {"heap_height_m", g(h.heap_height_m)},
-          {"fixed_base_angle_deg", g(h.fixed_base_angle_deg)},
+  return {{"aor_mean_deg", ten_digits(h.aor_mean_deg)},
+          {"aor_left_deg", ten_digits(h.left.angle_deg)},
+          {"aor_right_deg", ten_digits(h.right.angle_deg)},
+          {"fit_r2", ten_digits(std::min(h.left.r2, h.right.r2))},
+          {"fit_r2_left", ten_digits(h.left.r2)},
+          {"fit_r2_right", ten_digits(h.right.r2)},
+          {"heap_height_m", ten_digits(h.heap_height_m)},
+          {"fixed_base_angle_deg", ten_digits(h.fixed_base_angle_deg)},
           {"particles_generated", std::to_string(r.particles_generated)},
           {"particles_retained", std::to_string(r.particles_retained)},
           {"steps", std::to_string(r.steps)},
-          {"simulated_time_s", g(r.simulated_time_s)},
-          {"wall_time_s", g(r.wall_time_s)},
+          {"simulated_time_s", ten_digits(r.simulated_time_s)},
+          {"wall_time_s", ten_digits(r.wall_time_s)},
           {"seed", std::to_string(r.seed)},
-          {"time_step_s", g(r.time_step_s)},
+          {"time_step_s", ten_digits(r.time_step_s)},
           {"mass_model", engine::to_string(config.material.mass_model)},
           {"psd_kind", to_string(config.psd.kind)},
-          {"psd_number_mean_m", g(r.sampled.number_mean_m)},
-          {"psd_d10_m", g(r.sampled.d10_m)},
-          {"psd_d50_m", g(r.sampled.d50_m)},
-          {"psd_d90_m", g(r.sampled.d90_m)},
+          {"psd_number_mean_m", ten_digits(r.sampled.number_mean_m)},
+          {"psd_d10_m", ten_digits(r.sampled.d10_m)},
+          {"psd_d50_m", ten_digits(r.sampled.d50_m)},
+          {"psd_d90_m", ten_digits(r.sampled.d90_m)},
           {"settled", r.settled ? "1" : "0"},
           {"lifted", r.lifted ? "1" : "0"},
           {"at_rest", r.at_rest ? "1" : "0"},
-          {"settle_time_s", g(r.settle_time_s)},
-          {"lift_time_s", g(r.lift_time_s)},
-          {"rest_time_s", g(r.rest_time_s)}};
+          {"settle_time_s", ten_digits(r.settle_time_s)},
+          {"lift_time_s", ten_digits(r.lift_time_s)},
+          {"rest_time_s", ten_digits(r.rest_time_s)}};
 }
 
 std::vector<std::string> result_columns() {
@@ -70,7 +68,7 @@ std::string result_csv(const AorResult& r, const TestConfig& config) {
 std::string profile_csv(const HeapMeasurement& heap) {
   std::string out = "x_m,height_m,occupied\n";
   for (const ContourColumn& c : heap.contour) {
-    out += g(c.x_m) + "," + g(c.height_m) + "," + (c.occupied ? "1" : "0") + "\n";
+    out += ten_digits(c.x_m) + "," + ten_digits(c.height_m) + "," + (c.occupied ? "1" : "0") + "\n";
   }
   return out;
 }
@@ -84,25 +82,25 @@ std::string pile_svg(const AorResult& r, const TestConfig& config) {
   auto X = [&](double x) { return 20 + (x + half) * px_per_m; };
   auto Y = [&](double y) { return height - 60 - y * px_per_m; };
   std::ostringstream s;
-  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << g(width) << "' height='" << g(height)
-    << "' viewBox='0 0 " << g(width) << " " << g(height) << "'>\n"
+  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << ten_digits(width) << "' height='" << ten_digits(height)
+    << "' viewBox='0 0 " << ten_digits(width) << " " << ten_digits(height) << "'>\n"
     << "<rect width='100%' height='100%' fill='white'/>\n"
-    << "<line x1='" << g(X(-half)) << "' y1='" << g(Y(0)) << "' x2='" << g(X(half)) << "' y2='"
-    << g(Y(0)) << "' stroke='black' stroke-width='3'/>\n<g fill='#c9b48a' stroke='#7a6a48' "
+    << "<line x1='" << ten_digits(X(-half)) << "' y1='" << ten_digits(Y(0)) << "' x2='" << ten_digits(X(half)) << "' y2='"
+    << ten_digits(Y(0)) << "' stroke='black' stroke-width='3'/>\n<g fill='#c9b48a' stroke='#7a6a48' "
     << "stroke-width='0.3'>\n";
   for (std::size_t i = 0; i < r.position.size(); ++i) {
     if (r.position[i].y() > top) continue;
-    s << "<circle cx='" << g(X(r.position[i].x())) << "' cy='" << g(Y(r.position[i].y())) << "' r='"
-      << g(r.radius[i] * px_per_m) << "'/>\n";
+    s << "<circle cx='" << ten_digits(X(r.position[i].x())) << "' cy='" << ten_digits(Y(r.position[i].y())) << "' r='"
+      << ten_digits(r.radius[i] * px_per_m) << "'/>\n";
   }
   s << "</g>\n<polyline fill='none' stroke='#1f4fa8' stroke-width='1.5' points='";
-  for (const ContourColumn& c : r.heap.contour) s << g(X(c.x_m)) << "," << g(Y(c.height_m)) << " ";
+  for (const ContourColumn& c : r.heap.contour) s << ten_digits(X(c.x_m)) << "," << ten_digits(Y(c.height_m)) << " ";
   s << "'/>\n";
   for (const FlankFit* f : {&r.heap.left, &r.heap.right}) {
     if (!f->ok) continue;
     const double x0 = f->x_from_m, x1 = f->x_to_m;
-    s << "<line x1='" << g(X(x0)) << "' y1='" << g(Y(f->intercept_m + f->slope * x0)) << "' x2='"
-      << g(X(x1)) << "' y2='" << g(Y(f->intercept_m + f->slope * x1))
+    s << "<line x1='" << ten_digits(X(x0)) << "' y1='" << ten_digits(Y(f->intercept_m + f->slope * x0)) << "' x2='"
+      << ten_digits(X(x1)) << "' y2='" << ten_digits(Y(f->intercept_m + f->slope * x1))
       << "' stroke='#d0312d' stroke-width='2.5'/>\n";
   }
   char text[256];
@@ -113,10 +111,10 @@ std::string pile_svg(const AorResult& r, const TestConfig& config) {
                 r.heap.right.r2, r.heap.heap_height_m * 1e3, r.heap.fixed_base_angle_deg,
                 r.particles_retained);
   s << "<text x='20' y='30' font-family='sans-serif' font-size='14'>" << text << "</text>\n";
-  s << "<text x='20' y='" << g(height - 25) << "' font-family='sans-serif' font-size='13'>"
-    << "plate " << g(config.test.plate_width_m * 1e3) << " mm; contour (blue), flank fits "
-    << "(red) between " << g(config.measure.fit_low * 100) << " % and "
-    << g(config.measure.fit_high * 100) << " % of the heap height</text>\n</svg>\n";
+  s << "<text x='20' y='" << ten_digits(height - 25) << "' font-family='sans-serif' font-size='13'>"
+    << "plate " << ten_digits(config.test.plate_width_m * 1e3) << " mm; contour (blue), flank fits "
+    << "(red) between " << ten_digits(config.measure.fit_low * 100) << " % and "
+    << ten_digits(config.measure.fit_high * 100) << " % of the heap height</text>\n</svg>\n";
   return s.str();
 }
 
@@ -152,7 +150,7 @@ void VtkSeries::write_frame(const engine::World& world) {
     << " NumberOfStrips='0' NumberOfPolys='0'>\n<Points><DataArray type='Float64' "
     << "NumberOfComponents='3' format='ascii'>\n";
   for (std::size_t i = 0; i < p.size(); ++i) {
-    s << g(p.position[i].x()) << " " << g(p.position[i].y()) << " 0\n";
+    s << ten_digits(p.position[i].x()) << " " << ten_digits(p.position[i].y()) << " 0\n";
   }
   // One vertex cell per particle, so that ParaView draws them without a filter.
   s << "</DataArray></Points>\n<Verts><DataArray type='Int64' Name='connectivity' "
@@ -162,11 +160,11 @@ void VtkSeries::write_frame(const engine::World& world) {
   for (std::size_t i = 0; i < p.size(); ++i) s << i + 1 << "\n";
   s << "</DataArray></Verts>\n<PointData Scalars='radius'>\n"
     << "<DataArray type='Float64' Name='radius' format='ascii'>\n";
-  for (std::size_t i = 0; i < p.size(); ++i) s << g(p.radius[i]) << "\n";
+  for (std::size_t i = 0; i < p.size(); ++i) s << ten_digits(p.radius[i]) << "\n";
   s << "</DataArray>\n<DataArray type='Float64' Name='velocity' NumberOfComponents='3' "
     << "format='ascii'>\n";
   for (std::size_t i = 0; i < p.size(); ++i) {
-    s << g(p.velocity[i].x()) << " " << g(p.velocity[i].y()) << " 0\n";
+    s << ten_digits(p.velocity[i].x()) << " " << ten_digits(p.velocity[i].y()) << " 0\n";
   }
   s << "</DataArray>\n<DataArray type='UInt32' Name='id' format='ascii'>\n";
   for (std::size_t i = 0; i < p.size(); ++i) s << p.id[i] << "\n";
@@ -178,7 +176,7 @@ void VtkSeries::write_frame(const engine::World& world) {
   std::ostringstream pvd;
   pvd << "<?xml version='1.0'?>\n<VTKFile type='Collection' version='0.1'>\n<Collection>\n";
   for (const auto& [t, file] : frames_) {
-    pvd << "<DataSet timestep='" << g(t) << "' file='" << file << "'/>\n";
+    pvd << "<DataSet timestep='" << ten_digits(t) << "' file='" << file << "'/>\n";
   }
   pvd << "</Collection>\n</VTKFile>\n";
   write_file_atomically(directory_ + "/series.pvd", pvd.str());

@@ -102,6 +102,13 @@ std::string engine_key(const std::string& field) {
   return field;
 }
 
+// The engine's refusal of a definition, as the error of the configuration key that set the field.
+ConfigError configuration_error(const TestConfig& config, const engine::DefinitionError& e) {
+  std::string message = e.what();
+  message = message.substr(message.find(": ") + 2);
+  return ConfigError(config.where(engine_key(e.field())) + " " + message);
+}
+
 // Steps between two looks at AorOptions::cancelled within a check interval (a fraction of a
 // second on 13,000 disks).
 constexpr std::int64_t kStepsPerCancelPoll = 1024;
@@ -255,9 +262,7 @@ void check_time_step(const TestConfig& config) {
   try {
     engine::checked_time_step(def);
   } catch (const engine::DefinitionError& e) {
-    std::string message = e.what();
-    message = message.substr(message.find(": ") + 2);
-    throw ConfigError(config.where(engine_key(e.field())) + " " + message);
+    throw configuration_error(config, e);
   }
 }
 
@@ -286,95 +291,82 @@ AorCostEstimate estimate_cost(const TestConfig& config) {
   return e;
 }
 
-AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
-  const auto wall_start = Clock::now();
-  check_time_step(config);
-  AorResult result;
-  result.seed = config.solver.seed;
-  const AorCheckpoint* resume = options.resume;
-  const std::string configuration = configuration_fingerprint(config);
-  if (resume && resume->build != build_fingerprint()) {
+namespace {
+
+// A checkpoint continues only the run that wrote it, in the build that wrote it.
+void check_checkpoint_fits(const AorCheckpoint& resume, const std::string& configuration,
+                           unsigned long seed) {
+  if (resume.build != build_fingerprint()) {
     throw CheckpointMismatch("the checkpoint was written by another build of Repose (build " +
-                             resume->build + ", this one is " + std::string(build_fingerprint()) +
+                             resume.build + ", this one is " + std::string(build_fingerprint()) +
                              "), which would not continue it bit for bit");
   }
-  if (resume && resume->configuration != configuration) {
+  if (resume.configuration != configuration) {
     throw CheckpointMismatch("the checkpoint is of another configuration (fingerprint " +
-                             resume->configuration + ", this run's is " + configuration + ")");
+                             resume.configuration + ", this run's is " + configuration + ")");
   }
-  if (resume && resume->seed != result.seed) {
+  if (resume.seed != seed) {
     throw CheckpointMismatch("the checkpoint is of another run (seed " +
-                             std::to_string(resume->seed) + ", this run's is " +
-                             std::to_string(result.seed) + ")");
+                             std::to_string(resume.seed) + ", this run's is " +
+                             std::to_string(seed) + ")");
   }
-  if (options.progress) options.progress({AorPhase::fill, 0, 0, 0, 0});
+}
 
-  const double fill = config.test.fill_height();
-  const std::vector<DepositedDisk> deposit =
-      fill_cylinder(config, result.seed, kDepositOverfill * fill);
-  double d_max = 0;
-  for (const DepositedDisk& d : deposit) d_max = std::max(d_max, 2 * d.radius_m);
-  result.target = target_summary(config.psd);
-
-  // The walls reach over the deposit while it settles (the cylinder's height plays no other part:
-  // the lift ends when the walls' lower ends clear the powder).
-  const double wall_height = std::max(config.test.cylinder_height_m, kDepositOverfill * fill);
-  std::optional<engine::World> maybe_world;
-  const engine::WorldDef def = world_definition(config, deposit, d_max, wall_height);
+// The world's state and what the run had found before the checkpoint's phase.
+void resume_from(const AorCheckpoint& resume, engine::World& world, AorResult& result) {
   try {
-    maybe_world.emplace(def);
+    world.restore_state(resume.world_state);
   } catch (const engine::DefinitionError& e) {
-    std::string message = e.what();
-    message = message.substr(message.find(": ") + 2);
-    throw ConfigError(config.where(engine_key(e.field())) + " " + message);
+    throw CheckpointMismatch(std::string("the checkpoint does not fit this run: ") + e.what());
   }
-  engine::World& world = *maybe_world;
-  result.time_step_s = world.time_step_s();
+  result.settled = resume.settled;
+  result.lifted = resume.lifted;
+  result.settle_time_s = resume.settle_time_s;
+  result.lift_time_s = resume.lift_time_s;
+  result.sampled = resume.sampled;
+  result.particles_generated = resume.particles_generated;
+}
+
+// The run's header: mass model, Bond numbers, time step against its limits, the deposit.
+void log_run_header(std::ostream& log, const TestConfig& config, const AorResult& result,
+                    const engine::WorldDef& def, const engine::World& world,
+                    std::size_t deposited, const AorCheckpoint* resume) {
+  log << "mass model: " << engine::to_string(config.material.mass_model);
+  if (config.material.mass_model == engine::MassModel::disk) {
+    log << " (cylinders of thickness " << config.material.thickness_m << " m)";
+  }
+  log << "\nBond number (van der Waals at contact / weight):";
+  for (const BondNumber& b : result.bond_numbers) {
+    log << "  d = " << b.diameter_m * 1e6 << " um: " << b.bond << ";";
+  }
+  const engine::ContactDuration t_c = engine::shortest_contact_duration(def);
+  log << "\ntime step " << world.time_step_s() << " s (stability limit "
+      << world.stability_limit_s() << " s; the shortest contact, " << t_c.duration_s
+      << " s, takes " << t_c.duration_s / world.time_step_s() << " steps); " << deposited
+      << " disks deposited\n";
   if (resume) {
-    try {
-      world.restore_state(resume->world_state);
-    } catch (const engine::DefinitionError& e) {
-      throw CheckpointMismatch(std::string("the checkpoint does not fit this run: ") + e.what());
-    }
-    result.settled = resume->settled;
-    result.lifted = resume->lifted;
-    result.settle_time_s = resume->settle_time_s;
-    result.lift_time_s = resume->lift_time_s;
-    result.sampled = resume->sampled;
-    result.particles_generated = resume->particles_generated;
-  } else if (options.frame) {
-    options.frame(world);  // the filled cylinder, step 0
+    log << "resumed from a checkpoint in the " << to_string(resume->phase)
+        << " phase at t = " << world.time_s() << " s (step " << world.step_count() << ", "
+        << resume->wall_time_s << " s of wall time before)\n";
   }
+}
 
-  // The run's header: mass model and Bond numbers (at the PSD's ends and its target D50).
-  for (double d : {config.psd.min_m, result.target.d50_m, config.psd.max_m}) {
-    result.bond_numbers.push_back({d, bond_number(config.material, config.solver.gravity_m_s2, d)});
-  }
-  if (options.log) {
-    std::ostream& log = *options.log;
-    log << "mass model: " << engine::to_string(config.material.mass_model);
-    if (config.material.mass_model == engine::MassModel::disk) {
-      log << " (cylinders of thickness " << config.material.thickness_m << " m)";
-    }
-    log << "\nBond number (van der Waals at contact / weight):";
-    for (const BondNumber& b : result.bond_numbers) {
-      log << "  d = " << b.diameter_m * 1e6 << " um: " << b.bond << ";";
-    }
-    const engine::ContactDuration t_c = engine::shortest_contact_duration(def);
-    log << "\ntime step " << world.time_step_s() << " s (stability limit "
-        << world.stability_limit_s() << " s; the shortest contact, " << t_c.duration_s
-        << " s, takes " << t_c.duration_s / world.time_step_s() << " steps); " << deposit.size()
-        << " disks deposited\n";
-    if (resume) {
-      log << "resumed from a checkpoint in the " << to_string(resume->phase)
-          << " phase at t = " << world.time_s() << " s (step " << world.step_count() << ", "
-          << resume->wall_time_s << " s of wall time before)\n";
-    }
-  }
+// The settled fill's size distribution against the target's.
+void log_fill(std::ostream& log, const TestConfig& config, double fill, const AorResult& result) {
+  log << "PSD " << to_string(config.psd.kind) << " (" << to_string(config.psd.effective_basis())
+      << " basis) " << config.psd.min_m * 1e6 << "-" << config.psd.max_m * 1e6 << " um, filled to "
+      << fill * 1e3 << " mm: " << result.sampled.count << " particles, number mean "
+      << result.sampled.number_mean_m * 1e6 << " um (target " << result.target.number_mean_m * 1e6
+      << "), D10/D50/D90 by volume " << result.sampled.d10_m * 1e6 << "/"
+      << result.sampled.d50_m * 1e6 << "/" << result.sampled.d90_m * 1e6 << " um (target "
+      << result.target.d10_m * 1e6 << "/" << result.target.d50_m * 1e6 << "/"
+      << result.target.d90_m * 1e6 << ")\n";
+}
 
-  // Blow-up limits: solver.blowup_speed, or 10 x the free-fall speed from the walls' top (at
-  // least 1 m/s and 10 x the lift speed); the domain is generous, a particle outside it has
-  // been thrown out.
+// Blow-up limits: solver.blowup_speed, or 10 x the free-fall speed from the walls' top (at least
+// 1 m/s and 10 x the lift speed); the domain is generous, a particle outside it has been thrown
+// out.
+BlowUpLimits blowup_limits(const TestConfig& config, double wall_height, double d_max) {
   const double g = config.solver.gravity_m_s2;
   BlowUpLimits limits;
   limits.max_speed_m_s =
@@ -385,78 +377,56 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   limits.max_height_m = 3 * wall_height + config.test.plate_width_m;
   limits.floor_height_m = -d_max;
   limits.gravity_m_s2 = g;
-  PhaseRunner runner(world, config, options, limits, result, configuration,
-                     resume ? resume->wall_time_s : 0.0, wall_start);
-  const double rest_speed = config.solver.rest_speed_m_s;
-  auto at_rest = [&world, rest_speed] { return world.observe().max_speed_m_s < rest_speed; };
-  auto unknown = [] { return std::numeric_limits<double>::infinity(); };
-  const AorPhase first = resume ? resume->phase : AorPhase::settle;
-  if (first == AorPhase::settle) {
-    result.settled =
-        runner.run(AorPhase::settle, config.solver.settle_time_limit_s, at_rest, unknown);
-    result.settle_time_s = world.time_s();
-    // Trim the settled fill to its height.
-    {
-      const engine::Particles& p = world.particles();
-      double top = 0;
-      for (std::size_t i = 0; i < p.size(); ++i)
-        top = std::max(top, p.position[i].y() + p.radius[i]);
-      if (top < fill) {
-        throw std::runtime_error("the settled deposit reaches only " + std::to_string(top * 1e3) +
-                                 " mm, below the fill height of " + std::to_string(fill * 1e3) +
-                                 " mm");
-      }
-      world.remove_particles(
-          [&p, fill](std::size_t i) { return p.position[i].y() + p.radius[i] > fill; });
-    }
-    std::vector<double> diameters;
-    for (double r : world.particles().radius) diameters.push_back(2 * r);
-    result.sampled = summarize(diameters);
-    result.particles_generated = diameters.size();
-  }
-  if (options.log) {
-    *options.log << "PSD " << to_string(config.psd.kind) << " ("
-                 << to_string(config.psd.effective_basis()) << " basis) " << config.psd.min_m * 1e6
-                 << "-" << config.psd.max_m * 1e6 << " um, filled to " << fill * 1e3
-                 << " mm: " << result.sampled.count << " particles, number mean "
-                 << result.sampled.number_mean_m * 1e6 << " um (target "
-                 << result.target.number_mean_m * 1e6 << "), D10/D50/D90 by volume "
-                 << result.sampled.d10_m * 1e6 << "/" << result.sampled.d50_m * 1e6 << "/"
-                 << result.sampled.d90_m * 1e6 << " um (target " << result.target.d10_m * 1e6 << "/"
-                 << result.target.d50_m * 1e6 << "/" << result.target.d90_m * 1e6 << ")\n";
-  }
+  return limits;
+}
 
-  // Lift both cylinder walls (walls 1 and 2).
-  if (first != AorPhase::rest) {
-    const double speed = config.test.lift_speed_m_s;
-    world.set_wall_velocity(1, engine::Vec(0, speed));
-    world.set_wall_velocity(2, engine::Vec(0, speed));
-    auto powder_top = [&world] {
-      double top = 0;
-      const auto& p = world.particles();
-      for (std::size_t i = 0; i < p.size(); ++i)
-        top = std::max(top, p.position[i].y() + p.radius[i]);
-      return top;
-    };
-    auto clearance_left = [&] { return powder_top() + d_max - world.walls()[1].a.y(); };
-    const double lift_limit = config.solver.lift_time_limit_s > 0
-                                  ? config.solver.lift_time_limit_s
-                                  : 2 * config.test.cylinder_height_m / speed;
-    result.lifted = runner.run(
-        AorPhase::lift, lift_limit, [&] { return clearance_left() < 0; },
-        [&] { return std::max(0.0, clearance_left()) / speed; });
-    world.set_wall_velocity(1, engine::Vec(0, 0));
-    world.set_wall_velocity(2, engine::Vec(0, 0));
-    result.lift_time_s = world.time_s() - result.settle_time_s;
-  }
+// Height (m) of the highest disk's top.
+double powder_top_m(const engine::Particles& p) {
+  double top = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].y() + p.radius[i]);
+  return top;
+}
 
-  result.at_rest = runner.run(AorPhase::rest, config.solver.rest_time_limit_s, at_rest, unknown);
-  result.rest_time_s = world.time_s() - result.settle_time_s - result.lift_time_s;
-
-  if (options.progress) {
-    options.progress({AorPhase::measure, world.time_s(), world.particle_count(), 0, 0});
+// Trims the settled fill to its height, and records the size distribution of what remains.
+void trim_to_fill_height(engine::World& world, double fill, AorResult& result) {
+  const engine::Particles& p = world.particles();
+  const double top = powder_top_m(p);
+  if (top < fill) {
+    throw std::runtime_error("the settled deposit reaches only " + std::to_string(top * 1e3) +
+                             " mm, below the fill height of " + std::to_string(fill * 1e3) +
+                             " mm");
   }
-  if (options.frame) options.frame(world);  // the final heap
+  world.remove_particles(
+      [&p, fill](std::size_t i) { return p.position[i].y() + p.radius[i] > fill; });
+  std::vector<double> diameters;
+  for (double r : world.particles().radius) diameters.push_back(2 * r);
+  result.sampled = summarize(diameters);
+  result.particles_generated = diameters.size();
+}
+
+// Lifts both cylinder walls (walls 1 and 2) at test.lift_speed until their lower ends clear the
+// powder by a largest diameter; then stops them.
+void lift_cylinder(PhaseRunner& runner, engine::World& world, const TestConfig& config,
+                   double d_max, AorResult& result) {
+  const double speed = config.test.lift_speed_m_s;
+  world.set_wall_velocity(1, engine::Vec(0, speed));
+  world.set_wall_velocity(2, engine::Vec(0, speed));
+  auto clearance_left = [&] {
+    return powder_top_m(world.particles()) + d_max - world.walls()[1].a.y();
+  };
+  const double lift_limit = config.solver.lift_time_limit_s > 0
+                                ? config.solver.lift_time_limit_s
+                                : 2 * config.test.cylinder_height_m / speed;
+  result.lifted = runner.run(
+      AorPhase::lift, lift_limit, [&] { return clearance_left() < 0; },
+      [&] { return std::max(0.0, clearance_left()) / speed; });
+  world.set_wall_velocity(1, engine::Vec(0, 0));
+  world.set_wall_velocity(2, engine::Vec(0, 0));
+  result.lift_time_s = world.time_s() - result.settle_time_s;
+}
+
+// The heap at rest: its angle, and the particles and counters of the run.
+void measure_final_heap(const engine::World& world, const TestConfig& config, AorResult& result) {
   const auto& p = world.particles();
   result.position = p.position;
   result.radius = p.radius;
@@ -466,6 +436,74 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   result.particles_retained = p.size();
   result.steps = world.step_count();
   result.simulated_time_s = world.time_s();
+}
+
+}  // namespace
+
+AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
+  const auto wall_start = Clock::now();
+  check_time_step(config);
+  AorResult result;
+  result.seed = config.solver.seed;
+  const AorCheckpoint* resume = options.resume;
+  const std::string configuration = configuration_fingerprint(config);
+  if (resume) check_checkpoint_fits(*resume, configuration, result.seed);
+  if (options.progress) options.progress({AorPhase::fill, 0, 0, 0, 0});
+
+  // Fill: the deposit, and the world of the plate, the cylinder and the deposit.
+  const double fill = config.test.fill_height();
+  const std::vector<DepositedDisk> deposit =
+      fill_cylinder(config, result.seed, kDepositOverfill * fill);
+  double d_max = 0;
+  for (const DepositedDisk& d : deposit) d_max = std::max(d_max, 2 * d.radius_m);
+  result.target = target_summary(config.psd);
+  // The walls reach over the deposit while it settles (the cylinder's height plays no other part:
+  // the lift ends when the walls' lower ends clear the powder).
+  const double wall_height = std::max(config.test.cylinder_height_m, kDepositOverfill * fill);
+  std::optional<engine::World> maybe_world;
+  const engine::WorldDef def = world_definition(config, deposit, d_max, wall_height);
+  try {
+    maybe_world.emplace(def);
+  } catch (const engine::DefinitionError& e) {
+    throw configuration_error(config, e);
+  }
+  engine::World& world = *maybe_world;
+  result.time_step_s = world.time_step_s();
+  if (resume) {
+    resume_from(*resume, world, result);
+  } else if (options.frame) {
+    options.frame(world);  // the filled cylinder, step 0
+  }
+  // Bond numbers at the PSD's ends and its target D50.
+  for (double d : {config.psd.min_m, result.target.d50_m, config.psd.max_m}) {
+    result.bond_numbers.push_back({d, bond_number(config.material, config.solver.gravity_m_s2, d)});
+  }
+  if (options.log) log_run_header(*options.log, config, result, def, world, deposit.size(), resume);
+
+  // Settle, lift, rest.
+  PhaseRunner runner(world, config, options, blowup_limits(config, wall_height, d_max), result,
+                     configuration, resume ? resume->wall_time_s : 0.0, wall_start);
+  const double rest_speed = config.solver.rest_speed_m_s;
+  auto at_rest = [&world, rest_speed] { return world.observe().max_speed_m_s < rest_speed; };
+  auto unknown = [] { return std::numeric_limits<double>::infinity(); };
+  const AorPhase first = resume ? resume->phase : AorPhase::settle;
+  if (first == AorPhase::settle) {
+    result.settled =
+        runner.run(AorPhase::settle, config.solver.settle_time_limit_s, at_rest, unknown);
+    result.settle_time_s = world.time_s();
+    trim_to_fill_height(world, fill, result);
+  }
+  if (options.log) log_fill(*options.log, config, fill, result);
+  if (first != AorPhase::rest) lift_cylinder(runner, world, config, d_max, result);
+  result.at_rest = runner.run(AorPhase::rest, config.solver.rest_time_limit_s, at_rest, unknown);
+  result.rest_time_s = world.time_s() - result.settle_time_s - result.lift_time_s;
+
+  // Measure.
+  if (options.progress) {
+    options.progress({AorPhase::measure, world.time_s(), world.particle_count(), 0, 0});
+  }
+  if (options.frame) options.frame(world);  // the final heap
+  measure_final_heap(world, config, result);
   result.wall_time_s = (resume ? resume->wall_time_s : 0.0) +
                        std::chrono::duration<double>(Clock::now() - wall_start).count();
   return result;

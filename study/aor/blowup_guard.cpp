@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "study/common/number_text.hpp"
+
 namespace repose::study {
 
 namespace {
@@ -12,12 +14,6 @@ std::string where(const engine::World& world, const char* phase) {
   std::snprintf(text, sizeof text,
                 "numerical blow-up in the %s phase at step %lld (t = %.6g s): ", phase,
                 static_cast<long long>(world.step_count()), world.time_s());
-  return text;
-}
-
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", v);
   return text;
 }
 
@@ -54,23 +50,23 @@ void BlowUpGuard::check(const engine::World& world) const {
     }
     if (v.squaredNorm() > max_speed_sq) {
       throw SimulationBlowUp(
-          where(world, phase_) + particle + " moves at " + number(v.norm()) +
-              " m/s, above solver.blowup_speed = " + number(limits_.max_speed_m_s) + " m/s",
+          where(world, phase_) + particle + " moves at " + significant_digits_text(v.norm(), 4) +
+              " m/s, above solver.blowup_speed = " + significant_digits_text(limits_.max_speed_m_s, 4) + " m/s",
           world.step_count());
     }
     if (std::abs(x.x()) > limits_.half_width_m || x.y() > limits_.max_height_m) {
       throw SimulationBlowUp(where(world, phase_) + particle + " left the test's domain (at x = " +
-                                 number(x.x()) + " m, y = " + number(x.y()) + " m)",
+                                 significant_digits_text(x.x(), 4) + " m, y = " + significant_digits_text(x.y(), 4) + " m)",
                              world.step_count());
     }
   }
   if (energy_test_) {
     const engine::Observables o = world.observe();
     if (o.kinetic_j() > 2 * budget_j_) {
-      throw SimulationBlowUp(where(world, phase_) + "the kinetic energy " + number(o.kinetic_j()) +
+      throw SimulationBlowUp(where(world, phase_) + "the kinetic energy " + significant_digits_text(o.kinetic_j(), 4) +
                                  " J exceeds twice the energy available at the start of the "
                                  "phase (" +
-                                 number(budget_j_) + " J) with no wall moving",
+                                 significant_digits_text(budget_j_, 4) + " J) with no wall moving",
                              world.step_count());
     }
   }

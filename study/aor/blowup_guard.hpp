@@ -44,6 +44,7 @@ class BlowUpGuard {
   struct PhaseState {
     bool energy_test = false;
     double budget_j = 0;  // J: the energy available when the phase started
+    bool operator==(const PhaseState&) const = default;
   };
   PhaseState phase_state() const { return {energy_test_, budget_j_}; }
   void resume_phase(const char* phase, const PhaseState& state) {

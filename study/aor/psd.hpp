@@ -49,6 +49,7 @@ struct PsdSummary {
   std::size_t count = 0;
   double number_mean_m = 0;
   double d10_m = 0, d50_m = 0, d90_m = 0;  // by volume (d^3)
+  bool operator==(const PsdSummary&) const = default;
 };
 
 // Summary of a sample of diameters.

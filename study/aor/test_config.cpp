@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "study/common/nearest_name.hpp"
+#include "study/common/number_text.hpp"
 #include "study/common/toml_file.hpp"
 
 namespace repose::study {
@@ -25,14 +26,9 @@ struct KeySpec {
   Getter get;
 };
 
-std::string number_text(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v;
-  std::string s = out.str();
-  if (s.find_first_of(".e") == std::string::npos) s += ".0";
-  return s;
-}
+// A configuration value as TOML float text, to six significant digits (`repose keys`, the
+// configuration echo). Values are finite (number() refuses the others).
+std::string six_digit_toml_float(double v) { return as_toml_float(significant_digits_text(v, 6)); }
 
 double as_number(const toml::node& node) {
   if (auto v = node.value<double>()) return *v;  // integers convert too
@@ -54,7 +50,7 @@ KeySpec number(std::string key, std::string unit, std::string doc,
           },
           [field](const TestConfig& c) {
             TestConfig copy = c;
-            return number_text(field(copy));
+            return six_digit_toml_float(field(copy));
           }};
 }
 
@@ -173,8 +169,8 @@ const std::vector<KeySpec>& key_table() {
        [](const TestConfig& c) {
          std::string out = "[";
          for (std::size_t i = 0; i < c.psd.table_diameter_m.size(); ++i) {
-           out += (i ? ", [" : "[") + number_text(c.psd.table_diameter_m[i]) + ", " +
-                  number_text(c.psd.table_cumulative_percent[i]) + "]";
+           out += (i ? ", [" : "[") + six_digit_toml_float(c.psd.table_diameter_m[i]) + ", " +
+                  six_digit_toml_float(c.psd.table_cumulative_percent[i]) + "]";
          }
          return out + "]";
        }},
@@ -354,7 +350,7 @@ void validate(const TestConfig& c) {
   non_negative("test.fill_height", c.test.fill_height_m);
   if (c.test.plate_width_m < c.test.cylinder_diameter_m) {
     fail("test.plate_width", "must be at least the cylinder diameter (" +
-                                 number_text(c.test.cylinder_diameter_m) + " m)");
+                                 six_digit_toml_float(c.test.cylinder_diameter_m) + " m)");
   }
   if (c.test.fill_height() > c.test.cylinder_height_m) {
     fail("test.fill_height", "must not exceed the cylinder height");

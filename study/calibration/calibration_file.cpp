@@ -11,10 +11,6 @@
 
 namespace repose::study {
 
-std::string value_text(double value) {
-  return toml_float_text(value);
-}
-
 namespace {
 
 double number(const toml::node& node, const std::string& where, const std::string& key) {
@@ -217,8 +213,8 @@ CalibrationDef load_calibration(const std::string& path) {
     if (!have_min || !have_max)
       throw ConfigError(at + ": parameter " + p.name + " needs min and max");
     if (!(p.min < p.max)) {
-      throw ConfigError(at + ": parameter " + p.name + ": min " + value_text(p.min) +
-                        " must be below max " + value_text(p.max));
+      throw ConfigError(at + ": parameter " + p.name + ": min " + toml_float_text(p.min) +
+                        " must be below max " + toml_float_text(p.max));
     }
     if (!have_sweep) {
       for (int i = 0; i < 5; ++i) p.sweep.push_back(p.min + (p.max - p.min) * i / 4.0);
@@ -227,7 +223,7 @@ CalibrationDef load_calibration(const std::string& path) {
       const std::string where = sweep_node ? line_of(path, *sweep_node) : at;
       if (p.sweep[i] < p.min || p.sweep[i] > p.max) {
         throw ConfigError(where + ": parameter " + p.name + ": sweep value " +
-                          value_text(p.sweep[i]) + " is outside [min, max]");
+                          toml_float_text(p.sweep[i]) + " is outside [min, max]");
       }
       if (i > 0 && !(p.sweep[i] > p.sweep[i - 1])) {
         throw ConfigError(where + ": parameter " + p.name +
@@ -241,11 +237,11 @@ CalibrationDef load_calibration(const std::string& path) {
     for (double v : {p.min, p.max}) {
       TestConfig probe = c.base;
       for (const std::string& k : p.keys)
-        apply_key(probe, k, value_text(v), at + ": parameter " + p.name);
+        apply_key(probe, k, toml_float_text(v), at + ": parameter " + p.name);
       try {
         validate(probe);
       } catch (const ConfigError& e) {
-        throw ConfigError(at + ": parameter " + p.name + " = " + value_text(v) +
+        throw ConfigError(at + ": parameter " + p.name + " = " + toml_float_text(v) +
                           " gives an invalid configuration: " + e.what());
       }
     }

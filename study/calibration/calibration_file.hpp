@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "study/common/number_text.hpp"
 #include "study/stats/measurements.hpp"
 #include "study/aor/test_config.hpp"
 
@@ -60,7 +61,8 @@ struct CalibrationDef {
 // Throws ConfigError naming file, line and key.
 CalibrationDef load_calibration(const std::string& path);
 
-// The TOML text of a parameter value ("0.45").
-std::string value_text(double value);
+// The TOML text of a parameter value ("0.45"): toml_float_text (common/number_text.hpp). Kept
+// for calibration.cpp and cli/main.cpp until they call toml_float_text themselves.
+inline std::string value_text(double value) { return toml_float_text(value); }
 
 }  // namespace repose::study

@@ -7,28 +7,23 @@
 
 #include "study/common/atomic_file.hpp"
 #include "study/common/csv.hpp"
+#include "study/common/number_text.hpp"
 
 namespace repose::study {
 
 namespace {
-
-std::string g(double v, int digits = 4) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
-}
 
 std::string unit_of(const std::string& response) {
   return response.size() > 4 && response.substr(response.size() - 4) == "_deg" ? " (deg)" : "";
 }
 
 std::string target_sentence(const CalibrationDef& c) {
-  std::string s = "Target: " + c.response + " = " + g(c.target.mean);
+  std::string s = "Target: " + c.response + " = " + significant_digits_text(c.target.mean, 4);
   if (!c.measurements.empty()) {
-    s += " (mean of " + std::to_string(c.target.n) + " measurements, sd " + g(c.target.sd, 3) +
-         ", 95 % interval of the mean +- " + g(c.target.half_width, 3) + ")";
+    s += " (mean of " + std::to_string(c.target.n) + " measurements, sd " + significant_digits_text(c.target.sd, 3) +
+         ", 95 % interval of the mean +- " + significant_digits_text(c.target.half_width, 3) + ")";
   } else if (c.target.sd > 0) {
-    s += " (sd " + g(c.target.sd, 3) + ", n = " + std::to_string(c.target.n) + ")";
+    s += " (sd " + significant_digits_text(c.target.sd, 3) + ", n = " + std::to_string(c.target.n) + ")";
   }
   return s + ".\n";
 }
@@ -107,8 +102,8 @@ std::string plot_svg(const std::string& title, const std::string& subtitle,
     for (int t = 0; t <= 4; ++t) {
       const double v = lo + (hi - lo) * t / 4, xv = xlo + (xhi - xlo) * t / 4;
       s << "<text x='" << x0 - 6 << "' y='" << Y(v) + 4 << "' font-size='11' text-anchor='end'>"
-        << g(v) << "</text>\n<text x='" << X(xv) << "' y='" << top + ph + 16
-        << "' font-size='11' text-anchor='middle'>" << g(xv) << "</text>\n";
+        << significant_digits_text(v, 4) << "</text>\n<text x='" << X(xv) << "' y='" << top + ph + 16
+        << "' font-size='11' text-anchor='middle'>" << significant_digits_text(xv, 4) << "</text>\n";
     }
     for (std::size_t j = 0; j < p.series.size(); ++j) {
       const Series& se = p.series[j];
@@ -150,8 +145,8 @@ std::string plot_svg(const std::string& title, const std::string& subtitle,
 }
 
 std::string stats_row(const SampleStats& r) {
-  return g(r.mean) + " | " + g(r.sd, 3) + " | " + std::to_string(r.n) + " | +- " +
-         g(r.half_width, 3);
+  return significant_digits_text(r.mean, 4) + " | " + significant_digits_text(r.sd, 3) + " | " + std::to_string(r.n) + " | +- " +
+         significant_digits_text(r.half_width, 3);
 }
 
 std::string paper_comparison(const CalibrationDef& c, std::size_t simulations, bool automatic) {
@@ -169,7 +164,7 @@ std::string calibrated_toml(const CalibrationDef& c, const std::vector<double>& 
   TestConfig config = c.base;
   for (std::size_t i = 0; i < c.parameters.size(); ++i) {
     for (const std::string& key : c.parameters[i].keys)
-      apply_key(config, key, value_text(values[i]), c.path + ": calibrated");
+      apply_key(config, key, toml_float_text(values[i]), c.path + ": calibrated");
   }
   return to_toml(config, heading);
 }
@@ -181,10 +176,10 @@ bool write_sweep_report(const CalibrationDef& c, SweepOutcome& o) {
   for (const CalibrationParameter& p : c.parameters) csv += csv_field(p.name) + ",";
   csv += "swept,n,mean,sd,se,half_width_95,failed\n";
   for (const CalibrationPoint& p : o.points) {
-    for (double v : p.values) csv += value_text(v) + ",";
+    for (double v : p.values) csv += toml_float_text(v) + ",";
     csv += (p.swept ? c.parameters[*p.swept].name : std::string("grid")) + "," +
-           std::to_string(p.response.n) + "," + g(p.response.mean, 10) + "," +
-           g(p.response.sd, 10) + "," + g(p.response.se, 10) + "," + g(p.response.half_width, 10) +
+           std::to_string(p.response.n) + "," + significant_digits_text(p.response.mean, 10) + "," +
+           significant_digits_text(p.response.sd, 10) + "," + significant_digits_text(p.response.se, 10) + "," + significant_digits_text(p.response.half_width, 10) +
            "," + std::to_string(p.failed) + "\n";
   }
   write_file_atomically(dir + "/sweep.csv", csv);
@@ -204,7 +199,7 @@ bool write_sweep_report(const CalibrationDef& c, SweepOutcome& o) {
     md += "|";
     for (std::size_t i = 0; i < p.values.size(); ++i) {
       const bool base_value = p.swept && *p.swept != i;
-      md += " " + value_text(p.values[i]) + (base_value ? " (base)" : "") + " |";
+      md += " " + toml_float_text(p.values[i]) + (base_value ? " (base)" : "") + " |";
     }
     md += " " + stats_row(p.response) + " |\n";
   }
@@ -227,17 +222,17 @@ bool write_sweep_report(const CalibrationDef& c, SweepOutcome& o) {
         }
       }
       if (xs.empty()) {
-        conclusion += "- " + name + ": the target " + g(c.target.mean) +
-                      " is not reached within the sweep (means from " + g(lo) + " to " + g(hi) +
+        conclusion += "- " + name + ": the target " + significant_digits_text(c.target.mean, 4) +
+                      " is not reached within the sweep (means from " + significant_digits_text(lo, 4) + " to " + significant_digits_text(hi, 4) +
                       "); widen the range.\n";
       } else if (xs.size() > 1) {
         conclusion += "- " + name + ": the mean crosses the target " + std::to_string(xs.size()) +
                       " times (at";
-        for (const Crossing* x : xs) conclusion += " " + g(x->x);
+        for (const Crossing* x : xs) conclusion += " " + significant_digits_text(x->x, 4);
         conclusion += "): not monotonic within the noise; narrow the range or add replicates.\n";
       } else {
         conclusion +=
-            "- " + name + " = " + g(xs[0]->x) + " +- " + g(xs[0]->x_se, 2) +
+            "- " + name + " = " + significant_digits_text(xs[0]->x, 4) + " +- " + significant_digits_text(xs[0]->x_se, 2) +
             " (standard uncertainty from the two neighbouring means and the target's "
             "standard error), interpolated linearly at the target" +
             (c.parameters.size() > 1 ? ", with the other parameters at their base values" : "") +
@@ -274,11 +269,11 @@ bool write_sweep_report(const CalibrationDef& c, SweepOutcome& o) {
     for (const Crossing& x : o.crossings) {
       conclusion += "|";
       for (double v : x.values) {
-        conclusion += " " + g(v) + " |";
-        iso += value_text(v) + ",";
+        conclusion += " " + significant_digits_text(v, 4) + " |";
+        iso += toml_float_text(v) + ",";
       }
-      conclusion += " " + g(x.x_se, 2) + " |\n";
-      iso += g(x.x_se, 6) + "\n";
+      conclusion += " " + significant_digits_text(x.x_se, 2) + " |\n";
+      iso += significant_digits_text(x.x_se, 6) + "\n";
     }
     if (o.crossings.empty()) conclusion += "\nNo combination of the grid reaches the target.\n";
     write_file_atomically(dir + "/iso_aor.csv", iso);
@@ -318,7 +313,7 @@ bool write_sweep_report(const CalibrationDef& c, SweepOutcome& o) {
       Series s;
       for (std::size_t i = 0; i < last; ++i)
         s.label +=
-            (i ? ", " : "") + c.parameters[i].name + " = " + value_text(o.points[k].values[i]);
+            (i ? ", " : "") + c.parameters[i].name + " = " + toml_float_text(o.points[k].values[i]);
       for (std::size_t j = 0; j < n; ++j) {
         s.x.push_back(o.points[k + j].values[last]);
         s.y.push_back(o.points[k + j].response.mean);
@@ -340,10 +335,10 @@ bool write_sweep_report(const CalibrationDef& c, SweepOutcome& o) {
                   "# Calibrated by repose calibrate %s --sweep: %s = %s +- %.2g (standard "
                   "uncertainty),\n# interpolated at the target %s = %.4g. Use it as a design's "
                   "base.\n",
-                  c.path.c_str(), c.parameters[0].name.c_str(), value_text(calibrated[0]).c_str(),
+                  c.path.c_str(), c.parameters[0].name.c_str(), toml_float_text(calibrated[0]).c_str(),
                   o.crossings[0].x_se, c.response.c_str(), c.target.mean);
     write_file_atomically(dir + "/calibrated.toml", calibrated_toml(c, calibrated, heading));
-    md += "\nWrote calibrated.toml (" + c.parameters[0].name + " = " + value_text(calibrated[0]) +
+    md += "\nWrote calibrated.toml (" + c.parameters[0].name + " = " + toml_float_text(calibrated[0]) +
           ").\n";
   }
   write_file_atomically(dir + "/calibration.md", md);
@@ -357,9 +352,9 @@ bool write_auto_report(const CalibrationDef& c, const AutoOutcome& o) {
   std::string csv = "evaluation," + csv_field(p.name) + ",n,mean,sd,se,half_width_95\n";
   for (std::size_t i = 0; i < r.evaluations.size(); ++i) {
     const NoisyEvaluation& e = r.evaluations[i];
-    csv += std::to_string(i + 1) + "," + value_text(e.x) + "," + std::to_string(e.response.n) +
-           "," + g(e.response.mean, 10) + "," + g(e.response.sd, 10) + "," + g(e.response.se, 10) +
-           "," + g(e.response.half_width, 10) + "\n";
+    csv += std::to_string(i + 1) + "," + toml_float_text(e.x) + "," + std::to_string(e.response.n) +
+           "," + significant_digits_text(e.response.mean, 10) + "," + significant_digits_text(e.response.sd, 10) + "," + significant_digits_text(e.response.se, 10) +
+           "," + significant_digits_text(e.response.half_width, 10) + "\n";
   }
   write_file_atomically(dir + "/evaluations.csv", csv);
 
@@ -367,7 +362,7 @@ bool write_auto_report(const CalibrationDef& c, const AutoOutcome& o) {
                    "Parameter: " + p.name + " (";
   for (std::size_t i = 0; i < p.keys.size(); ++i)
     md += (i ? ", " : "") + std::string("`") + p.keys[i] + "`";
-  md += ") in [" + value_text(p.min) + ", " + value_text(p.max) + "]. Base configuration: `" +
+  md += ") in [" + toml_float_text(p.min) + ", " + toml_float_text(p.max) + "]. Base configuration: `" +
         c.base_path + "`. " + std::to_string(c.replicates) +
         " replicates per value with common seeds (study seed " + std::to_string(c.seed) +
         ").\n\nMethod: safeguarded false position on replicate means (study/noisy_root.hpp). "
@@ -375,12 +370,12 @@ bool write_auto_report(const CalibrationDef& c, const AutoOutcome& o) {
         std::to_string(c.replicates) + " replicates, doubled (up to " +
         std::to_string(c.max_replicates) +
         ") while the target lies inside its 95 % interval; converged when a mean is within " +
-        g(c.tolerance, 3) +
+        significant_digits_text(c.tolerance, 3) +
         " of the target; noise-limited when the bracket's ends no longer differ "
         "significantly (paired by seed).\n\n| evaluation | " +
         p.name + " | mean | sd | n | 95 % CI |\n|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < r.evaluations.size(); ++i) {
-    md += "| " + std::to_string(i + 1) + " | " + value_text(r.evaluations[i].x) + " | " +
+    md += "| " + std::to_string(i + 1) + " | " + toml_float_text(r.evaluations[i].x) + " | " +
           stats_row(r.evaluations[i].response) + " |\n";
   }
   md += "\n## Result\n\n";
@@ -391,10 +386,10 @@ bool write_auto_report(const CalibrationDef& c, const AutoOutcome& o) {
                   "**%s = %s +- %.2g** (standard uncertainty; %s). Simulated %s there: %.4g, 95 "
                   "%% interval +- %.3g (n = %zu), against the target %.4g. Final bracket [%s, "
                   "%s]; slope fitted through the evaluations %.4g per unit %s.\n\n%s.\n\n",
-                  p.name.c_str(), value_text(r.x).c_str(), r.x_se, to_string(r.status),
+                  p.name.c_str(), toml_float_text(r.x).c_str(), r.x_se, to_string(r.status),
                   c.response.c_str(), r.at_answer->response.mean, r.at_answer->response.half_width,
-                  r.at_answer->response.n, c.target.mean, value_text(r.bracket_lo).c_str(),
-                  value_text(r.bracket_hi).c_str(), r.slope, p.name.c_str(), r.message.c_str());
+                  r.at_answer->response.n, c.target.mean, toml_float_text(r.bracket_lo).c_str(),
+                  toml_float_text(r.bracket_hi).c_str(), r.slope, p.name.c_str(), r.message.c_str());
     md += text;
   } else {
     md += "**Refused**: " + r.message + ". No calibrated.toml was written.\n\n";
@@ -428,7 +423,7 @@ bool write_auto_report(const CalibrationDef& c, const AutoOutcome& o) {
                   "# Calibrated by repose calibrate %s (%s): %s = %s +- %.2g (standard "
                   "uncertainty);\n# simulated %s there %.4g +- %.3g (95 %%), target %.4g. Use it "
                   "as a design's base.\n",
-                  c.path.c_str(), to_string(r.status), p.name.c_str(), value_text(r.x).c_str(),
+                  c.path.c_str(), to_string(r.status), p.name.c_str(), toml_float_text(r.x).c_str(),
                   r.x_se, c.response.c_str(), r.at_answer->response.mean,
                   r.at_answer->response.half_width, c.target.mean);
     write_file_atomically(dir + "/calibrated.toml", calibrated_toml(c, {r.x}, heading));

@@ -6,12 +6,11 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "study/common/nearest_name.hpp"
+#include "study/common/number_text.hpp"
 #include "study/common/config_error.hpp"
 
 namespace repose::study {
@@ -28,18 +27,6 @@ inline toml::table parse_toml_file(const std::string& path) {
 
 inline std::string line_of(const std::string& path, const toml::node& node) {
   return path + ":" + std::to_string(node.source().begin.line);
-}
-
-// A double as the shortest TOML float text that reads back to the same value ("0.45", "1e-05").
-inline std::string toml_float_text(double value) {
-  char buffer[40];
-  for (int precision = 6; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  std::string t = buffer;
-  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
-  return t;
 }
 
 // A TOML value written back as TOML text, for apply_key.

@@ -10,6 +10,7 @@
 #include "study/aor/aor_output.hpp"
 #include "study/aor/aor_test.hpp"
 #include "study/common/toml_file.hpp"
+#include "study/doe/column_assignment.hpp"
 
 namespace repose::study {
 
@@ -57,10 +58,10 @@ std::vector<std::size_t> StudyDesign::run_levels(std::size_t run) const {
   return levels;
 }
 
-StudyDesign load_design(const std::string& path) {
-  StudyDesign d;
-  d.path = path;
-  const toml::table root = parse_toml_file(path);
+namespace {
+
+// A design file holds a [study] table and [[factor]] blocks, nothing else.
+void check_sections(const toml::table& root, const std::string& path) {
   for (const auto& [key, node] : root) {
     const std::string k(key.str());
     if (k != "study" && k != "factor") {
@@ -68,9 +69,41 @@ StudyDesign load_design(const std::string& path) {
                         "' (a design has [study] and [[factor]] blocks)");
     }
   }
+}
+
+std::size_t study_count(const toml::node& node, const std::string& path, const std::string& k,
+                        std::int64_t minimum) {
+  const auto v = node.value<std::int64_t>();
+  if (!v || *v < minimum) {
+    throw ConfigError(line_of(path, node) + ": study." + k + " must be an integer " +
+                      (minimum == 0 ? ">= 0" : ">= 1"));
+  }
+  return static_cast<std::size_t>(*v);
+}
+
+std::string study_response(const toml::node& node, const std::string& path) {
+  std::string response = required_string(node, path, "study.response");
+  const std::vector<std::string> columns = result_columns();
+  if (std::find(columns.begin(), columns.end(), response) == columns.end()) {
+    throw ConfigError(line_of(path, node) + ": study.response '" + response +
+                      "' is not a column of result.csv (for example aor_mean_deg)");
+  }
+  return response;
+}
+
+Objective study_objective(const toml::node& node, const std::string& path) {
+  const std::string o = required_string(node, path, "study.objective");
+  if (o == "smaller") return Objective::smaller;
+  if (o == "larger") return Objective::larger;
+  if (o == "nominal") return Objective::nominal;
+  throw ConfigError(line_of(path, node) + ": study.objective must be smaller, larger or nominal");
+}
+
+// [study]: name, base configuration (loaded), array, replicates, seed, response, objective.
+void read_study_table(const toml::table& root, StudyDesign& d) {
+  const std::string& path = d.path;
   const toml::table* study = root["study"].as_table();
   if (!study) throw ConfigError(path + ": the design has no [study] table");
-
   bool have_base = false;
   for_keys(*study, path, "study.",
            {"name", "base", "array", "replicates", "seed", "response", "objective"},
@@ -81,35 +114,10 @@ StudyDesign load_design(const std::string& path) {
                have_base = true;
              }
              if (k == "array") d.array_spec = required_string(node, path, "study.array");
-             if (k == "replicates" || k == "seed") {
-               const auto v = node.value<std::int64_t>();
-               if (!v || *v < (k == "seed" ? 0 : 1)) {
-                 throw ConfigError(line_of(path, node) + ": study." + k + " must be an integer " +
-                                   (k == "seed" ? ">= 0" : ">= 1"));
-               }
-               if (k == "replicates") d.replicates = static_cast<std::size_t>(*v);
-               if (k == "seed") d.seed = static_cast<unsigned long>(*v);
-             }
-             if (k == "response") {
-               d.response = required_string(node, path, "study.response");
-               const std::vector<std::string> columns = result_columns();
-               if (std::find(columns.begin(), columns.end(), d.response) == columns.end()) {
-                 throw ConfigError(line_of(path, node) + ": study.response '" + d.response +
-                                   "' is not a column of result.csv (for example aor_mean_deg)");
-               }
-             }
-             if (k == "objective") {
-               const std::string o = required_string(node, path, "study.objective");
-               if (o == "smaller")
-                 d.objective = Objective::smaller;
-               else if (o == "larger")
-                 d.objective = Objective::larger;
-               else if (o == "nominal")
-                 d.objective = Objective::nominal;
-               else
-                 throw ConfigError(line_of(path, node) +
-                                   ": study.objective must be smaller, larger or nominal");
-             }
+             if (k == "replicates") d.replicates = study_count(node, path, k, 1);
+             if (k == "seed") d.seed = static_cast<unsigned long>(study_count(node, path, k, 0));
+             if (k == "response") d.response = study_response(node, path);
+             if (k == "objective") d.objective = study_objective(node, path);
            });
   if (d.name.empty()) throw ConfigError(path + ": [study] needs a name");
   if (!have_base) throw ConfigError(path + ": [study] needs base = \"<test configuration>.toml\"");
@@ -117,198 +125,187 @@ StudyDesign load_design(const std::string& path) {
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   d.base_path = (dir / d.base_path).lexically_normal().string();
   d.base = load_test_config(d.base_path);
+}
 
-  // Factors.
+// The keys a level sets, as TOML text, each applied to `probe` (which refuses unknown keys and
+// bad values, naming the level).
+void read_level_keys(const toml::table& set, const std::string& path, const std::string& level_at,
+                     LevelDef& level, TestConfig& probe) {
+  for (const auto& [key, value] : set) {
+    const std::string where = line_of(path, value) + level_at;
+    std::string text;
+    try {
+      text = toml_text(value);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(where + ": " + std::string(key.str()) + " " + e.what());
+    }
+    apply_key(probe, std::string(key.str()), text, where);
+    level.set.emplace_back(std::string(key.str()), text);
+  }
+}
+
+// One level { label = "...", set = { "key" = value } }: its label unique within the factor, and
+// the base configuration with its keys set must be valid.
+LevelDef read_level(const toml::node& level_node, const std::string& path, const FactorDef& f,
+                    const TestConfig& base, std::set<std::string>& labels) {
+  const toml::table* lt = level_node.as_table();
+  const std::string at = line_of(path, level_node);
+  if (!lt) {
+    throw ConfigError(at + ": factor " + f.name +
+                      ": each level is a table { label = \"...\", set = { \"key\" = value } }");
+  }
+  LevelDef level;
+  const toml::table* set = nullptr;
+  for_keys(*lt, path, "level.", {"label", "set"}, [&](const std::string& k, const toml::node& n) {
+    if (k == "label") level.label = required_string(n, path, "level.label");
+    if (k == "set") {
+      set = n.as_table();
+      if (!set) throw ConfigError(line_of(path, n) + ": level.set must be a table of keys");
+    }
+  });
+  if (level.label.empty()) throw ConfigError(at + ": factor " + f.name + ": a level needs a label");
+  if (!labels.insert(level.label).second) {
+    throw ConfigError(at + ": factor " + f.name + ": level label '" + level.label +
+                      "' is used twice");
+  }
+  if (!set || set->empty()) {
+    throw ConfigError(at + ": factor " + f.name + ", level " + level.label + " sets no key");
+  }
+  TestConfig probe = base;
+  read_level_keys(*set, path, ": factor " + f.name + ", level " + level.label, level, probe);
+  try {
+    validate(probe);
+  } catch (const ConfigError& e) {
+    throw ConfigError(at + ": factor " + f.name + ", level " + level.label +
+                      " gives an invalid configuration: " + e.what());
+  }
+  return level;
+}
+
+// One [[factor]]: name (unique), label, column (1-based in the file, returned 0-based in
+// `column`), at least two levels.
+FactorDef read_factor(const toml::node& factor_node, const StudyDesign& d,
+                      std::set<std::string>& names, std::optional<std::size_t>& column) {
+  const std::string& path = d.path;
+  const toml::table* t = factor_node.as_table();
+  if (!t) throw ConfigError(line_of(path, factor_node) + ": each factor must be a table");
+  FactorDef f;
+  const toml::array* levels = nullptr;
+  for_keys(*t, path, "factor.", {"name", "label", "column", "levels"},
+           [&](const std::string& k, const toml::node& node) {
+             if (k == "name") f.name = required_string(node, path, "factor.name");
+             if (k == "label") f.label = required_string(node, path, "factor.label");
+             if (k == "column") {
+               const auto v = node.value<std::int64_t>();
+               if (!v || *v < 1) {
+                 throw ConfigError(line_of(path, node) +
+                                   ": factor.column must be a column number from 1");
+               }
+               column = static_cast<std::size_t>(*v - 1);
+             }
+             if (k == "levels") {
+               levels = node.as_array();
+               if (!levels)
+                 throw ConfigError(line_of(path, node) + ": factor.levels must be an array");
+             }
+           });
+  const std::string at = line_of(path, factor_node);
+  if (f.name.empty()) throw ConfigError(at + ": a factor needs a name");
+  if (!names.insert(f.name).second) {
+    throw ConfigError(at + ": factor name '" + f.name + "' is used twice");
+  }
+  if (f.label.empty()) f.label = f.name;
+  if (!levels || levels->size() < 2) {
+    throw ConfigError(at + ": factor " + f.name + " needs at least two levels");
+  }
+  std::set<std::string> labels;
+  for (const toml::node& level_node : *levels) {
+    f.levels.push_back(read_level(level_node, path, f, d.base, labels));
+  }
+  return f;
+}
+
+// Every [[factor]] block, with the column each one requests (if any), in the file's order.
+std::vector<ColumnRequest> read_factors(const toml::table& root, StudyDesign& d) {
   const toml::array* factors = root["factor"].as_array();
   if (!factors || factors->empty()) {
-    throw ConfigError(path + ": the design has no [[factor]] blocks");
+    throw ConfigError(d.path + ": the design has no [[factor]] blocks");
   }
-  std::vector<std::optional<std::size_t>> requested_column;
+  std::vector<ColumnRequest> requests;
   std::set<std::string> names;
   for (const toml::node& factor_node : *factors) {
-    const toml::table* t = factor_node.as_table();
-    if (!t) throw ConfigError(line_of(path, factor_node) + ": each factor must be a table");
-    FactorDef f;
     std::optional<std::size_t> column;
-    const toml::array* levels = nullptr;
-    for_keys(*t, path, "factor.", {"name", "label", "column", "levels"},
-             [&](const std::string& k, const toml::node& node) {
-               if (k == "name") f.name = required_string(node, path, "factor.name");
-               if (k == "label") f.label = required_string(node, path, "factor.label");
-               if (k == "column") {
-                 const auto v = node.value<std::int64_t>();
-                 if (!v || *v < 1) {
-                   throw ConfigError(line_of(path, node) +
-                                     ": factor.column must be a column number from 1");
-                 }
-                 column = static_cast<std::size_t>(*v - 1);
-               }
-               if (k == "levels") {
-                 levels = node.as_array();
-                 if (!levels)
-                   throw ConfigError(line_of(path, node) + ": factor.levels must be an array");
-               }
-             });
-    const std::string at = line_of(path, factor_node);
-    if (f.name.empty()) throw ConfigError(at + ": a factor needs a name");
-    if (!names.insert(f.name).second) {
-      throw ConfigError(at + ": factor name '" + f.name + "' is used twice");
-    }
-    if (f.label.empty()) f.label = f.name;
-    if (!levels || levels->size() < 2) {
-      throw ConfigError(at + ": factor " + f.name + " needs at least two levels");
-    }
-    std::set<std::string> labels;
-    for (const toml::node& level_node : *levels) {
-      const toml::table* lt = level_node.as_table();
-      if (!lt) {
-        throw ConfigError(line_of(path, level_node) + ": factor " + f.name +
-                          ": each level is a table { label = \"...\", set = { \"key\" = value } }");
-      }
-      LevelDef level;
-      const toml::table* set = nullptr;
-      for_keys(*lt, path, "level.", {"label", "set"},
-               [&](const std::string& k, const toml::node& n) {
-                 if (k == "label") level.label = required_string(n, path, "level.label");
-                 if (k == "set") {
-                   set = n.as_table();
-                   if (!set)
-                     throw ConfigError(line_of(path, n) + ": level.set must be a table of keys");
-                 }
-               });
-      if (level.label.empty()) {
-        throw ConfigError(line_of(path, level_node) + ": factor " + f.name +
-                          ": a level needs a label");
-      }
-      if (!labels.insert(level.label).second) {
-        throw ConfigError(line_of(path, level_node) + ": factor " + f.name + ": level label '" +
-                          level.label + "' is used twice");
-      }
-      if (!set || set->empty()) {
-        throw ConfigError(line_of(path, level_node) + ": factor " + f.name + ", level " +
-                          level.label + " sets no key");
-      }
-      TestConfig probe = d.base;
-      for (const auto& [key, value] : *set) {
-        const std::string where =
-            line_of(path, value) + ": factor " + f.name + ", level " + level.label;
-        std::string text;
-        try {
-          text = toml_text(value);
-        } catch (const std::invalid_argument& e) {
-          throw ConfigError(where + ": " + std::string(key.str()) + " " + e.what());
-        }
-        apply_key(probe, std::string(key.str()), text, where);
-        level.set.emplace_back(std::string(key.str()), text);
-      }
-      try {
-        validate(probe);
-      } catch (const ConfigError& e) {
-        throw ConfigError(line_of(path, level_node) + ": factor " + f.name + ", level " +
-                          level.label + " gives an invalid configuration: " + e.what());
-      }
-      f.levels.push_back(level);
-    }
-    d.factors.push_back(f);
-    requested_column.push_back(column);
+    d.factors.push_back(read_factor(factor_node, d, names, column));
+    requests.push_back(
+        {d.factors.back().name, static_cast<int>(d.factors.back().levels.size()), column});
   }
+  return requests;
+}
 
-  // The array.
-  std::vector<int> factor_levels;
-  for (const FactorDef& f : d.factors) factor_levels.push_back(static_cast<int>(f.levels.size()));
-  const std::string where = path + ": study.array";
-  auto fits = [&](const OrthogonalArray& a) {
-    // Assign explicit columns first, then the rest to the first free column of the right levels.
-    std::vector<bool> used(a.columns(), false);
-    std::vector<std::size_t> assigned(d.factors.size());
-    for (std::size_t f = 0; f < d.factors.size(); ++f) {
-      if (!requested_column[f]) continue;
-      const std::size_t c = *requested_column[f];
-      if (c >= a.columns() || used[c] || a.levels[c] != factor_levels[f]) return false;
-      used[c] = true;
-      assigned[f] = c;
-    }
-    for (std::size_t f = 0; f < d.factors.size(); ++f) {
-      if (requested_column[f]) continue;
-      std::size_t c = 0;
-      while (c < a.columns() && (used[c] || a.levels[c] != factor_levels[f])) ++c;
-      if (c == a.columns()) return false;
-      used[c] = true;
-      assigned[f] = c;
-    }
-    for (std::size_t f = 0; f < d.factors.size(); ++f) d.factors[f].column = assigned[f];
-    return true;
-  };
+std::vector<int> factor_levels(const std::vector<ColumnRequest>& requests) {
+  std::vector<int> levels;
+  for (const ColumnRequest& r : requests) levels.push_back(r.levels);
+  return levels;
+}
+
+void set_columns(StudyDesign& d, const ColumnAssignment& assignment) {
+  for (std::size_t f = 0; f < d.factors.size(); ++f) d.factors[f].column = assignment.columns[f];
+}
+
+// study.array: "auto" (the smallest catalogue array that holds the factors), "full_factorial", a
+// CSV file (relative to the design) or a catalogue name; then the factors' columns in it.
+void choose_array(StudyDesign& d, const std::vector<ColumnRequest>& requests) {
+  const std::string where = d.path + ": study.array";
   if (d.array_spec == "auto") {
-    bool found = false;
     for (const std::string& n : catalogue_names()) {
       d.array = catalogue_array(n);
-      if (fits(d.array)) {
-        found = true;
-        break;
+      const ColumnAssignment assignment = assign_columns(d.array, requests);
+      if (assignment.fits()) {
+        set_columns(d, assignment);
+        return;
       }
     }
-    if (!found) {
-      throw ConfigError(where + ": no catalogue array holds these factors (levels " +
-                        level_signature(factor_levels) +
-                        "); use array = \"full_factorial\" or a CSV");
-    }
-  } else {
-    try {
-      if (d.array_spec == "full_factorial") {
-        d.array = full_factorial(factor_levels);
-      } else if (d.array_spec.size() > 4 &&
-                 d.array_spec.substr(d.array_spec.size() - 4) == ".csv") {
-        d.array = read_array_csv((dir / d.array_spec).lexically_normal().string());
-      } else {
-        d.array = catalogue_array(d.array_spec);
-      }
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError(where + ": " + e.what());
-    }
-    if (!fits(d.array)) {
-      // Say what does not fit.
-      std::string detail;
-      for (std::size_t f = 0; f < d.factors.size(); ++f) {
-        if (requested_column[f]) {
-          const std::size_t c = *requested_column[f];
-          if (c >= d.array.columns()) {
-            detail = "factor " + d.factors[f].name + " asks for column " + std::to_string(c + 1) +
-                     " of an array with " + std::to_string(d.array.columns());
-          } else if (d.array.levels[c] != factor_levels[f]) {
-            detail = "factor " + d.factors[f].name + " has " + std::to_string(factor_levels[f]) +
-                     " levels but column " + std::to_string(c + 1) + " has " +
-                     std::to_string(d.array.levels[c]);
-          }
-          for (std::size_t g = 0; g < f && detail.empty(); ++g) {
-            if (requested_column[g] == requested_column[f]) {
-              detail = "factors " + d.factors[g].name + " and " + d.factors[f].name +
-                       " both ask for column " + std::to_string(c + 1);
-            }
-          }
-        }
-        if (!detail.empty()) break;
-      }
-      if (detail.empty()) {
-        detail = "its columns (" + level_signature(d.array.levels) +
-                 ") cannot hold factors with levels " + level_signature(factor_levels);
-      }
-      throw ConfigError(where + " \"" + d.array_spec + "\": " + detail);
-    }
+    throw ConfigError(where + ": no catalogue array holds these factors (levels " +
+                      level_signature(factor_levels(requests)) +
+                      "); use array = \"full_factorial\" or a CSV");
   }
+  try {
+    if (d.array_spec == "full_factorial") {
+      d.array = full_factorial(factor_levels(requests));
+    } else if (d.array_spec.size() > 4 && d.array_spec.substr(d.array_spec.size() - 4) == ".csv") {
+      const std::filesystem::path dir = std::filesystem::path(d.path).parent_path();
+      d.array = read_array_csv((dir / d.array_spec).lexically_normal().string());
+    } else {
+      d.array = catalogue_array(d.array_spec);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(where + ": " + e.what());
+  }
+  const ColumnAssignment assignment = assign_columns(d.array, requests);
+  if (!assignment.fits()) {
+    throw ConfigError(where + " \"" + d.array_spec + "\": " + assignment.problem);
+  }
+  set_columns(d, assignment);
+}
+
+// The columns no factor takes, and whether the factors' columns hold every combination of their
+// levels exactly once (then the empty columns carry interactions, not error).
+void find_empty_columns(StudyDesign& d, const std::vector<ColumnRequest>& requests) {
   std::vector<bool> used(d.array.columns(), false);
   for (const FactorDef& f : d.factors) used[f.column] = true;
   for (std::size_t c = 0; c < d.array.columns(); ++c) {
     if (!used[c]) d.empty_columns.push_back(c);
   }
-  // Full factorial of the factors: every combination occurs exactly once.
   std::size_t combinations = 1;
-  for (int l : factor_levels) combinations *= static_cast<std::size_t>(l);
+  for (int l : factor_levels(requests)) combinations *= static_cast<std::size_t>(l);
   std::set<std::vector<std::size_t>> seen;
   for (std::size_t r = 0; r < d.array.runs(); ++r) seen.insert(d.run_levels(r));
   d.full_factorial = seen.size() == combinations && d.array.runs() == combinations;
-  // The time step must be stable and resolve the contacts in every run (the smallest disks of
-  // each run set both limits).
+}
+
+// The time step must be stable and resolve the contacts in every run (the smallest disks of each
+// run set both limits).
+void check_time_step_of_every_run(const StudyDesign& d) {
   for (std::size_t r = 0; r < d.array.runs(); ++r) {
     const TestConfig c = d.run_config(r, 0);
     try {
@@ -317,6 +314,20 @@ StudyDesign load_design(const std::string& path) {
       throw ConfigError(std::string(e.what()) + " (run " + std::to_string(r + 1) + ")");
     }
   }
+}
+
+}  // namespace
+
+StudyDesign load_design(const std::string& path) {
+  StudyDesign d;
+  d.path = path;
+  const toml::table root = parse_toml_file(path);
+  check_sections(root, path);
+  read_study_table(root, d);
+  const std::vector<ColumnRequest> requests = read_factors(root, d);
+  choose_array(d, requests);
+  find_empty_columns(d, requests);
+  check_time_step_of_every_run(d);
   return d;
 }
 

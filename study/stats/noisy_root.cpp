@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
+#include <string>
+
+#include "study/common/number_text.hpp"
 
 namespace repose::study {
 
@@ -26,11 +28,23 @@ const char* to_string(NoisyRootStatus status) {
 
 namespace {
 
+// "34.2 +- 0.61 (n = 3) at 0.45": an evaluation's mean, its 95 % half-width, replicates, x.
 std::string describe(const NoisyEvaluation& e) {
-  char text[128];
-  std::snprintf(text, sizeof text, "%.4g +- %.3g (n = %zu) at %.6g", e.response.mean,
-                e.response.half_width, e.response.n, e.x);
-  return text;
+  return significant_digits_text(e.response.mean, 4) + " +- " +
+         significant_digits_text(e.response.half_width, 3) + " (n = " +
+         std::to_string(e.response.n) + ") at " + significant_digits_text(e.x, 6);
+}
+
+void check_options(double lo, double hi, const NoisyRootOptions& o) {
+  if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) {
+    throw std::invalid_argument("the range needs min < max");
+  }
+  if (!(o.tolerance >= 0) || o.max_evaluations < 3 || !(o.target_se >= 0) || o.replicates < 2 ||
+      o.max_replicates < o.replicates) {
+    throw std::invalid_argument(
+        "tolerance >= 0, target_se >= 0, max_evaluations >= 3 and 2 <= replicates <= "
+        "max_replicates");
+  }
 }
 
 }  // namespace
@@ -59,131 +73,164 @@ double difference_half_width(const NoisyEvaluation& a, const NoisyEvaluation& b,
   return std::hypot(a.response.half_width, b.response.half_width);
 }
 
-NoisyRootResult find_noisy_root(double lo, double hi, const NoisyEvaluator& evaluate,
-                                const NoisyRootOptions& o) {
-  if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) {
-    throw std::invalid_argument("the range needs min < max");
+namespace {
+
+// One search (the method in noisy_root.hpp): the range, the evaluator, the options and the result
+// that collects every evaluation as it is made.
+class NoisyRootSearch {
+ public:
+  NoisyRootSearch(double lo, double hi, const NoisyEvaluator& evaluate, const NoisyRootOptions& o)
+      : lo_(lo), hi_(hi), evaluate_(evaluate), o_(o) {}
+
+  NoisyRootResult run() {
+    const std::vector<NoisyEvaluation> ends = evaluate({lo_, hi_});
+    NoisyEvaluation a = ends[0], b = ends[1];
+    r_.bracket_lo = lo_;
+    r_.bracket_hi = hi_;
+    r_.slope = (b.response.mean - a.response.mean) / (b.x - a.x);
+    if (miss(a) * miss(b) > 0) {
+      r_.message = out_of_range_message(a, b);
+      return r_;
+    }
+    for (const NoisyEvaluation* e : {&a, &b}) {
+      if (std::abs(miss(*e)) <= o_.tolerance) {
+        converge(*e, "converged at an end of the range: " + describe(*e));
+        return r_;
+      }
+    }
+    return narrow_bracket(a, b);
   }
-  if (!(o.tolerance >= 0) || o.max_evaluations < 3 || !(o.target_se >= 0) || o.replicates < 2 ||
-      o.max_replicates < o.replicates) {
-    throw std::invalid_argument(
-        "tolerance >= 0, target_se >= 0, max_evaluations >= 3 and 2 <= replicates <= "
-        "max_replicates");
-  }
-  NoisyRootResult r;
-  const auto T = o.target;
-  // Evaluates xs with the initial replicates, then doubles them where the side of the target is
-  // not known yet.
-  auto run = [&](const std::vector<double>& xs) {
-    const std::vector<std::vector<double>> first = evaluate(xs, 0, o.replicates);
+
+ private:
+  double miss(const NoisyEvaluation& e) const { return e.response.mean - o_.target; }
+
+  // Evaluates xs with the initial replicates (one batch), then doubles them where the side of the
+  // target is not known yet.
+  std::vector<NoisyEvaluation> evaluate(const std::vector<double>& xs) {
+    const std::vector<std::vector<double>> first = evaluate_(xs, 0, o_.replicates);
     if (first.size() != xs.size()) throw std::logic_error("the evaluator returned a wrong count");
     std::vector<NoisyEvaluation> out;
     for (std::size_t i = 0; i < xs.size(); ++i) {
       NoisyEvaluation e{xs[i], first[i], {}};
-      for (;;) {
-        if (e.values.size() < 2) throw std::invalid_argument("an evaluation needs two replicates");
-        e.response = sample_stats(e.values);
-        const double miss = std::abs(e.response.mean - T);
-        const std::size_t n = e.values.size();
-        if (miss <= o.tolerance || miss > e.response.half_width || n >= o.max_replicates) break;
-        const std::size_t more = std::min(n, o.max_replicates - n);
-        const std::vector<double> added = evaluate({xs[i]}, n, more).at(0);
-        e.values.insert(e.values.end(), added.begin(), added.end());
-      }
+      add_replicates_until_the_side_is_known(e);
       out.push_back(e);
-      r.evaluations.push_back(e);
-      r.simulations += e.values.size();
+      r_.evaluations.push_back(e);
+      r_.simulations += e.values.size();
     }
     return out;
-  };
+  }
+
+  void add_replicates_until_the_side_is_known(NoisyEvaluation& e) {
+    for (;;) {
+      if (e.values.size() < 2) throw std::invalid_argument("an evaluation needs two replicates");
+      e.response = sample_stats(e.values);
+      const double distance = std::abs(miss(e));
+      const std::size_t n = e.values.size();
+      if (distance <= o_.tolerance || distance > e.response.half_width || n >= o_.max_replicates)
+        return;
+      const std::size_t more = std::min(n, o_.max_replicates - n);
+      const std::vector<double> added = evaluate_({e.x}, n, more).at(0);
+      e.values.insert(e.values.end(), added.begin(), added.end());
+    }
+  }
+
+  // Each step evaluates the safeguarded secant root and keeps the end on the other side of the
+  // target, until converged, noise-limited or out of evaluations.
+  NoisyRootResult narrow_bracket(NoisyEvaluation a, NoisyEvaluation b) {
+    for (;;) {
+      const double w = b.x - a.x;
+      const double slope = (b.response.mean - a.response.mean) / w;
+      r_.slope = slope;
+      r_.bracket_lo = a.x;
+      r_.bracket_hi = b.x;
+      const bool noise_limited =
+          std::abs(b.response.mean - a.response.mean) <= difference_half_width(a, b, o_.paired);
+      if (noise_limited || r_.evaluations.size() + 1 >= o_.max_evaluations) {
+        return interpolate_final_bracket(a, b, noise_limited);
+      }
+      double c = a.x + (o_.target - a.response.mean) / slope;
+      c = to_resolution(std::clamp(c, a.x + 0.15 * w, b.x - 0.15 * w));
+      const NoisyEvaluation e = evaluate({c})[0];
+      if (std::abs(miss(e)) <= o_.tolerance) {
+        converge(e, "converged: the mean " + significant_digits_text(e.response.mean, 4) + " at " +
+                        significant_digits_text(c, 6) + " is within " +
+                        significant_digits_text(o_.tolerance, 3) + " of the target " +
+                        significant_digits_text(o_.target, 4));
+        return r_;
+      }
+      if (miss(e) * miss(a) > 0)
+        a = e;
+      else
+        b = e;
+    }
+  }
+
+  // The secant root of the final bracket, evaluated once more.
+  NoisyRootResult interpolate_final_bracket(const NoisyEvaluation& a, const NoisyEvaluation& b,
+                                            bool noise_limited) {
+    const double w = b.x - a.x;
+    const double wa = (o_.target - a.response.mean) / (b.response.mean - a.response.mean);
+    const double x = to_resolution(a.x + wa * w);
+    const NoisyEvaluation e = evaluate({x})[0];
+    set_answer(e);
+    r_.status = noise_limited ? NoisyRootStatus::noise_limited : NoisyRootStatus::max_evaluations;
+    r_.message = std::string(to_string(r_.status)) + ": the bracket [" +
+                 significant_digits_text(a.x, 6) + ", " + significant_digits_text(b.x, 6) +
+                 "] is " +
+                 (noise_limited ? "so narrow that its ends' means do not differ significantly"
+                                : "what the evaluation budget left") +
+                 "; interpolated to " + significant_digits_text(x, 6) +
+                 ", where the evaluation gives " + describe(e);
+    return r_;
+  }
+
+  void converge(const NoisyEvaluation& e, std::string message) {
+    r_.status = NoisyRootStatus::converged;
+    set_answer(e);
+    r_.message = std::move(message);
+  }
+
   // The answer at an evaluated x: its standard uncertainty from the miss m - T, the noise of m
   // and of the target, over the fitted slope.
-  auto answer = [&](const NoisyEvaluation& e) {
-    r.x = e.x;
-    r.at_answer = e;
-    r.slope = fitted_slope(r.evaluations);
-    const double miss = e.response.mean - T;
-    r.x_se = std::sqrt(miss * miss + e.response.se * e.response.se + o.target_se * o.target_se) /
-             std::abs(r.slope);
-  };
-  auto round = [&](double x) {
-    if (o.resolution <= 0) return x;
-    // Printed with the decimals of the resolution and read back: the shortest text of the
-    // result is that decimal.
-    const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(o.resolution))));
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", decimals, x);
-    return std::clamp(std::strtod(text, nullptr), lo, hi);
-  };
-  const std::vector<NoisyEvaluation> ends = run({lo, hi});
-  NoisyEvaluation a = ends[0], b = ends[1];
-  r.bracket_lo = lo;
-  r.bracket_hi = hi;
-  r.slope = (b.response.mean - a.response.mean) / (b.x - a.x);
-  char text[512];
-  if ((a.response.mean - T) * (b.response.mean - T) > 0) {
-    const NoisyEvaluation& near =
-        std::abs(a.response.mean - T) < std::abs(b.response.mean - T) ? a : b;
-    std::snprintf(text, sizeof text, "the target %.4g is outside what the range reaches: %s, %s%s",
-                  T, describe(a).c_str(), describe(b).c_str(),
-                  std::abs(near.response.mean - T) <= near.response.half_width
-                      ? " (it lies inside the interval of the nearer end: widen the range a "
-                        "little, or add replicates)"
-                      : "; widen the range or check the other parameters");
-    r.message = text;
-    return r;
+  void set_answer(const NoisyEvaluation& e) {
+    r_.x = e.x;
+    r_.at_answer = e;
+    r_.slope = fitted_slope(r_.evaluations);
+    const double m = miss(e);
+    r_.x_se = std::sqrt(m * m + e.response.se * e.response.se + o_.target_se * o_.target_se) /
+              std::abs(r_.slope);
   }
-  // Converged at an end already?
-  for (const NoisyEvaluation* e : {&a, &b}) {
-    if (std::abs(e->response.mean - T) <= o.tolerance) {
-      r.status = NoisyRootStatus::converged;
-      answer(*e);
-      r.message = "converged at an end of the range: " + describe(*e);
-      return r;
-    }
+
+  // Printed with the decimals of the resolution and read back: the shortest text of the result is
+  // that decimal.
+  double to_resolution(double x) const {
+    if (o_.resolution <= 0) return x;
+    const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(o_.resolution))));
+    return std::clamp(std::strtod(decimals_text(x, decimals).c_str(), nullptr), lo_, hi_);
   }
-  for (;;) {
-    const double w = b.x - a.x;
-    const double slope = (b.response.mean - a.response.mean) / w;
-    r.slope = slope;
-    r.bracket_lo = a.x;
-    r.bracket_hi = b.x;
-    const bool noise_limited =
-        std::abs(b.response.mean - a.response.mean) <= difference_half_width(a, b, o.paired);
-    if (noise_limited || r.evaluations.size() + 1 >= o.max_evaluations) {
-      // The secant root of the final bracket, evaluated once more.
-      const double wa = (T - a.response.mean) / (b.response.mean - a.response.mean);
-      const double x = round(a.x + wa * w);
-      const NoisyEvaluation e = run({x})[0];
-      answer(e);
-      r.status = noise_limited ? NoisyRootStatus::noise_limited : NoisyRootStatus::max_evaluations;
-      std::snprintf(text, sizeof text,
-                    "%s: the bracket [%.6g, %.6g] is %s; interpolated to %.6g, where the "
-                    "evaluation gives %s",
-                    to_string(r.status), a.x, b.x,
-                    noise_limited ? "so narrow that its ends' means do not differ significantly"
-                                  : "what the evaluation budget left",
-                    x, describe(e).c_str());
-      r.message = text;
-      return r;
-    }
-    double c = a.x + (T - a.response.mean) / slope;
-    c = round(std::clamp(c, a.x + 0.15 * w, b.x - 0.15 * w));
-    const NoisyEvaluation e = run({c})[0];
-    if (std::abs(e.response.mean - T) <= o.tolerance) {
-      r.status = NoisyRootStatus::converged;
-      answer(e);
-      std::snprintf(text, sizeof text,
-                    "converged: the mean %.4g at %.6g is within %.3g of the target %.4g",
-                    e.response.mean, c, o.tolerance, T);
-      r.message = text;
-      return r;
-    }
-    if ((e.response.mean - T) * (a.response.mean - T) > 0)
-      a = e;
-    else
-      b = e;
+
+  std::string out_of_range_message(const NoisyEvaluation& a, const NoisyEvaluation& b) const {
+    const NoisyEvaluation& near = std::abs(miss(a)) < std::abs(miss(b)) ? a : b;
+    return "the target " + significant_digits_text(o_.target, 4) +
+           " is outside what the range reaches: " + describe(a) + ", " + describe(b) +
+           (std::abs(miss(near)) <= near.response.half_width
+                ? " (it lies inside the interval of the nearer end: widen the range a "
+                  "little, or add replicates)"
+                : "; widen the range or check the other parameters");
   }
+
+  double lo_, hi_;
+  const NoisyEvaluator& evaluate_;
+  const NoisyRootOptions& o_;
+  NoisyRootResult r_;
+};
+
+}  // namespace
+
+NoisyRootResult find_noisy_root(double lo, double hi, const NoisyEvaluator& evaluate,
+                                const NoisyRootOptions& o) {
+  check_options(lo, hi, o);
+  return NoisyRootSearch(lo, hi, evaluate, o).run();
 }
 
 }  // namespace repose::study
