@@ -38,12 +38,8 @@ std::vector<double> numbers(const toml::node& node, const std::string& where,
   return out;
 }
 
-}  // namespace
-
-CalibrationDef load_calibration(const std::string& path) {
-  CalibrationDef c;
-  c.path = path;
-  const toml::table root = parse_toml_file(path);
+// A calibration file holds a [calibration] table and [[parameter]] blocks, nothing else.
+void check_sections(const toml::table& root, const std::string& path) {
   for (const auto& [key, node] : root) {
     const std::string k(key.str());
     if (k != "calibration" && k != "parameter") {
@@ -51,201 +47,268 @@ CalibrationDef load_calibration(const std::string& path) {
                         "' (a calibration file has [calibration] and [[parameter]] blocks)");
     }
   }
-  const toml::table* cal = root["calibration"].as_table();
-  if (!cal) throw ConfigError(path + ": the file has no [calibration] table");
-  bool have_base = false, have_target_mean = false;
-  std::optional<double> target_mean, target_sd;
-  std::optional<std::size_t> target_n;
-  const toml::node* target_node = nullptr;
+}
+
+// The target as the file gives it: a mean (with sd and n), or measurements; and the nodes that
+// later messages point at.
+struct TargetKeys {
+  std::optional<double> mean, sd;
+  std::optional<std::size_t> n;
+  const toml::node* target_node = nullptr;  // target or target_measurements
   const toml::node* max_replicates_node = nullptr;
-  for_keys(*cal, path, "calibration.",
-           {"name", "base", "target", "target_sd", "target_n", "target_measurements", "response",
-            "replicates", "max_replicates", "seed", "tolerance", "max_evaluations", "sweep_mode"},
-           [&](const std::string& k, const toml::node& node) {
-             const std::string key = "calibration." + k;
-             if (k == "name") c.name = required_string(node, path, key);
-             if (k == "base") {
-               c.base_path = required_string(node, path, key);
-               have_base = true;
-             }
-             if (k == "target") {
-               target_mean = number(node, path, key);
-               have_target_mean = true;
-               target_node = &node;
-             }
-             if (k == "target_sd") {
-               target_sd = number(node, path, key);
-               if (*target_sd < 0)
-                 throw ConfigError(line_of(path, node) + ": " + key + " must be >= 0");
-             }
-             if (k == "target_n") target_n = count(node, path, key, 1);
-             if (k == "target_measurements") {
-               c.measurements = numbers(node, path, key);
-               target_node = &node;
-             }
-             if (k == "response") {
-               c.response = required_string(node, path, key);
-               const std::vector<std::string> columns = result_columns();
-               if (std::find(columns.begin(), columns.end(), c.response) == columns.end()) {
-                 throw ConfigError(line_of(path, node) + ": " + key + " '" + c.response +
-                                   "' is not a column of result.csv (for example aor_mean_deg)");
-               }
-             }
-             if (k == "replicates") c.replicates = count(node, path, key, 2);
-             if (k == "max_replicates") {
-               c.max_replicates = count(node, path, key, 2);
-               max_replicates_node = &node;
-             }
-             if (k == "seed") c.seed = static_cast<unsigned long>(count(node, path, key, 0));
-             if (k == "tolerance") {
-               c.tolerance = number(node, path, key);
-               if (c.tolerance < 0)
-                 throw ConfigError(line_of(path, node) + ": " + key + " must be >= 0");
-             }
-             if (k == "max_evaluations") c.max_evaluations = count(node, path, key, 3);
-             if (k == "sweep_mode") {
-               const std::string m = required_string(node, path, key);
-               if (m == "grid")
-                 c.sweep_mode = SweepMode::grid;
-               else if (m == "one_at_a_time")
-                 c.sweep_mode = SweepMode::one_at_a_time;
-               else
-                 throw ConfigError(line_of(path, node) + ": " + key +
-                                   " must be \"grid\" or \"one_at_a_time\"");
-             }
-           });
-  if (c.name.empty()) c.name = std::filesystem::path(path).stem().string();
-  if (c.max_replicates == 0) c.max_replicates = 4 * c.replicates;
-  if (c.max_replicates < c.replicates) {
-    throw ConfigError(line_of(path, *max_replicates_node) +
-                      ": calibration.max_replicates must be at least calibration.replicates");
+  bool have_base = false;
+};
+
+std::string result_column(const toml::node& node, const std::string& path,
+                          const std::string& key) {
+  std::string response = required_string(node, path, key);
+  const std::vector<std::string> columns = result_columns();
+  if (std::find(columns.begin(), columns.end(), response) == columns.end()) {
+    throw ConfigError(line_of(path, node) + ": " + key + " '" + response +
+                      "' is not a column of result.csv (for example aor_mean_deg)");
   }
-  if (!have_base)
-    throw ConfigError(path + ": [calibration] needs base = \"<test configuration>.toml\"");
-  if (have_target_mean && !c.measurements.empty()) {
-    throw ConfigError(line_of(path, *target_node) +
+  return response;
+}
+
+double non_negative(const toml::node& node, const std::string& path, const std::string& key) {
+  const double v = number(node, path, key);
+  if (v < 0) throw ConfigError(line_of(path, node) + ": " + key + " must be >= 0");
+  return v;
+}
+
+SweepMode sweep_mode(const toml::node& node, const std::string& path, const std::string& key) {
+  const std::string m = required_string(node, path, key);
+  if (m == "grid") return SweepMode::grid;
+  if (m == "one_at_a_time") return SweepMode::one_at_a_time;
+  throw ConfigError(line_of(path, node) + ": " + key + " must be \"grid\" or \"one_at_a_time\"");
+}
+
+// One key of [calibration].
+void read_calibration_key(const std::string& k, const toml::node& node, CalibrationDef& c,
+                          TargetKeys& t) {
+  const std::string& path = c.path;
+  const std::string key = "calibration." + k;
+  if (k == "name") c.name = required_string(node, path, key);
+  if (k == "base") {
+    c.base_path = required_string(node, path, key);
+    t.have_base = true;
+  }
+  if (k == "target") {
+    t.mean = number(node, path, key);
+    t.target_node = &node;
+  }
+  if (k == "target_sd") t.sd = non_negative(node, path, key);
+  if (k == "target_n") t.n = count(node, path, key, 1);
+  if (k == "target_measurements") {
+    c.measurements = numbers(node, path, key);
+    t.target_node = &node;
+  }
+  if (k == "response") c.response = result_column(node, path, key);
+  if (k == "replicates") c.replicates = count(node, path, key, 2);
+  if (k == "max_replicates") {
+    c.max_replicates = count(node, path, key, 2);
+    t.max_replicates_node = &node;
+  }
+  if (k == "seed") c.seed = static_cast<unsigned long>(count(node, path, key, 0));
+  if (k == "tolerance") c.tolerance = non_negative(node, path, key);
+  if (k == "max_evaluations") c.max_evaluations = count(node, path, key, 3);
+  if (k == "sweep_mode") c.sweep_mode = sweep_mode(node, path, key);
+}
+
+// The target: the statistics of the measurements, or the mean given with its sd and n (the 95 %
+// half-width of the mean from Student's t).
+void set_target(CalibrationDef& c, const TargetKeys& t) {
+  const std::string& path = c.path;
+  if (t.mean && !c.measurements.empty()) {
+    throw ConfigError(line_of(path, *t.target_node) +
                       ": give either calibration.target (with target_sd, target_n) or "
                       "calibration.target_measurements, not both");
   }
-  if (!have_target_mean && c.measurements.empty()) {
+  if (!t.mean && c.measurements.empty()) {
     throw ConfigError(path +
                       ": [calibration] needs target_measurements = [...] (the measured "
                       "angles) or target = <mean>");
   }
   if (!c.measurements.empty()) {
-    if (target_sd || target_n) {
+    if (t.sd || t.n) {
       throw ConfigError(path +
                         ": calibration.target_sd and target_n go with calibration.target; "
                         "with target_measurements they are computed");
     }
     c.target = sample_stats(c.measurements);
-  } else {
-    c.target.mean = *target_mean;
-    c.target.n = target_n.value_or(1);
-    c.target.sd = target_sd.value_or(0.0);
-    c.target.se = c.target.sd / std::sqrt(static_cast<double>(c.target.n));
-    c.target.half_width =
-        c.target.n > 1
-            ? t_critical_two_sided(0.05, static_cast<double>(c.target.n - 1)) * c.target.se
-            : 0.0;
+    return;
   }
+  c.target.mean = *t.mean;
+  c.target.n = t.n.value_or(1);
+  c.target.sd = t.sd.value_or(0.0);
+  c.target.se = c.target.sd / std::sqrt(static_cast<double>(c.target.n));
+  c.target.half_width =
+      c.target.n > 1 ? t_critical_two_sided(0.05, static_cast<double>(c.target.n - 1)) * c.target.se
+                     : 0.0;
+}
+
+// [calibration]: name, base configuration (loaded), target, response, replicates, seed,
+// tolerance, evaluations, sweep mode.
+void read_calibration_table(const toml::table& root, CalibrationDef& c) {
+  const std::string& path = c.path;
+  const toml::table* cal = root["calibration"].as_table();
+  if (!cal) throw ConfigError(path + ": the file has no [calibration] table");
+  TargetKeys t;
+  for_keys(*cal, path, "calibration.",
+           {"name", "base", "target", "target_sd", "target_n", "target_measurements", "response",
+            "replicates", "max_replicates", "seed", "tolerance", "max_evaluations", "sweep_mode"},
+           [&](const std::string& k, const toml::node& node) { read_calibration_key(k, node, c, t); });
+  if (c.name.empty()) c.name = std::filesystem::path(path).stem().string();
+  if (c.max_replicates == 0) c.max_replicates = 4 * c.replicates;
+  if (c.max_replicates < c.replicates) {
+    throw ConfigError(line_of(path, *t.max_replicates_node) +
+                      ": calibration.max_replicates must be at least calibration.replicates");
+  }
+  if (!t.have_base)
+    throw ConfigError(path + ": [calibration] needs base = \"<test configuration>.toml\"");
+  set_target(c, t);
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   c.base_path = (dir / c.base_path).lexically_normal().string();
   c.base = load_test_config(c.base_path);
+}
 
+// A [[parameter]]'s keys as written: name, key or keys, min, max, sweep.
+struct ParameterKeys {
+  bool have_min = false, have_max = false, have_sweep = false;
+  const toml::node* sweep_node = nullptr;
+};
+
+ParameterKeys read_parameter_keys(const toml::table& t, const std::string& path,
+                                  CalibrationParameter& p) {
+  ParameterKeys got;
+  for_keys(t, path, "parameter.", {"name", "key", "keys", "min", "max", "sweep"},
+           [&](const std::string& k, const toml::node& node) {
+             const std::string key = "parameter." + k;
+             if (k == "name") p.name = required_string(node, path, key);
+             if (k == "key") p.keys.push_back(required_string(node, path, key));
+             if (k == "keys") {
+               const toml::array* a = node.as_array();
+               if (!a || a->empty())
+                 throw ConfigError(line_of(path, node) + ": " + key + " must be a list of keys");
+               for (const toml::node& v : *a) p.keys.push_back(required_string(v, path, key));
+             }
+             if (k == "min") {
+               p.min = number(node, path, key);
+               got.have_min = true;
+             }
+             if (k == "max") {
+               p.max = number(node, path, key);
+               got.have_max = true;
+             }
+             if (k == "sweep") {
+               p.sweep = numbers(node, path, key);
+               got.have_sweep = true;
+               got.sweep_node = &node;
+             }
+           });
+  return got;
+}
+
+// Each configuration key a parameter sets is known, not the seed, and set by no other parameter.
+void check_parameter_keys(const toml::table& t, const std::string& at,
+                          const CalibrationParameter& p, const TestConfig& base,
+                          std::set<std::string>& used_keys) {
+  if (p.keys.empty())
+    throw ConfigError(at + ": a parameter needs key = \"section.key\" (or keys = [...])");
+  if (t.contains("key") && t.contains("keys")) {
+    throw ConfigError(at + ": give parameter.key or parameter.keys, not both");
+  }
+  const std::vector<std::string> known = known_keys();
+  for (const std::string& k : p.keys) {
+    if (std::find(known.begin(), known.end(), k) == known.end()) {
+      // apply_key names the nearest known key.
+      TestConfig probe = base;
+      apply_key(probe, k, "0.5", at + ": parameter");
+    }
+    if (k == "solver.seed") throw ConfigError(at + ": solver.seed cannot be calibrated");
+    if (!used_keys.insert(k).second) {
+      throw ConfigError(at + ": key " + k + " belongs to two parameters");
+    }
+  }
+}
+
+// min < max, and the sweep (five even steps from min to max unless given) ascending within them.
+void check_range_and_sweep(CalibrationParameter& p, const ParameterKeys& got,
+                           const std::string& path, const std::string& at) {
+  if (!got.have_min || !got.have_max)
+    throw ConfigError(at + ": parameter " + p.name + " needs min and max");
+  if (!(p.min < p.max)) {
+    throw ConfigError(at + ": parameter " + p.name + ": min " + toml_float_text(p.min) +
+                      " must be below max " + toml_float_text(p.max));
+  }
+  if (!got.have_sweep) {
+    for (int i = 0; i < 5; ++i) p.sweep.push_back(p.min + (p.max - p.min) * i / 4.0);
+  }
+  for (std::size_t i = 0; i < p.sweep.size(); ++i) {
+    const std::string where = got.sweep_node ? line_of(path, *got.sweep_node) : at;
+    if (p.sweep[i] < p.min || p.sweep[i] > p.max) {
+      throw ConfigError(where + ": parameter " + p.name + ": sweep value " +
+                        toml_float_text(p.sweep[i]) + " is outside [min, max]");
+    }
+    if (i > 0 && !(p.sweep[i] > p.sweep[i - 1])) {
+      throw ConfigError(where + ": parameter " + p.name +
+                        ": sweep values must be ascending, "
+                        "without repeats");
+    }
+  }
+  if (p.sweep.size() < 2)
+    throw ConfigError(at + ": parameter " + p.name + ": a sweep needs two values or more");
+}
+
+// Every value the calibration may set must give a valid configuration: min and max.
+void check_range_gives_valid_configurations(const CalibrationParameter& p, const TestConfig& base,
+                                            const std::string& at) {
+  for (double v : {p.min, p.max}) {
+    TestConfig probe = base;
+    for (const std::string& k : p.keys)
+      apply_key(probe, k, toml_float_text(v), at + ": parameter " + p.name);
+    try {
+      validate(probe);
+    } catch (const ConfigError& e) {
+      throw ConfigError(at + ": parameter " + p.name + " = " + toml_float_text(v) +
+                        " gives an invalid configuration: " + e.what());
+    }
+  }
+}
+
+// One [[parameter]]: its keys, a name unique in the file, its range and sweep.
+CalibrationParameter read_parameter(const toml::node& pnode, const CalibrationDef& c,
+                                    std::set<std::string>& used_keys,
+                                    std::set<std::string>& names) {
+  const toml::table* t = pnode.as_table();
+  if (!t) throw ConfigError(line_of(c.path, pnode) + ": each parameter must be a table");
+  CalibrationParameter p;
+  const ParameterKeys got = read_parameter_keys(*t, c.path, p);
+  const std::string at = line_of(c.path, pnode);
+  check_parameter_keys(*t, at, p, c.base, used_keys);
+  if (p.name.empty()) p.name = p.keys[0].substr(p.keys[0].find('.') + 1);
+  if (!names.insert(p.name).second)
+    throw ConfigError(at + ": parameter name '" + p.name + "' is used twice");
+  check_range_and_sweep(p, got, c.path, at);
+  check_range_gives_valid_configurations(p, c.base, at);
+  return p;
+}
+
+}  // namespace
+
+CalibrationDef load_calibration(const std::string& path) {
+  CalibrationDef c;
+  c.path = path;
+  const toml::table root = parse_toml_file(path);
+  check_sections(root, path);
+  read_calibration_table(root, c);
   const toml::array* parameters = root["parameter"].as_array();
   if (!parameters || parameters->empty()) {
     throw ConfigError(path + ": the file has no [[parameter]] blocks");
   }
-  const std::vector<std::string> known = known_keys();
   std::set<std::string> used_keys, names;
   for (const toml::node& pnode : *parameters) {
-    const toml::table* t = pnode.as_table();
-    if (!t) throw ConfigError(line_of(path, pnode) + ": each parameter must be a table");
-    CalibrationParameter p;
-    bool have_min = false, have_max = false, have_sweep = false;
-    const toml::node* sweep_node = nullptr;
-    for_keys(*t, path, "parameter.", {"name", "key", "keys", "min", "max", "sweep"},
-             [&](const std::string& k, const toml::node& node) {
-               const std::string key = "parameter." + k;
-               if (k == "name") p.name = required_string(node, path, key);
-               if (k == "key") p.keys.push_back(required_string(node, path, key));
-               if (k == "keys") {
-                 const toml::array* a = node.as_array();
-                 if (!a || a->empty())
-                   throw ConfigError(line_of(path, node) + ": " + key + " must be a list of keys");
-                 for (const toml::node& v : *a) p.keys.push_back(required_string(v, path, key));
-               }
-               if (k == "min") {
-                 p.min = number(node, path, key);
-                 have_min = true;
-               }
-               if (k == "max") {
-                 p.max = number(node, path, key);
-                 have_max = true;
-               }
-               if (k == "sweep") {
-                 p.sweep = numbers(node, path, key);
-                 have_sweep = true;
-                 sweep_node = &node;
-               }
-             });
-    const std::string at = line_of(path, pnode);
-    if (p.keys.empty())
-      throw ConfigError(at + ": a parameter needs key = \"section.key\" (or keys = [...])");
-    if (t->contains("key") && t->contains("keys")) {
-      throw ConfigError(at + ": give parameter.key or parameter.keys, not both");
-    }
-    for (const std::string& k : p.keys) {
-      if (std::find(known.begin(), known.end(), k) == known.end()) {
-        // apply_key names the nearest known key.
-        TestConfig probe = c.base;
-        apply_key(probe, k, "0.5", at + ": parameter");
-      }
-      if (k == "solver.seed") throw ConfigError(at + ": solver.seed cannot be calibrated");
-      if (!used_keys.insert(k).second) {
-        throw ConfigError(at + ": key " + k + " belongs to two parameters");
-      }
-    }
-    if (p.name.empty()) p.name = p.keys[0].substr(p.keys[0].find('.') + 1);
-    if (!names.insert(p.name).second)
-      throw ConfigError(at + ": parameter name '" + p.name + "' is used twice");
-    if (!have_min || !have_max)
-      throw ConfigError(at + ": parameter " + p.name + " needs min and max");
-    if (!(p.min < p.max)) {
-      throw ConfigError(at + ": parameter " + p.name + ": min " + toml_float_text(p.min) +
-                        " must be below max " + toml_float_text(p.max));
-    }
-    if (!have_sweep) {
-      for (int i = 0; i < 5; ++i) p.sweep.push_back(p.min + (p.max - p.min) * i / 4.0);
-    }
-    for (std::size_t i = 0; i < p.sweep.size(); ++i) {
-      const std::string where = sweep_node ? line_of(path, *sweep_node) : at;
-      if (p.sweep[i] < p.min || p.sweep[i] > p.max) {
-        throw ConfigError(where + ": parameter " + p.name + ": sweep value " +
-                          toml_float_text(p.sweep[i]) + " is outside [min, max]");
-      }
-      if (i > 0 && !(p.sweep[i] > p.sweep[i - 1])) {
-        throw ConfigError(where + ": parameter " + p.name +
-                          ": sweep values must be ascending, "
-                          "without repeats");
-      }
-    }
-    if (p.sweep.size() < 2)
-      throw ConfigError(at + ": parameter " + p.name + ": a sweep needs two values or more");
-    // Every value the calibration may set must give a valid configuration.
-    for (double v : {p.min, p.max}) {
-      TestConfig probe = c.base;
-      for (const std::string& k : p.keys)
-        apply_key(probe, k, toml_float_text(v), at + ": parameter " + p.name);
-      try {
-        validate(probe);
-      } catch (const ConfigError& e) {
-        throw ConfigError(at + ": parameter " + p.name + " = " + toml_float_text(v) +
-                          " gives an invalid configuration: " + e.what());
-      }
-    }
-    c.parameters.push_back(p);
+    c.parameters.push_back(read_parameter(pnode, c, used_keys, names));
   }
   return c;
 }

@@ -43,13 +43,21 @@ struct Panel {
 
 const char* kColors[] = {"#1f4fa8", "#c0392b", "#27ae60", "#8e44ad", "#d35400", "#16a085"};
 
-// Panels side by side: response against parameter, 95 % bars, the target's mean (dashed) and
-// its mean +- sd band, answers as vertical lines with +- u.
-std::string plot_svg(const std::string& title, const std::string& subtitle,
-                     const std::string& y_label, const std::vector<Panel>& panels,
-                     const SampleStats& target) {
-  const double pw = 340, ph = 260, left = 70, top = 62;
-  const double width = std::max(660.0, left + static_cast<double>(panels.size()) * (pw + 60));
+// The plot's geometry (px): panels pw x ph, the first one `left` from the edge, below the title.
+constexpr double kPanelWidth = 340, kPanelHeight = 260, kLeft = 70, kTop = 62;
+
+// One panel's axes: the response range [lo, hi] shared by every panel, the panel's parameter
+// range [xlo, xhi], and where the panel begins (x0).
+struct PanelAxes {
+  double x0, xlo, xhi, lo, hi;
+  double X(double v) const { return x0 + kPanelWidth * (v - xlo) / (xhi - xlo); }
+  double Y(double v) const { return kTop + kPanelHeight * (hi - v) / (hi - lo); }
+};
+
+// The response range of every panel: the target's mean +- sd and every point's 95 % bar, 8 %
+// wider on each side.
+std::pair<double, double> response_range(const std::vector<Panel>& panels,
+                                         const SampleStats& target) {
   double lo = target.mean - std::max(target.sd, 1e-9), hi = target.mean + std::max(target.sd, 1e-9);
   for (const Panel& p : panels) {
     for (const Series& s : p.series) {
@@ -60,8 +68,96 @@ std::string plot_svg(const std::string& title, const std::string& subtitle,
     }
   }
   const double pad = 0.08 * (hi - lo);
-  lo -= pad;
-  hi += pad;
+  return {lo - pad, hi + pad};
+}
+
+// Panel k's axes: its parameter values, 6 % wider on each side (a unit wide about a lone value).
+PanelAxes panel_axes(const Panel& p, std::size_t k, std::pair<double, double> response) {
+  double xlo = 1e300, xhi = -1e300;
+  for (const Series& se : p.series) {
+    for (double x : se.x) {
+      xlo = std::min(xlo, x);
+      xhi = std::max(xhi, x);
+    }
+  }
+  if (!(xhi > xlo)) {
+    xlo -= 0.5;
+    xhi += 0.5;
+  }
+  const double xpad = 0.06 * (xhi - xlo);
+  return {kLeft + static_cast<double>(k) * (kPanelWidth + 60), xlo - xpad, xhi + xpad,
+          response.first, response.second};
+}
+
+// The frame, the target band (mean +- sd) with its mean dashed, and five ticks on each axis.
+void draw_frame(std::ostringstream& s, const Panel& p, const PanelAxes& a,
+                const SampleStats& target) {
+  const double pw = kPanelWidth, ph = kPanelHeight, top = kTop, x0 = a.x0;
+  s << "<rect x='" << x0 << "' y='" << top << "' width='" << pw << "' height='" << ph
+    << "' fill='none' stroke='#888'/>\n";
+  if (p.band) {
+    s << "<rect x='" << x0 << "' y='" << a.Y(target.mean + target.sd) << "' width='" << pw
+      << "' height='" << a.Y(target.mean - target.sd) - a.Y(target.mean + target.sd)
+      << "' fill='#f4d03f' fill-opacity='0.35'/>\n<line x1='" << x0 << "' y1='" << a.Y(target.mean)
+      << "' x2='" << x0 + pw << "' y2='" << a.Y(target.mean)
+      << "' stroke='#b7950b' stroke-dasharray='5 3'/>\n";
+  }
+  for (int t = 0; t <= 4; ++t) {
+    const double v = a.lo + (a.hi - a.lo) * t / 4, xv = a.xlo + (a.xhi - a.xlo) * t / 4;
+    s << "<text x='" << x0 - 6 << "' y='" << a.Y(v) + 4 << "' font-size='11' text-anchor='end'>"
+      << significant_digits_text(v, 4) << "</text>\n<text x='" << a.X(xv) << "' y='"
+      << top + ph + 16 << "' font-size='11' text-anchor='middle'>"
+      << significant_digits_text(xv, 4) << "</text>\n";
+  }
+}
+
+// Series j: its line in x order, 95 % bars, points, tags, and its label when the panel has more
+// than one.
+void draw_series(std::ostringstream& s, const Series& se, std::size_t j, bool legend,
+                 const PanelAxes& a) {
+  const char* color = kColors[j % 6];
+  std::vector<std::size_t> order(se.x.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t l, std::size_t r) { return se.x[l] < se.x[r]; });
+  s << "<polyline fill='none' stroke='" << color << "' stroke-width='1.5' points='";
+  for (std::size_t i : order) s << a.X(se.x[i]) << "," << a.Y(se.y[i]) << " ";
+  s << "'/>\n";
+  for (std::size_t i = 0; i < se.x.size(); ++i) {
+    s << "<line x1='" << a.X(se.x[i]) << "' y1='" << a.Y(se.y[i] - se.h[i]) << "' x2='"
+      << a.X(se.x[i]) << "' y2='" << a.Y(se.y[i] + se.h[i]) << "' stroke='" << color
+      << "'/>\n<circle cx='" << a.X(se.x[i]) << "' cy='" << a.Y(se.y[i]) << "' r='3.5' fill='"
+      << color << "'/>\n";
+    if (i < se.tags.size()) {
+      s << "<text x='" << a.X(se.x[i]) + 6 << "' y='" << a.Y(se.y[i]) - 6 << "' font-size='10'>"
+        << se.tags[i] << "</text>\n";
+    }
+  }
+  if (legend) {
+    s << "<text x='" << a.x0 << "' y='" << kTop + kPanelHeight + 56 + 16.0 * static_cast<double>(j)
+      << "' font-size='11' fill='" << color << "'>" << se.label << "</text>\n";
+  }
+}
+
+// Answers: a vertical line at x with its +- u band.
+void draw_marks(std::ostringstream& s, const Panel& p, const PanelAxes& a) {
+  const double top = kTop, ph = kPanelHeight;
+  for (const auto& [x, u] : p.marks) {
+    s << "<line x1='" << a.X(x) << "' y1='" << top << "' x2='" << a.X(x) << "' y2='" << top + ph
+      << "' stroke='#2c3e50' stroke-width='1.5'/>\n<rect x='" << a.X(x - u) << "' y='" << top
+      << "' width='" << a.X(x + u) - a.X(x - u) << "' height='" << ph
+      << "' fill='#2c3e50' fill-opacity='0.12'/>\n";
+  }
+}
+
+// Panels side by side: response against parameter, 95 % bars, the target's mean (dashed) and
+// its mean +- sd band, answers as vertical lines with +- u.
+std::string plot_svg(const std::string& title, const std::string& subtitle,
+                     const std::string& y_label, const std::vector<Panel>& panels,
+                     const SampleStats& target) {
+  const double pw = kPanelWidth, ph = kPanelHeight, left = kLeft, top = kTop;
+  const double width = std::max(660.0, left + static_cast<double>(panels.size()) * (pw + 60));
+  const std::pair<double, double> response = response_range(panels, target);
   std::size_t legend_rows = 0;
   for (const Panel& p : panels)
     legend_rows = std::max(legend_rows, p.series.size() > 1 ? p.series.size() : 0);
@@ -73,70 +169,13 @@ std::string plot_svg(const std::string& title, const std::string& subtitle,
     << "' y='42' font-size='11'>" << subtitle << "</text>\n";
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const Panel& p = panels[k];
-    double xlo = 1e300, xhi = -1e300;
-    for (const Series& se : p.series) {
-      for (double x : se.x) {
-        xlo = std::min(xlo, x);
-        xhi = std::max(xhi, x);
-      }
-    }
-    if (!(xhi > xlo)) {
-      xlo -= 0.5;
-      xhi += 0.5;
-    }
-    const double xpad = 0.06 * (xhi - xlo);
-    xlo -= xpad;
-    xhi += xpad;
-    const double x0 = left + static_cast<double>(k) * (pw + 60);
-    auto X = [&](double v) { return x0 + pw * (v - xlo) / (xhi - xlo); };
-    auto Y = [&](double v) { return top + ph * (hi - v) / (hi - lo); };
-    s << "<rect x='" << x0 << "' y='" << top << "' width='" << pw << "' height='" << ph
-      << "' fill='none' stroke='#888'/>\n";
-    if (p.band) {
-      s << "<rect x='" << x0 << "' y='" << Y(target.mean + target.sd) << "' width='" << pw
-        << "' height='" << Y(target.mean - target.sd) - Y(target.mean + target.sd)
-        << "' fill='#f4d03f' fill-opacity='0.35'/>\n<line x1='" << x0 << "' y1='" << Y(target.mean)
-        << "' x2='" << x0 + pw << "' y2='" << Y(target.mean)
-        << "' stroke='#b7950b' stroke-dasharray='5 3'/>\n";
-    }
-    for (int t = 0; t <= 4; ++t) {
-      const double v = lo + (hi - lo) * t / 4, xv = xlo + (xhi - xlo) * t / 4;
-      s << "<text x='" << x0 - 6 << "' y='" << Y(v) + 4 << "' font-size='11' text-anchor='end'>"
-        << significant_digits_text(v, 4) << "</text>\n<text x='" << X(xv) << "' y='" << top + ph + 16
-        << "' font-size='11' text-anchor='middle'>" << significant_digits_text(xv, 4) << "</text>\n";
-    }
+    const PanelAxes a = panel_axes(p, k, response);
+    draw_frame(s, p, a, target);
     for (std::size_t j = 0; j < p.series.size(); ++j) {
-      const Series& se = p.series[j];
-      const char* color = kColors[j % 6];
-      std::vector<std::size_t> order(se.x.size());
-      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-      std::sort(order.begin(), order.end(),
-                [&](std::size_t a, std::size_t b) { return se.x[a] < se.x[b]; });
-      s << "<polyline fill='none' stroke='" << color << "' stroke-width='1.5' points='";
-      for (std::size_t i : order) s << X(se.x[i]) << "," << Y(se.y[i]) << " ";
-      s << "'/>\n";
-      for (std::size_t i = 0; i < se.x.size(); ++i) {
-        s << "<line x1='" << X(se.x[i]) << "' y1='" << Y(se.y[i] - se.h[i]) << "' x2='"
-          << X(se.x[i]) << "' y2='" << Y(se.y[i] + se.h[i]) << "' stroke='" << color
-          << "'/>\n<circle cx='" << X(se.x[i]) << "' cy='" << Y(se.y[i]) << "' r='3.5' fill='"
-          << color << "'/>\n";
-        if (i < se.tags.size()) {
-          s << "<text x='" << X(se.x[i]) + 6 << "' y='" << Y(se.y[i]) - 6 << "' font-size='10'>"
-            << se.tags[i] << "</text>\n";
-        }
-      }
-      if (p.series.size() > 1) {
-        s << "<text x='" << x0 << "' y='" << top + ph + 56 + 16.0 * static_cast<double>(j)
-          << "' font-size='11' fill='" << color << "'>" << se.label << "</text>\n";
-      }
+      draw_series(s, p.series[j], j, p.series.size() > 1, a);
     }
-    for (const auto& [x, u] : p.marks) {
-      s << "<line x1='" << X(x) << "' y1='" << top << "' x2='" << X(x) << "' y2='" << top + ph
-        << "' stroke='#2c3e50' stroke-width='1.5'/>\n<rect x='" << X(x - u) << "' y='" << top
-        << "' width='" << X(x + u) - X(x - u) << "' height='" << ph
-        << "' fill='#2c3e50' fill-opacity='0.12'/>\n";
-    }
-    s << "<text x='" << x0 + pw / 2 << "' y='" << top + ph + 36
+    draw_marks(s, p, a);
+    s << "<text x='" << a.x0 + pw / 2 << "' y='" << top + ph + 36
       << "' font-size='13' text-anchor='middle'>" << p.x_label << "</text>\n";
   }
   s << "<text x='16' y='" << top + ph / 2 << "' font-size='13' transform='rotate(-90 16 "
