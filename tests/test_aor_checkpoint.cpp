@@ -1,5 +1,5 @@
-// The checkpoint header (study/aor/aor_checkpoint.hpp): every field survives the bytes exactly, and a
-// damaged header is refused saying what is wrong.
+// The checkpoint header (study/aor/aor_checkpoint.hpp): every field survives the bytes exactly, and
+// a damaged header is refused saying what is wrong.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -139,7 +139,7 @@ TEST(NoisyRoot, NoiseLimitedWhenTheNoiseHidesTheSlope) {
   EXPECT_EQ(r.x, 0.5);
   ASSERT_TRUE(r.at_answer.has_value());
   EXPECT_DOUBLE_EQ(r.at_answer->response.mean, 20.5);
-  EXPECT_EQ(r.simulations, 12u);  // four replicates each, never doubled (max_replicates = 4)
+  EXPECT_EQ(r.simulations, 12u);   // four replicates each, never doubled (max_replicates = 4)
   EXPECT_DOUBLE_EQ(r.slope, 1.0);  // the fitted line through the three exact means
   EXPECT_EQ(r.bracket_lo, 0.0);
   EXPECT_EQ(r.bracket_hi, 1.0);

@@ -14,7 +14,9 @@ namespace repose::study {
 namespace {
 
 // runs.csv, the contour CSV, the heap SVG and the VTK frames keep ten significant digits.
-std::string ten_digits(double v) { return significant_digits_text(v, 10); }
+std::string ten_digits(double v) {
+  return significant_digits_text(v, 10);
+}
 
 }  // namespace
 
@@ -82,25 +84,30 @@ std::string pile_svg(const AorResult& r, const TestConfig& config) {
   auto X = [&](double x) { return 20 + (x + half) * px_per_m; };
   auto Y = [&](double y) { return height - 60 - y * px_per_m; };
   std::ostringstream s;
-  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << ten_digits(width) << "' height='" << ten_digits(height)
-    << "' viewBox='0 0 " << ten_digits(width) << " " << ten_digits(height) << "'>\n"
+  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << ten_digits(width) << "' height='"
+    << ten_digits(height) << "' viewBox='0 0 " << ten_digits(width) << " " << ten_digits(height)
+    << "'>\n"
     << "<rect width='100%' height='100%' fill='white'/>\n"
-    << "<line x1='" << ten_digits(X(-half)) << "' y1='" << ten_digits(Y(0)) << "' x2='" << ten_digits(X(half)) << "' y2='"
-    << ten_digits(Y(0)) << "' stroke='black' stroke-width='3'/>\n<g fill='#c9b48a' stroke='#7a6a48' "
+    << "<line x1='" << ten_digits(X(-half)) << "' y1='" << ten_digits(Y(0)) << "' x2='"
+    << ten_digits(X(half)) << "' y2='" << ten_digits(Y(0))
+    << "' stroke='black' stroke-width='3'/>\n<g fill='#c9b48a' stroke='#7a6a48' "
     << "stroke-width='0.3'>\n";
   for (std::size_t i = 0; i < r.position.size(); ++i) {
     if (r.position[i].y() > top) continue;
-    s << "<circle cx='" << ten_digits(X(r.position[i].x())) << "' cy='" << ten_digits(Y(r.position[i].y())) << "' r='"
-      << ten_digits(r.radius[i] * px_per_m) << "'/>\n";
+    s << "<circle cx='" << ten_digits(X(r.position[i].x())) << "' cy='"
+      << ten_digits(Y(r.position[i].y())) << "' r='" << ten_digits(r.radius[i] * px_per_m)
+      << "'/>\n";
   }
   s << "</g>\n<polyline fill='none' stroke='#1f4fa8' stroke-width='1.5' points='";
-  for (const ContourColumn& c : r.heap.contour) s << ten_digits(X(c.x_m)) << "," << ten_digits(Y(c.height_m)) << " ";
+  for (const ContourColumn& c : r.heap.contour)
+    s << ten_digits(X(c.x_m)) << "," << ten_digits(Y(c.height_m)) << " ";
   s << "'/>\n";
   for (const FlankFit* f : {&r.heap.left, &r.heap.right}) {
     if (!f->ok) continue;
     const double x0 = f->x_from_m, x1 = f->x_to_m;
-    s << "<line x1='" << ten_digits(X(x0)) << "' y1='" << ten_digits(Y(f->intercept_m + f->slope * x0)) << "' x2='"
-      << ten_digits(X(x1)) << "' y2='" << ten_digits(Y(f->intercept_m + f->slope * x1))
+    s << "<line x1='" << ten_digits(X(x0)) << "' y1='"
+      << ten_digits(Y(f->intercept_m + f->slope * x0)) << "' x2='" << ten_digits(X(x1)) << "' y2='"
+      << ten_digits(Y(f->intercept_m + f->slope * x1))
       << "' stroke='#d0312d' stroke-width='2.5'/>\n";
   }
   char text[256];

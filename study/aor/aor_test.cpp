@@ -8,8 +8,8 @@
 #include "engine/time_step.hpp"
 #include "study/aor/aor_checkpoint.hpp"
 #include "study/aor/blowup_guard.hpp"
-#include "study/common/build_fingerprint.hpp"
 #include "study/aor/packing.hpp"
+#include "study/common/build_fingerprint.hpp"
 
 namespace repose::study {
 
@@ -329,8 +329,8 @@ void resume_from(const AorCheckpoint& resume, engine::World& world, AorResult& r
 
 // The run's header: mass model, Bond numbers, time step against its limits, the deposit.
 void log_run_header(std::ostream& log, const TestConfig& config, const AorResult& result,
-                    const engine::WorldDef& def, const engine::World& world,
-                    std::size_t deposited, const AorCheckpoint* resume) {
+                    const engine::WorldDef& def, const engine::World& world, std::size_t deposited,
+                    const AorCheckpoint* resume) {
   log << "mass model: " << engine::to_string(config.material.mass_model);
   if (config.material.mass_model == engine::MassModel::disk) {
     log << " (cylinders of thickness " << config.material.thickness_m << " m)";
@@ -341,9 +341,8 @@ void log_run_header(std::ostream& log, const TestConfig& config, const AorResult
   }
   const engine::ContactDuration t_c = engine::shortest_contact_duration(def);
   log << "\ntime step " << world.time_step_s() << " s (stability limit "
-      << world.stability_limit_s() << " s; the shortest contact, " << t_c.duration_s
-      << " s, takes " << t_c.duration_s / world.time_step_s() << " steps); " << deposited
-      << " disks deposited\n";
+      << world.stability_limit_s() << " s; the shortest contact, " << t_c.duration_s << " s, takes "
+      << t_c.duration_s / world.time_step_s() << " steps); " << deposited << " disks deposited\n";
   if (resume) {
     log << "resumed from a checkpoint in the " << to_string(resume->phase)
         << " phase at t = " << world.time_s() << " s (step " << world.step_count() << ", "
@@ -393,8 +392,7 @@ void trim_to_fill_height(engine::World& world, double fill, AorResult& result) {
   const double top = powder_top_m(p);
   if (top < fill) {
     throw std::runtime_error("the settled deposit reaches only " + std::to_string(top * 1e3) +
-                             " mm, below the fill height of " + std::to_string(fill * 1e3) +
-                             " mm");
+                             " mm, below the fill height of " + std::to_string(fill * 1e3) + " mm");
   }
   world.remove_particles(
       [&p, fill](std::size_t i) { return p.position[i].y() + p.radius[i] > fill; });

@@ -49,21 +49,24 @@ void BlowUpGuard::check(const engine::World& world) const {
           world.step_count());
     }
     if (v.squaredNorm() > max_speed_sq) {
-      throw SimulationBlowUp(
-          where(world, phase_) + particle + " moves at " + significant_digits_text(v.norm(), 4) +
-              " m/s, above solver.blowup_speed = " + significant_digits_text(limits_.max_speed_m_s, 4) + " m/s",
-          world.step_count());
+      throw SimulationBlowUp(where(world, phase_) + particle + " moves at " +
+                                 significant_digits_text(v.norm(), 4) +
+                                 " m/s, above solver.blowup_speed = " +
+                                 significant_digits_text(limits_.max_speed_m_s, 4) + " m/s",
+                             world.step_count());
     }
     if (std::abs(x.x()) > limits_.half_width_m || x.y() > limits_.max_height_m) {
       throw SimulationBlowUp(where(world, phase_) + particle + " left the test's domain (at x = " +
-                                 significant_digits_text(x.x(), 4) + " m, y = " + significant_digits_text(x.y(), 4) + " m)",
+                                 significant_digits_text(x.x(), 4) +
+                                 " m, y = " + significant_digits_text(x.y(), 4) + " m)",
                              world.step_count());
     }
   }
   if (energy_test_) {
     const engine::Observables o = world.observe();
     if (o.kinetic_j() > 2 * budget_j_) {
-      throw SimulationBlowUp(where(world, phase_) + "the kinetic energy " + significant_digits_text(o.kinetic_j(), 4) +
+      throw SimulationBlowUp(where(world, phase_) + "the kinetic energy " +
+                                 significant_digits_text(o.kinetic_j(), 4) +
                                  " J exceeds twice the energy available at the start of the "
                                  "phase (" +
                                  significant_digits_text(budget_j_, 4) + " J) with no wall moving",

@@ -52,7 +52,7 @@ double sweep(double from, double to, double sign) {
 // past the support's equator, or meets another disk, a side wall or the floor.
 struct RollStop {
   enum Kind { fall_off, on_disk, on_wall, on_floor } kind = fall_off;
-  Vec centre;            // where the rolling disk's centre ends up
+  Vec centre;             // where the rolling disk's centre ends up
   std::size_t other = 0;  // the disk met (on_disk)
 };
 
@@ -60,7 +60,11 @@ struct RollStop {
 class Deposit {
  public:
   Deposit(double x_min, double x_max, double floor_y, double r_max, std::size_t capacity)
-      : x_min_(x_min), x_max_(x_max), floor_y_(floor_y), r_max_(r_max), index_(x_min, x_max, r_max) {
+      : x_min_(x_min),
+        x_max_(x_max),
+        floor_y_(floor_y),
+        r_max_(r_max),
+        index_(x_min, x_max, r_max) {
     disks_.reserve(capacity);
   }
 
@@ -155,8 +159,8 @@ class Deposit {
           const double d = to.norm(), reach = r + disks_[j].radius_m;
           if (d >= arm + reach || d <= std::abs(arm - reach)) return;
           const double phi = std::atan2(to.y(), to.x());
-          const double alpha = std::acos(
-              std::clamp((arm * arm + d * d - reach * reach) / (2 * arm * d), -1.0, 1.0));
+          const double alpha =
+              std::acos(std::clamp((arm * arm + d * d - reach * reach) / (2 * arm * d), -1.0, 1.0));
           consider(phi + alpha, RollStop::on_disk, j);
           consider(phi - alpha, RollStop::on_disk, j);
         });
@@ -165,8 +169,7 @@ class Deposit {
     if (std::abs(cos_wall) <= 1) consider(std::acos(cos_wall), RollStop::on_wall, 0);
     const double sin_floor = (floor_y_ + r - centre.y()) / arm;
     if (std::abs(sin_floor) <= 1) {
-      consider(sign > 0 ? kPi - std::asin(sin_floor) : std::asin(sin_floor), RollStop::on_floor,
-               0);
+      consider(sign > 0 ? kPi - std::asin(sin_floor) : std::asin(sin_floor), RollStop::on_floor, 0);
     }
     const double angle = start + sign * best;
     stop.centre = centre + arm * Vec(std::cos(angle), std::sin(angle));

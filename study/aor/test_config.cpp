@@ -28,7 +28,9 @@ struct KeySpec {
 
 // A configuration value as TOML float text, to six significant digits (`repose keys`, the
 // configuration echo). Values are finite (number() refuses the others).
-std::string six_digit_toml_float(double v) { return as_toml_float(significant_digits_text(v, 6)); }
+std::string six_digit_toml_float(double v) {
+  return as_toml_float(significant_digits_text(v, 6));
+}
 
 double as_number(const toml::node& node) {
   if (auto v = node.value<double>()) return *v;  // integers convert too

@@ -6,8 +6,8 @@
 #include <set>
 
 #include "study/aor/aor_output.hpp"
-#include "study/stats/f_distribution.hpp"
 #include "study/common/toml_file.hpp"
+#include "study/stats/f_distribution.hpp"
 
 namespace repose::study {
 
@@ -59,8 +59,7 @@ struct TargetKeys {
   bool have_base = false;
 };
 
-std::string result_column(const toml::node& node, const std::string& path,
-                          const std::string& key) {
+std::string result_column(const toml::node& node, const std::string& path, const std::string& key) {
   std::string response = required_string(node, path, key);
   const std::vector<std::string> columns = result_columns();
   if (std::find(columns.begin(), columns.end(), response) == columns.end()) {
@@ -154,10 +153,11 @@ void read_calibration_table(const toml::table& root, CalibrationDef& c) {
   const toml::table* cal = root["calibration"].as_table();
   if (!cal) throw ConfigError(path + ": the file has no [calibration] table");
   TargetKeys t;
-  for_keys(*cal, path, "calibration.",
-           {"name", "base", "target", "target_sd", "target_n", "target_measurements", "response",
-            "replicates", "max_replicates", "seed", "tolerance", "max_evaluations", "sweep_mode"},
-           [&](const std::string& k, const toml::node& node) { read_calibration_key(k, node, c, t); });
+  for_keys(
+      *cal, path, "calibration.",
+      {"name", "base", "target", "target_sd", "target_n", "target_measurements", "response",
+       "replicates", "max_replicates", "seed", "tolerance", "max_evaluations", "sweep_mode"},
+      [&](const std::string& k, const toml::node& node) { read_calibration_key(k, node, c, t); });
   if (c.name.empty()) c.name = std::filesystem::path(path).stem().string();
   if (c.max_replicates == 0) c.max_replicates = 4 * c.replicates;
   if (c.max_replicates < c.replicates) {

@@ -25,9 +25,9 @@
 #include <string>
 #include <vector>
 
+#include "study/aor/test_config.hpp"
 #include "study/common/number_text.hpp"
 #include "study/stats/measurements.hpp"
-#include "study/aor/test_config.hpp"
 
 namespace repose::study {
 
@@ -63,6 +63,8 @@ CalibrationDef load_calibration(const std::string& path);
 
 // The TOML text of a parameter value ("0.45"): toml_float_text (common/number_text.hpp). Kept
 // for calibration.cpp and cli/main.cpp until they call toml_float_text themselves.
-inline std::string value_text(double value) { return toml_float_text(value); }
+inline std::string value_text(double value) {
+  return toml_float_text(value);
+}
 
 }  // namespace repose::study

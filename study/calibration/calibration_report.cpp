@@ -20,10 +20,12 @@ std::string unit_of(const std::string& response) {
 std::string target_sentence(const CalibrationDef& c) {
   std::string s = "Target: " + c.response + " = " + significant_digits_text(c.target.mean, 4);
   if (!c.measurements.empty()) {
-    s += " (mean of " + std::to_string(c.target.n) + " measurements, sd " + significant_digits_text(c.target.sd, 3) +
-         ", 95 % interval of the mean +- " + significant_digits_text(c.target.half_width, 3) + ")";
+    s += " (mean of " + std::to_string(c.target.n) + " measurements, sd " +
+         significant_digits_text(c.target.sd, 3) + ", 95 % interval of the mean +- " +
+         significant_digits_text(c.target.half_width, 3) + ")";
   } else if (c.target.sd > 0) {
-    s += " (sd " + significant_digits_text(c.target.sd, 3) + ", n = " + std::to_string(c.target.n) + ")";
+    s += " (sd " + significant_digits_text(c.target.sd, 3) + ", n = " + std::to_string(c.target.n) +
+         ")";
   }
   return s + ".\n";
 }
@@ -106,8 +108,8 @@ void draw_frame(std::ostringstream& s, const Panel& p, const PanelAxes& a,
     const double v = a.lo + (a.hi - a.lo) * t / 4, xv = a.xlo + (a.xhi - a.xlo) * t / 4;
     s << "<text x='" << x0 - 6 << "' y='" << a.Y(v) + 4 << "' font-size='11' text-anchor='end'>"
       << significant_digits_text(v, 4) << "</text>\n<text x='" << a.X(xv) << "' y='"
-      << top + ph + 16 << "' font-size='11' text-anchor='middle'>"
-      << significant_digits_text(xv, 4) << "</text>\n";
+      << top + ph + 16 << "' font-size='11' text-anchor='middle'>" << significant_digits_text(xv, 4)
+      << "</text>\n";
   }
 }
 
@@ -184,8 +186,8 @@ std::string plot_svg(const std::string& title, const std::string& subtitle,
 }
 
 std::string stats_row(const SampleStats& r) {
-  return significant_digits_text(r.mean, 4) + " | " + significant_digits_text(r.sd, 3) + " | " + std::to_string(r.n) + " | +- " +
-         significant_digits_text(r.half_width, 3);
+  return significant_digits_text(r.mean, 4) + " | " + significant_digits_text(r.sd, 3) + " | " +
+         std::to_string(r.n) + " | +- " + significant_digits_text(r.half_width, 3);
 }
 
 std::string paper_comparison(const CalibrationDef& c, std::size_t simulations, bool automatic) {
@@ -208,9 +210,8 @@ std::string calibrated_toml(const CalibrationDef& c, const std::vector<double>& 
   return to_toml(config, heading);
 }
 
-bool write_sweep_report(const CalibrationDef& c, SweepOutcome& o) {
-  const std::string dir = o.out_dir;
-  // sweep.csv
+// sweep.csv: one row per point, the parameters' values, which was swept, the response's stats.
+std::string sweep_csv(const CalibrationDef& c, const SweepOutcome& o) {
   std::string csv;
   for (const CalibrationParameter& p : c.parameters) csv += csv_field(p.name) + ",";
   csv += "swept,n,mean,sd,se,half_width_95,failed\n";
@@ -218,17 +219,17 @@ bool write_sweep_report(const CalibrationDef& c, SweepOutcome& o) {
     for (double v : p.values) csv += toml_float_text(v) + ",";
     csv += (p.swept ? c.parameters[*p.swept].name : std::string("grid")) + "," +
            std::to_string(p.response.n) + "," + significant_digits_text(p.response.mean, 10) + "," +
-           significant_digits_text(p.response.sd, 10) + "," + significant_digits_text(p.response.se, 10) + "," + significant_digits_text(p.response.half_width, 10) +
-           "," + std::to_string(p.failed) + "\n";
+           significant_digits_text(p.response.sd, 10) + "," +
+           significant_digits_text(p.response.se, 10) + "," +
+           significant_digits_text(p.response.half_width, 10) + "," + std::to_string(p.failed) +
+           "\n";
   }
-  write_file_atomically(dir + "/sweep.csv", csv);
+  return csv;
+}
 
-  const bool one_dimensional = c.sweep_mode == SweepMode::one_at_a_time || c.parameters.size() == 1;
-  std::string md = "# Calibration " + c.name + ": sweep\n\n" + target_sentence(c) +
-                   "Base configuration: `" + c.base_path + "`. " + std::to_string(c.replicates) +
-                   " replicates per point with common seeds (study seed " + std::to_string(c.seed) +
-                   "): replicate q packs the same way at every point.\n\n";
-  // The table.
+// The Markdown table of the points; (base) marks a parameter held at its base value.
+std::string sweep_table(const CalibrationDef& c, const SweepOutcome& o) {
+  std::string md;
   md += "|";
   for (const CalibrationParameter& p : c.parameters) md += " " + p.name + " |";
   md += " mean | sd | n | 95 % CI |\n|";
@@ -242,90 +243,97 @@ bool write_sweep_report(const CalibrationDef& c, SweepOutcome& o) {
     }
     md += " " + stats_row(p.response) + " |\n";
   }
-  md += "\n## Result\n\n";
-  std::string conclusion;
-  bool write_calibrated = false;
-  std::vector<double> calibrated;
-  if (one_dimensional) {
-    for (std::size_t i = 0; i < c.parameters.size(); ++i) {
-      std::vector<const Crossing*> xs;
-      for (const Crossing& x : o.crossings) {
-        if (x.parameter == i) xs.push_back(&x);
-      }
-      const std::string& name = c.parameters[i].name;
-      double lo = 1e300, hi = -1e300;
-      for (const CalibrationPoint& p : o.points) {
-        if (p.swept == i) {
-          lo = std::min(lo, p.response.mean);
-          hi = std::max(hi, p.response.mean);
-        }
-      }
-      if (xs.empty()) {
-        conclusion += "- " + name + ": the target " + significant_digits_text(c.target.mean, 4) +
-                      " is not reached within the sweep (means from " + significant_digits_text(lo, 4) + " to " + significant_digits_text(hi, 4) +
-                      "); widen the range.\n";
-      } else if (xs.size() > 1) {
-        conclusion += "- " + name + ": the mean crosses the target " + std::to_string(xs.size()) +
-                      " times (at";
-        for (const Crossing* x : xs) conclusion += " " + significant_digits_text(x->x, 4);
-        conclusion += "): not monotonic within the noise; narrow the range or add replicates.\n";
-      } else {
-        conclusion +=
-            "- " + name + " = " + significant_digits_text(xs[0]->x, 4) + " +- " + significant_digits_text(xs[0]->x_se, 2) +
-            " (standard uncertainty from the two neighbouring means and the target's "
-            "standard error), interpolated linearly at the target" +
-            (c.parameters.size() > 1 ? ", with the other parameters at their base values" : "") +
-            ".\n";
-        if (c.parameters.size() == 1) {
-          write_calibrated = true;
-          calibrated = {xs[0]->x};
-        }
-      }
-    }
-    if (c.parameters.size() > 1) {
-      conclusion +=
-          "\nEach value holds with the other parameters at their base values; together they are "
-          "not a joint calibration (one response cannot fix two parameters). calibrated.toml is "
-          "not written: calibrate one parameter automatically with the others fixed.\n";
-    }
-  } else {
-    const CalibrationParameter& last = c.parameters.back();
-    conclusion += std::to_string(c.parameters.size()) +
-                  " parameters and one response: the answer "
-                  "is not unique. Every combination on the iso-" +
-                  c.response + " line below reproduces the target; " + last.name +
-                  " is interpolated for each combination of the others (iso_aor.csv). "
-                  "calibrated.toml is not written: choose a point on the line with a second "
-                  "measurement (for example the shear test's friction) and fix it.\n\n";
-    std::string iso;
-    for (const CalibrationParameter& p : c.parameters) iso += csv_field(p.name) + ",";
-    iso += last.name + "_se\n";
-    conclusion += "|";
-    for (const CalibrationParameter& p : c.parameters) conclusion += " " + p.name + " |";
-    conclusion += " u |\n|";
-    for (std::size_t i = 0; i <= c.parameters.size(); ++i) conclusion += "---|";
-    conclusion += "\n";
-    for (const Crossing& x : o.crossings) {
-      conclusion += "|";
-      for (double v : x.values) {
-        conclusion += " " + significant_digits_text(v, 4) + " |";
-        iso += toml_float_text(v) + ",";
-      }
-      conclusion += " " + significant_digits_text(x.x_se, 2) + " |\n";
-      iso += significant_digits_text(x.x_se, 6) + "\n";
-    }
-    if (o.crossings.empty()) conclusion += "\nNo combination of the grid reaches the target.\n";
-    write_file_atomically(dir + "/iso_aor.csv", iso);
-  }
-  o.conclusion = conclusion;
-  char wall[200];
-  std::snprintf(wall, sizeof wall,
-                "Wall time of this invocation: %.1f s (a resumed calibration reuses every finished "
-                "simulation).\n",
-                o.wall_time_s);
-  md += conclusion + "\n" + paper_comparison(c, o.simulations, false) + wall;
+  return md;
+}
 
-  // The plot.
+// One parameter at a time: each parameter's crossing of the target, or why there is none. With a
+// single parameter and a single crossing, `calibrated` gets the answer.
+std::string one_at_a_time_conclusion(const CalibrationDef& c, const SweepOutcome& o,
+                                     bool& write_calibrated, std::vector<double>& calibrated) {
+  std::string conclusion;
+  for (std::size_t i = 0; i < c.parameters.size(); ++i) {
+    std::vector<const Crossing*> xs;
+    for (const Crossing& x : o.crossings) {
+      if (x.parameter == i) xs.push_back(&x);
+    }
+    const std::string& name = c.parameters[i].name;
+    double lo = 1e300, hi = -1e300;
+    for (const CalibrationPoint& p : o.points) {
+      if (p.swept == i) {
+        lo = std::min(lo, p.response.mean);
+        hi = std::max(hi, p.response.mean);
+      }
+    }
+    if (xs.empty()) {
+      conclusion += "- " + name + ": the target " + significant_digits_text(c.target.mean, 4) +
+                    " is not reached within the sweep (means from " +
+                    significant_digits_text(lo, 4) + " to " + significant_digits_text(hi, 4) +
+                    "); widen the range.\n";
+    } else if (xs.size() > 1) {
+      conclusion +=
+          "- " + name + ": the mean crosses the target " + std::to_string(xs.size()) + " times (at";
+      for (const Crossing* x : xs) conclusion += " " + significant_digits_text(x->x, 4);
+      conclusion += "): not monotonic within the noise; narrow the range or add replicates.\n";
+    } else {
+      conclusion +=
+          "- " + name + " = " + significant_digits_text(xs[0]->x, 4) + " +- " +
+          significant_digits_text(xs[0]->x_se, 2) +
+          " (standard uncertainty from the two neighbouring means and the target's "
+          "standard error), interpolated linearly at the target" +
+          (c.parameters.size() > 1 ? ", with the other parameters at their base values" : "") +
+          ".\n";
+      if (c.parameters.size() == 1) {
+        write_calibrated = true;
+        calibrated = {xs[0]->x};
+      }
+    }
+  }
+  if (c.parameters.size() > 1) {
+    conclusion +=
+        "\nEach value holds with the other parameters at their base values; together they are "
+        "not a joint calibration (one response cannot fix two parameters). calibrated.toml is "
+        "not written: calibrate one parameter automatically with the others fixed.\n";
+  }
+  return conclusion;
+}
+
+// A grid of several parameters: the iso-response line (iso_aor.csv), no single answer.
+std::string grid_conclusion(const CalibrationDef& c, const SweepOutcome& o) {
+  std::string conclusion;
+  const CalibrationParameter& last = c.parameters.back();
+  conclusion += std::to_string(c.parameters.size()) +
+                " parameters and one response: the answer "
+                "is not unique. Every combination on the iso-" +
+                c.response + " line below reproduces the target; " + last.name +
+                " is interpolated for each combination of the others (iso_aor.csv). "
+                "calibrated.toml is not written: choose a point on the line with a second "
+                "measurement (for example the shear test's friction) and fix it.\n\n";
+  std::string iso;
+  for (const CalibrationParameter& p : c.parameters) iso += csv_field(p.name) + ",";
+  iso += last.name + "_se\n";
+  conclusion += "|";
+  for (const CalibrationParameter& p : c.parameters) conclusion += " " + p.name + " |";
+  conclusion += " u |\n|";
+  for (std::size_t i = 0; i <= c.parameters.size(); ++i) conclusion += "---|";
+  conclusion += "\n";
+  for (const Crossing& x : o.crossings) {
+    conclusion += "|";
+    for (double v : x.values) {
+      conclusion += " " + significant_digits_text(v, 4) + " |";
+      iso += toml_float_text(v) + ",";
+    }
+    conclusion += " " + significant_digits_text(x.x_se, 2) + " |\n";
+    iso += significant_digits_text(x.x_se, 6) + "\n";
+  }
+  if (o.crossings.empty()) conclusion += "\nNo combination of the grid reaches the target.\n";
+  write_file_atomically(o.out_dir + "/iso_aor.csv", iso);
+  return conclusion;
+}
+
+// One panel per parameter swept alone; or one panel of the last parameter with a series for each
+// combination of the others.
+std::vector<Panel> sweep_panels(const CalibrationDef& c, const SweepOutcome& o,
+                                bool one_dimensional) {
   std::vector<Panel> panels;
   if (one_dimensional) {
     for (std::size_t i = 0; i < c.parameters.size(); ++i) {
@@ -344,41 +352,70 @@ bool write_sweep_report(const CalibrationDef& c, SweepOutcome& o) {
       }
       panels.push_back(p);
     }
-  } else {
-    const std::size_t last = c.parameters.size() - 1, n = c.parameters[last].sweep.size();
-    Panel p;
-    p.x_label = c.parameters[last].name;
-    for (std::size_t k = 0; k < o.points.size(); k += n) {
-      Series s;
-      for (std::size_t i = 0; i < last; ++i)
-        s.label +=
-            (i ? ", " : "") + c.parameters[i].name + " = " + toml_float_text(o.points[k].values[i]);
-      for (std::size_t j = 0; j < n; ++j) {
-        s.x.push_back(o.points[k + j].values[last]);
-        s.y.push_back(o.points[k + j].response.mean);
-        s.h.push_back(o.points[k + j].response.half_width);
-      }
-      p.series.push_back(s);
-    }
-    panels.push_back(p);
+    return panels;
   }
-  write_file_atomically(dir + "/sweep.svg",
-                        plot_svg("Calibration " + c.name + ": sweep",
-                                 "mean " + c.response +
-                                     " (bars: 95 % CI), target mean (dashed) +- sd (band), "
-                                     "crossing +- u (grey)",
-                                 c.response + unit_of(c.response), panels, c.target));
+  const std::size_t last = c.parameters.size() - 1, n = c.parameters[last].sweep.size();
+  Panel p;
+  p.x_label = c.parameters[last].name;
+  for (std::size_t k = 0; k < o.points.size(); k += n) {
+    Series s;
+    for (std::size_t i = 0; i < last; ++i)
+      s.label +=
+          (i ? ", " : "") + c.parameters[i].name + " = " + toml_float_text(o.points[k].values[i]);
+    for (std::size_t j = 0; j < n; ++j) {
+      s.x.push_back(o.points[k + j].values[last]);
+      s.y.push_back(o.points[k + j].response.mean);
+      s.h.push_back(o.points[k + j].response.half_width);
+    }
+    p.series.push_back(s);
+  }
+  panels.push_back(p);
+  return panels;
+}
+
+bool write_sweep_report(const CalibrationDef& c, SweepOutcome& o) {
+  const std::string dir = o.out_dir;
+  write_file_atomically(dir + "/sweep.csv", sweep_csv(c, o));
+
+  const bool one_dimensional = c.sweep_mode == SweepMode::one_at_a_time || c.parameters.size() == 1;
+  std::string md = "# Calibration " + c.name + ": sweep\n\n" + target_sentence(c) +
+                   "Base configuration: `" + c.base_path + "`. " + std::to_string(c.replicates) +
+                   " replicates per point with common seeds (study seed " + std::to_string(c.seed) +
+                   "): replicate q packs the same way at every point.\n\n";
+  md += sweep_table(c, o);
+  md += "\n## Result\n\n";
+  bool write_calibrated = false;
+  std::vector<double> calibrated;
+  const std::string conclusion = one_dimensional
+                                     ? one_at_a_time_conclusion(c, o, write_calibrated, calibrated)
+                                     : grid_conclusion(c, o);
+  o.conclusion = conclusion;
+  char wall[200];
+  std::snprintf(wall, sizeof wall,
+                "Wall time of this invocation: %.1f s (a resumed calibration reuses every finished "
+                "simulation).\n",
+                o.wall_time_s);
+  md += conclusion + "\n" + paper_comparison(c, o.simulations, false) + wall;
+
+  write_file_atomically(
+      dir + "/sweep.svg",
+      plot_svg("Calibration " + c.name + ": sweep",
+               "mean " + c.response +
+                   " (bars: 95 % CI), target mean (dashed) +- sd (band), "
+                   "crossing +- u (grey)",
+               c.response + unit_of(c.response), sweep_panels(c, o, one_dimensional), c.target));
   if (write_calibrated) {
     char heading[512];
     std::snprintf(heading, sizeof heading,
                   "# Calibrated by repose calibrate %s --sweep: %s = %s +- %.2g (standard "
                   "uncertainty),\n# interpolated at the target %s = %.4g. Use it as a design's "
                   "base.\n",
-                  c.path.c_str(), c.parameters[0].name.c_str(), toml_float_text(calibrated[0]).c_str(),
-                  o.crossings[0].x_se, c.response.c_str(), c.target.mean);
+                  c.path.c_str(), c.parameters[0].name.c_str(),
+                  toml_float_text(calibrated[0]).c_str(), o.crossings[0].x_se, c.response.c_str(),
+                  c.target.mean);
     write_file_atomically(dir + "/calibrated.toml", calibrated_toml(c, calibrated, heading));
-    md += "\nWrote calibrated.toml (" + c.parameters[0].name + " = " + toml_float_text(calibrated[0]) +
-          ").\n";
+    md += "\nWrote calibrated.toml (" + c.parameters[0].name + " = " +
+          toml_float_text(calibrated[0]) + ").\n";
   }
   write_file_atomically(dir + "/calibration.md", md);
   return write_calibrated;
@@ -392,8 +429,10 @@ bool write_auto_report(const CalibrationDef& c, const AutoOutcome& o) {
   for (std::size_t i = 0; i < r.evaluations.size(); ++i) {
     const NoisyEvaluation& e = r.evaluations[i];
     csv += std::to_string(i + 1) + "," + toml_float_text(e.x) + "," + std::to_string(e.response.n) +
-           "," + significant_digits_text(e.response.mean, 10) + "," + significant_digits_text(e.response.sd, 10) + "," + significant_digits_text(e.response.se, 10) +
-           "," + significant_digits_text(e.response.half_width, 10) + "\n";
+           "," + significant_digits_text(e.response.mean, 10) + "," +
+           significant_digits_text(e.response.sd, 10) + "," +
+           significant_digits_text(e.response.se, 10) + "," +
+           significant_digits_text(e.response.half_width, 10) + "\n";
   }
   write_file_atomically(dir + "/evaluations.csv", csv);
 
@@ -401,8 +440,8 @@ bool write_auto_report(const CalibrationDef& c, const AutoOutcome& o) {
                    "Parameter: " + p.name + " (";
   for (std::size_t i = 0; i < p.keys.size(); ++i)
     md += (i ? ", " : "") + std::string("`") + p.keys[i] + "`";
-  md += ") in [" + toml_float_text(p.min) + ", " + toml_float_text(p.max) + "]. Base configuration: `" +
-        c.base_path + "`. " + std::to_string(c.replicates) +
+  md += ") in [" + toml_float_text(p.min) + ", " + toml_float_text(p.max) +
+        "]. Base configuration: `" + c.base_path + "`. " + std::to_string(c.replicates) +
         " replicates per value with common seeds (study seed " + std::to_string(c.seed) +
         ").\n\nMethod: safeguarded false position on replicate means (study/noisy_root.hpp). "
         "Each value starts with " +
@@ -428,7 +467,8 @@ bool write_auto_report(const CalibrationDef& c, const AutoOutcome& o) {
                   p.name.c_str(), toml_float_text(r.x).c_str(), r.x_se, to_string(r.status),
                   c.response.c_str(), r.at_answer->response.mean, r.at_answer->response.half_width,
                   r.at_answer->response.n, c.target.mean, toml_float_text(r.bracket_lo).c_str(),
-                  toml_float_text(r.bracket_hi).c_str(), r.slope, p.name.c_str(), r.message.c_str());
+                  toml_float_text(r.bracket_hi).c_str(), r.slope, p.name.c_str(),
+                  r.message.c_str());
     md += text;
   } else {
     md += "**Refused**: " + r.message + ". No calibrated.toml was written.\n\n";

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "study/common/config_error.hpp"
 #include "study/common/nearest_name.hpp"
 #include "study/common/number_text.hpp"
-#include "study/common/config_error.hpp"
 
 namespace repose::study {
 

@@ -31,8 +31,8 @@ namespace {
 // "34.2 +- 0.61 (n = 3) at 0.45": an evaluation's mean, its 95 % half-width, replicates, x.
 std::string describe(const NoisyEvaluation& e) {
   return significant_digits_text(e.response.mean, 4) + " +- " +
-         significant_digits_text(e.response.half_width, 3) + " (n = " +
-         std::to_string(e.response.n) + ") at " + significant_digits_text(e.x, 6);
+         significant_digits_text(e.response.half_width, 3) +
+         " (n = " + std::to_string(e.response.n) + ") at " + significant_digits_text(e.x, 6);
 }
 
 void check_options(double lo, double hi, const NoisyRootOptions& o) {
