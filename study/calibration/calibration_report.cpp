@@ -421,10 +421,8 @@ bool write_sweep_report(const CalibrationDef& c, SweepOutcome& o) {
   return write_calibrated;
 }
 
-bool write_auto_report(const CalibrationDef& c, const AutoOutcome& o) {
-  const std::string dir = o.out_dir;
-  const NoisyRootResult& r = o.root;
-  const CalibrationParameter& p = c.parameters[0];
+// evaluations.csv: one row per evaluation, in order: the value, the response's statistics.
+std::string evaluations_csv(const CalibrationParameter& p, const NoisyRootResult& r) {
   std::string csv = "evaluation," + csv_field(p.name) + ",n,mean,sd,se,half_width_95\n";
   for (std::size_t i = 0; i < r.evaluations.size(); ++i) {
     const NoisyEvaluation& e = r.evaluations[i];
@@ -434,7 +432,14 @@ bool write_auto_report(const CalibrationDef& c, const AutoOutcome& o) {
            significant_digits_text(e.response.se, 10) + "," +
            significant_digits_text(e.response.half_width, 10) + "\n";
   }
-  write_file_atomically(dir + "/evaluations.csv", csv);
+  return csv;
+}
+
+bool write_auto_report(const CalibrationDef& c, const AutoOutcome& o) {
+  const std::string dir = o.out_dir;
+  const NoisyRootResult& r = o.root;
+  const CalibrationParameter& p = c.parameters[0];
+  write_file_atomically(dir + "/evaluations.csv", evaluations_csv(p, r));
 
   std::string md = "# Calibration " + c.name + ": automatic\n\n" + target_sentence(c) +
                    "Parameter: " + p.name + " (";
