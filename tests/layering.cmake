@@ -4,7 +4,7 @@
 #   stats       -> common
 #   aor         -> stats, common
 #   doe         -> common
-#   runner      -> aor, doe, stats, common
+#   runner      -> analysis, aor, doe, stats, common
 #   analysis    -> doe, stats, common
 #   calibration -> runner, aor, stats, doe, common
 #   cli         -> anything
@@ -16,17 +16,15 @@ set(allowed_common "common")
 set(allowed_stats "stats;common")
 set(allowed_aor "aor;stats;common")
 set(allowed_doe "doe;common")
-set(allowed_runner "runner;aor;doe;stats;common")
+set(allowed_runner "runner;analysis;aor;doe;stats;common")
 set(allowed_analysis "analysis;doe;stats;common")
 set(allowed_calibration "calibration;runner;aor;stats;doe;common")
 set(allowed_cli "cli;calibration;analysis;runner;aor;doe;stats;common")
 set(folders common stats aor doe runner analysis calibration cli)
 
-# Known exceptions, "file -> include", each to be removed with the include it names.
-# analysis.hpp takes the study design (runner/) for the factors and their levels; the change that
-# gives analysis its own description of the factors removes this include (issue 20), and then this
-# exception, which the test refuses once the include is gone.
-set(exceptions "study/analysis/analysis.hpp -> study/runner/design.hpp")
+# Known exceptions, "file -> include", each to be removed with the include it names (none today;
+# the test refuses an exception whose include is gone).
+set(exceptions "")
 
 file(GLOB_RECURSE sources RELATIVE ${ROOT} ${ROOT}/engine/*.hpp ${ROOT}/engine/*.cpp
      ${ROOT}/study/*.hpp ${ROOT}/study/*.cpp)

@@ -9,20 +9,18 @@
 #include "study/analysis/analysis.hpp"
 #include "study/common/atomic_file.hpp"
 #include "study/common/csv.hpp"
+#include "study/common/number_text.hpp"
 
 namespace repose::study {
 
 namespace {
 
+// The report's numbers: 6 significant digits unless said otherwise (common/number_text.hpp).
 std::string g(double v, int digits = 6) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
+  return significant_digits_text(v, digits);
 }
 std::string fixed(double v, int decimals) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%.*f", decimals, v);
-  return b;
+  return decimals_text(v, decimals);
 }
 
 // The error row used by the F tests is shown apart when it is not one of the two terms itself.

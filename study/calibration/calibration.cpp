@@ -9,9 +9,10 @@
 
 #include "study/aor/aor_test.hpp"
 #include "study/calibration/calibration_report.hpp"
+#include "study/common/number_text.hpp"
+#include "study/common/toml_file.hpp"
 #include "study/runner/runs_table.hpp"
 #include "study/runner/study_runner.hpp"
-#include "study/common/toml_file.hpp"
 
 namespace repose::study {
 
@@ -32,7 +33,7 @@ CalibrationPoint point_at(double x) {
 std::string point_label(const CalibrationDef& c, const CalibrationPoint& p) {
   std::string label;
   for (std::size_t i = 0; i < c.parameters.size(); ++i) {
-    label += (i ? ";" : "") + c.parameters[i].name + "=" + value_text(p.values[i]);
+    label += (i ? ";" : "") + c.parameters[i].name + "=" + toml_float_text(p.values[i]);
   }
   return label;
 }
@@ -106,9 +107,7 @@ void crossings_along(const CalibrationDef& c, const std::vector<const Calibratio
       // Printed to the decimal below the uncertainty's leading digit (0.449 +- 0.15).
       if (std::isfinite(x.x_se) && x.x_se > 0) {
         const int decimals = std::max(0, 2 - static_cast<int>(std::floor(std::log10(x.x_se))) - 1);
-        char text[64];
-        std::snprintf(text, sizeof text, "%.*f", decimals, x.x);
-        x.x = std::strtod(text, nullptr);
+        x.x = std::strtod(decimals_text(x.x, decimals).c_str(), nullptr);
       }
       if (da == 0 || at_b) {
         const CalibrationPoint* p = at_b ? line[i + 1] : line[i];
@@ -188,8 +187,8 @@ StudyDesign points_design(const CalibrationDef& c, const std::vector<Calibration
     TestConfig probe = c.base;
     for (std::size_t i = 0; i < c.parameters.size(); ++i) {
       for (const std::string& key : c.parameters[i].keys) {
-        level.set.emplace_back(key, value_text(p.values[i]));
-        apply_key(probe, key, value_text(p.values[i]),
+        level.set.emplace_back(key, toml_float_text(p.values[i]));
+        apply_key(probe, key, toml_float_text(p.values[i]),
                   c.path + ": parameter " + c.parameters[i].name);
       }
     }
@@ -275,7 +274,7 @@ AutoOutcome run_automatic_calibration(const CalibrationDef& c,
     std::string values;
     for (double x : xs) {
       points.push_back(point_at(x));
-      values += (values.empty() ? "" : ", ") + value_text(x);
+      values += (values.empty() ? "" : ", ") + toml_float_text(x);
     }
     if (!options.quiet) {
       std::fprintf(stderr, "calibration %s: %s = %s, replicates %zu to %zu\n", tag, p.name.c_str(),
@@ -290,14 +289,14 @@ AutoOutcome run_automatic_calibration(const CalibrationDef& c,
       if (q.failed > 0) {
         throw std::runtime_error("calibration " + std::string(tag) + ": " +
                                  std::to_string(q.failed) + " replicate(s) at " + p.name + " = " +
-                                 value_text(q.values[0]) + " failed (" + q.failure +
+                                 toml_float_text(q.values[0]) + " failed (" + q.failure +
                                  "); the automatic calibration pairs every replicate. See " +
                                  out.out_dir + "/evaluations/" + tag + "/runs.csv");
       }
       stats.push_back(q.replicates);
       if (!options.quiet) {
         std::fprintf(stderr, "  %s = %s: %s %.4g +- %.3g (95 %%, n = %zu)\n", p.name.c_str(),
-                     value_text(q.values[0]).c_str(), c.response.c_str(), q.response.mean,
+                     toml_float_text(q.values[0]).c_str(), c.response.c_str(), q.response.mean,
                      q.response.half_width, q.response.n);
       }
     }
@@ -353,8 +352,8 @@ std::string calibration_plan(const CalibrationDef& c, bool sweep) {
                 "automatic: %s in [%s, %s], tolerance %.3g; at most %zu values, %zu to %zu "
                 "replicates each (at most %zu simulations, each about %.0f s of one core or "
                 "less: %.0f s in all at most)\n",
-                p.name.c_str(), value_text(p.min).c_str(), value_text(p.max).c_str(), c.tolerance,
-                c.max_evaluations, c.replicates, c.max_replicates, most, worst,
+                p.name.c_str(), toml_float_text(p.min).c_str(), toml_float_text(p.max).c_str(),
+                c.tolerance, c.max_evaluations, c.replicates, c.max_replicates, most, worst,
                 worst * static_cast<double>(most));
   s << line << dry_run_table(d);
   return s.str();

@@ -26,7 +26,6 @@
 #include <vector>
 
 #include "study/aor/test_config.hpp"
-#include "study/common/number_text.hpp"
 #include "study/stats/measurements.hpp"
 
 namespace repose::study {
@@ -60,11 +59,5 @@ struct CalibrationDef {
 
 // Throws ConfigError naming file, line and key.
 CalibrationDef load_calibration(const std::string& path);
-
-// The TOML text of a parameter value ("0.45"): toml_float_text (common/number_text.hpp). Kept
-// for calibration.cpp and cli/main.cpp until they call toml_float_text themselves.
-inline std::string value_text(double value) {
-  return toml_float_text(value);
-}
 
 }  // namespace repose::study

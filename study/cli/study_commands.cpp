@@ -8,6 +8,7 @@
 #include "study/calibration/calibration.hpp"
 #include "study/cli/commands.hpp"
 #include "study/common/atomic_file.hpp"
+#include "study/common/number_text.hpp"
 #include "study/runner/design.hpp"
 #include "study/runner/study_analysis.hpp"
 #include "study/runner/study_runner.hpp"
@@ -315,7 +316,7 @@ int run_automatic(const CalibrationDef& c, const CalibrationRunOptions& o) {
       "%s = %s +- %.2g (standard uncertainty; %s)\nsimulated %s there %.4g +- %.3g (95 %%, n = "
       "%zu); target %.4g\n%zu evaluations, %zu simulations, %.1f s\nwrote %s/calibrated.toml, "
       "calibration.md, evaluations.csv, calibration.svg\n",
-      c.parameters[0].name.c_str(), value_text(r.x).c_str(), r.x_se, to_string(r.status),
+      c.parameters[0].name.c_str(), toml_float_text(r.x).c_str(), r.x_se, to_string(r.status),
       c.response.c_str(), r.at_answer->response.mean, r.at_answer->response.half_width,
       r.at_answer->response.n, c.target.mean, r.evaluations.size(), r.simulations, a.wall_time_s,
       a.out_dir.c_str());
