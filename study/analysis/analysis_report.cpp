@@ -216,7 +216,10 @@ std::string design_and_range_table(const StudyAnalysis& sa) {
     for (const AnalysisFactor& f : in.factors)
       r << " " << f.levels[static_cast<std::size_t>(in.array.rows[run][f.column] - 1)] << " |";
     std::string values;
-    for (double v : in.y[run]) values += (values.empty() ? "" : ", ") + fixed(v, 2);
+    for (double v : in.y[run]) {
+      if (!values.empty()) values += ", ";
+      values += fixed(v, 2);
+    }
     r << " " << values << " |\n";
   }
   for (const char* kind : {"K", "k"}) {
