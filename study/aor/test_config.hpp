@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "engine/definitions.hpp"
-#include "study/common/config_error.hpp"
 #include "study/aor/psd.hpp"
+#include "study/common/config_error.hpp"
 
 namespace repose::study {
 

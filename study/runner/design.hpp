@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "study/analysis/objective.hpp"
-#include "study/doe/orthogonal_array.hpp"
 #include "study/aor/test_config.hpp"
+#include "study/doe/orthogonal_array.hpp"
 
 namespace repose::study {
 
