@@ -94,3 +94,27 @@ if(REPOSE_MPI)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_mpi.cmake)
   set_tests_properties(cli.mpi_matches_local PROPERTIES LABELS "cli;mpi" TIMEOUT 300)
 endif()
+
+# The documentation (docs/development.md, "Documentation"): docs/configuration.md embeds the
+# output of `repose aor --defaults` (regenerate: scripts/docs.sh, i.e. the target `docs`), every
+# relative link in README.md and docs/ resolves, and their ```sh blocks run as written (those
+# marked "not run" are checked by bash -n and for the files they name).
+add_test(NAME docs.configuration_matches_defaults
+         COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
+                 -DDOC=${PROJECT_SOURCE_DIR}/docs/configuration.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_configuration.cmake)
+add_test(NAME docs.links_resolve
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_check.sh links ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.commands_run
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_check.sh commands ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:repose> ${CMAKE_CURRENT_BINARY_DIR}/docs_commands)
+set_tests_properties(docs.configuration_matches_defaults docs.links_resolve docs.commands_run
+                     PROPERTIES LABELS docs)
+set_tests_properties(docs.commands_run PROPERTIES TIMEOUT 300)
+add_custom_target(docs
+                  COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
+                          -DDOC=${PROJECT_SOURCE_DIR}/docs/configuration.md -DMODE=update
+                          -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_configuration.cmake
+                  COMMENT "docs/configuration.md: the key table from repose aor --defaults"
+                  VERBATIM)
+add_dependencies(docs repose)
