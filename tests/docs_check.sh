@@ -35,7 +35,8 @@ fences() {
       if (!inside) {
         lang = $0; sub(/^[ ]*```/, "", lang); gsub(/[ \t]/, "", lang)
         if (lang == "") { printf "%s:%d: a fence must name its language (sh, text, toml, ...)\n", page, NR > "/dev/stderr"; bad = 1 }
-        marker = (previous ~ /^<!-- docs: /) ? previous : ""
+        marker = previous; sub(/^[ ]*/, "", marker)
+        if (marker !~ /^<!-- docs: /) marker = ""
         printf "%d\t%s\t%s\n", NR, lang, marker
         inside = 1
       } else inside = 0
@@ -134,7 +135,7 @@ check_commands() {
       case "$marker" in
         "<!-- docs: not run"*)
           skipped=$((skipped + 1))
-          echo "-- $page:$start: not run ${marker#<!-- docs: not run }"
+          reason=${marker#<!-- docs: not run }; echo "-- $page:$start: not run ${reason% -->}"
           continue
           ;;
         "<!-- docs: dry run -->")
