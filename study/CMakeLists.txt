@@ -11,6 +11,7 @@ add_library(repose_study
   # aor/: the angle-of-repose test (configuration, size distributions, packing, the procedure,
   # the measurement, outputs, checkpoints, the blow-up guard)
   aor/test_config.cpp
+  aor/plausibility.cpp
   aor/psd.cpp
   aor/packing.cpp
   aor/aor_test.cpp
@@ -26,6 +27,7 @@ add_library(repose_study
   runner/study_runner.cpp
   runner/runs_table.cpp
   runner/study_directory.cpp
+  runner/aor_directory.cpp
   runner/study_jobs.cpp
   runner/checkpointed_run.cpp
   runner/study_analysis.cpp

@@ -19,6 +19,8 @@ add_executable(study_tests
   test_aor_measure.cpp
   test_blowup_guard.cpp
   test_config.cpp
+  test_plausibility.cpp
+  test_aor_directory.cpp
   test_csv.cpp
   test_design.cpp
   test_calibration_file.cpp
@@ -64,6 +66,9 @@ add_test(NAME cli.labels_with_commas_quotes_and_failed
 add_test(NAME cli.measure_and_calibrate
          COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_measure_calibrate.cmake)
+add_test(NAME cli.inputs_directories_and_plausibility
+         COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_inputs.cmake)
 add_test(NAME cli.kill_and_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:repose>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
@@ -75,7 +80,8 @@ add_test(NAME cli.disk_errors
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/disk_errors)
 set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run cli.bad_design_exits_2
                      cli.analyze_table8 cli.labels_with_commas_quotes_and_failed
-                     cli.measure_and_calibrate cli.kill_and_resume cli.aor_interrupt_and_resume
+                     cli.measure_and_calibrate cli.inputs_directories_and_plausibility
+                     cli.kill_and_resume cli.aor_interrupt_and_resume
                      cli.disk_errors PROPERTIES LABELS cli)
 
 # The MPI build: mpirun -np 2 on the tiny study equals the local run (tests/cli_mpi.cmake).

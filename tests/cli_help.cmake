@@ -16,7 +16,7 @@ function(expect_help)
 endfunction()
 
 expect_help(NAMES "aor" "run" "merge" "analyze" "calibrate" "measure" "design")
-expect_help(ARGS aor NAMES "config" "--set" "--seed" "--out" "--vtk-every" "--threads" "--quiet"
+expect_help(ARGS aor NAMES "config" "--set" "--seed" "--out" "--force" "--vtk-every" "--threads" "--quiet"
                            "--defaults" "--checkpoint-every")
 expect_help(ARGS run NAMES "design" "--jobs" "--replicates" "--out" "--dry-run" "--shard")
 expect_help(ARGS merge NAMES "design" "shards" "--out")

@@ -6,6 +6,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include "engine/laws/linear_rolling_vdw.hpp"
+#include "engine/world.hpp"
+#include "engine_scenes.hpp"
+#include "study/common/number_text.hpp"
+
 namespace repose::test {
 namespace {
 
@@ -58,10 +63,12 @@ TEST(TestConfig, BadValuesAreRefusedWithTheirLine) {
   EXPECT_NE(swapped.find("larger than psd.min"), std::string::npos) << swapped;
   const std::string density =
       error_of(write_config("density.toml", "[material]\n\ndensity = -5.0\n"));
-  EXPECT_NE(density.find(":3: material.density must be positive"), std::string::npos) << density;
+  EXPECT_NE(density.find(":3: material.density must be positive, got -5 kg/m^3"), std::string::npos)
+      << density;
   const std::string plate = error_of(
       write_config("plate.toml", "[test]\ncylinder_diameter = 2e-3\nplate_width = 1e-3\n"));
-  EXPECT_NE(plate.find(":3: test.plate_width must be at least the cylinder diameter"),
+  EXPECT_NE(plate.find(":3: test.plate_width = 0.001 m must be at least the cylinder diameter "
+                       "(0.002 m)"),
             std::string::npos)
       << plate;
   const std::string type = error_of(write_config("type.toml", "[material]\nfriction = \"high\"\n"));
@@ -98,13 +105,136 @@ TEST(TestConfig, DocumentedDefaultsListEveryKeyAndLoadBack) {
   const std::string text = study::documented_defaults();
   for (const std::string& key : study::known_keys()) {
     const std::string name = key.substr(key.find('.') + 1);
-    EXPECT_NE(text.find("\n" + name + " = "), std::string::npos) << key;
+    // The direct stiffness keys, the alternative to the modulus form, are listed commented out.
+    const bool alternative = name == "normal_stiffness" || name == "shear_stiffness";
+    EXPECT_NE(text.find("\n" + std::string(alternative ? "# " : "") + name + " = "),
+              std::string::npos)
+        << key;
   }
   const study::TestConfig c = study::load_test_config(write_config("defaults.toml", text));
   const study::TestConfig d;
   EXPECT_DOUBLE_EQ(c.material.contact.hamaker_j, d.material.contact.hamaker_j);
   EXPECT_DOUBLE_EQ(c.solver.rest_speed_m_s, d.solver.rest_speed_m_s);
   EXPECT_EQ(c.psd.kind, d.psd.kind);
+}
+
+TEST(TestConfig, MessagesShowTheValueWithItsUnitAndHintAtMetres) {
+  // psd.min = 20 meant in um: the message blames psd.min, not psd.max, with both values in m.
+  const std::string um = error_of(write_config("um.toml", "[psd]\nmin = 20\nmax = 100e-6\n"));
+  EXPECT_NE(um.find(":2: psd.min = 20 m must be smaller than psd.max = 0.0001 m"),
+            std::string::npos)
+      << um;
+  EXPECT_NE(um.find("20 um is 20e-6"), std::string::npos) << um;
+  const std::string both = error_of(write_config("both_um.toml", "[psd]\nmin = 20\nmax = 120\n"));
+  EXPECT_NE(both.find(":3: psd.max = 120 m must be smaller than the cylinder diameter "
+                      "(test.cylinder_diameter = 0.002 m)"),
+            std::string::npos)
+      << both;
+  const std::string speed = error_of(write_config("speed.toml", "[test]\nlift_speed = -0.5\n"));
+  EXPECT_NE(speed.find("test.lift_speed must be positive, got -0.5 m/s"), std::string::npos)
+      << speed;
+}
+
+// The stiffness in its direct form: kn and ks in N/m for every contact.
+std::string direct_stiffness_toml(double kn, double ks) {
+  return "[material]\nnormal_stiffness = " + study::round_trip_text(kn) +
+         "\nshear_stiffness = " + study::round_trip_text(ks) + "\n";
+}
+
+TEST(TestConfig, DirectStiffnessKeysSelectTheDirectFormAndRoundTrip) {
+  const study::TestConfig c =
+      study::load_test_config(write_config("direct.toml", direct_stiffness_toml(200.0, 80.0)));
+  EXPECT_EQ(c.material.contact.stiffness_input, engine::StiffnessInput::direct);
+  const engine::SpringStiffness k =
+      engine::spring_stiffness(c.material.contact, engine::MassModel::disk, 1.0, 1e-4, 2e-4);
+  EXPECT_EQ(k.kn, 200.0);
+  EXPECT_EQ(k.ks, 80.0);
+  // The effective configuration writes the direct form only, and loads back to it.
+  const std::string text = study::to_toml(c, "");
+  EXPECT_NE(text.find("normal_stiffness = 200.0"), std::string::npos) << text;
+  EXPECT_EQ(text.find("effective_modulus"), std::string::npos) << text;
+  const study::TestConfig back = study::load_test_config(write_config("direct_back.toml", text));
+  EXPECT_EQ(study::to_toml(back, ""), text);
+  // The modulus form (every existing configuration) writes no direct key: its text, and the
+  // fingerprints hashed from it, are as before the direct keys existed.
+  const std::string modulus = study::to_toml(study::TestConfig{}, "");
+  EXPECT_EQ(modulus.find("normal_stiffness"), std::string::npos) << modulus;
+  EXPECT_EQ(modulus.find("shear_stiffness"), std::string::npos) << modulus;
+}
+
+TEST(TestConfig, BothStiffnessFormsOrHalfTheDirectFormAreRefused) {
+  const std::string both =
+      error_of(write_config("both_forms.toml",
+                            "[material]\neffective_modulus = 1e5\nnormal_stiffness = 100.0\n"
+                            "shear_stiffness = 50.0\n"));
+  EXPECT_NE(both.find(":3: material.normal_stiffness and "), std::string::npos) << both;
+  EXPECT_NE(both.find(":2: material.effective_modulus are both given"), std::string::npos) << both;
+  const std::string ratio =
+      error_of(write_config("ratio.toml", "[material]\nstiffness_ratio = 2.0\n"),
+               {study::parse_override("material.normal_stiffness=100"),
+                study::parse_override("material.shear_stiffness=50")});
+  EXPECT_NE(ratio.find("both given"), std::string::npos) << ratio;
+  const std::string half =
+      error_of(write_config("half.toml", "[material]\nnormal_stiffness = 100.0\n"));
+  EXPECT_NE(half.find(":2: material.normal_stiffness needs material.shear_stiffness too"),
+            std::string::npos)
+      << half;
+  const std::string zero = error_of(write_config("zero.toml", direct_stiffness_toml(0.0, 50.0)));
+  EXPECT_NE(zero.find(":2: material.normal_stiffness must be positive"), std::string::npos) << zero;
+}
+
+// A wall-free scene of equal disks with the contact law of a configuration: they collide, slide
+// and roll; the state hash after a few thousand steps identifies the run.
+std::uint64_t equal_disk_run(const study::TestConfig& c, double radius_m, double* time_step_s) {
+  engine::WorldDef def = bare_world(c.material.mass_model);
+  def.thickness_m = c.material.thickness_m;
+  def.contact = c.material.contact;
+  def.contact.hamaker_j = 0;  // the stiffness is what is compared
+  def.particles = random_disks(60, radius_m, radius_m, 20 * radius_m, 20 * radius_m, 0.05, 7);
+  for (engine::ParticleDef& p : def.particles) p.density_kg_m3 = c.material.density_kg_m3;
+  engine::World world(def);
+  std::size_t contacts = 0;
+  for (int s = 0; s < 3000; ++s) {
+    world.step();
+    contacts += world.observe().contact_count;
+  }
+  EXPECT_GT(contacts, 1000u) << "the disks must touch for the stiffness to matter";
+  *time_step_s = world.time_step_s();
+  return world.state_hash();
+}
+
+// kn = A E* / L between two equal disks, A = 2 r t, L = R1 + R2 = 2 r (PFC deformability, as
+// engine/laws/linear_rolling_vdw.cpp computes it), ks = kn / kappa: the direct keys with these
+// values make the same run of equal disks as the modulus form. (Not the same AOR test: a wall
+// contact has L = R, twice the particles' kn under the modulus form, one kn under the direct.)
+TEST(TestConfig, DirectStiffnessEqualToTheModulusFormGivesTheSameRun) {
+  const double radius_m = 0.25e-3, thickness_m = 1.0, modulus_pa = 1e5, kappa = 1.5;
+  const study::TestConfig modulus = study::load_test_config(
+      write_config("modulus_form.toml",
+                   "[material]\neffective_modulus = 1e5\nstiffness_ratio = 1.5\n"
+                   "friction = 0.4\nrolling_resistance = 0.3\nnormal_damping = 0.2\n"));
+  const double kn = 2 * radius_m * thickness_m * modulus_pa / (radius_m + radius_m);
+  const double ks = kn / kappa;
+  EXPECT_NEAR(kn, thickness_m * modulus_pa, 1e-9 * kn);  // kn = t E*, whatever the radius
+  const auto direct_config = [&](double kn_n_m) {
+    return study::load_test_config(
+        write_config("direct_form.toml",
+                     direct_stiffness_toml(kn_n_m, ks) +
+                         "friction = 0.4\nrolling_resistance = 0.3\nnormal_damping = 0.2\n"));
+  };
+  const study::TestConfig direct = direct_config(kn);
+  const engine::SpringStiffness from_modulus = engine::spring_stiffness(
+      modulus.material.contact, engine::MassModel::disk, thickness_m, radius_m, radius_m);
+  EXPECT_EQ(from_modulus.kn, kn);
+  EXPECT_EQ(from_modulus.ks, ks);
+  double dt_modulus = 0, dt_direct = 0, dt_stiffer = 0;
+  const std::uint64_t a = equal_disk_run(modulus, radius_m, &dt_modulus);
+  const std::uint64_t b = equal_disk_run(direct, radius_m, &dt_direct);
+  EXPECT_EQ(dt_modulus, dt_direct);
+  EXPECT_EQ(a, b) << "the same springs must give the same run, bit for bit";
+  // The hash tells a 1 % stiffer spring apart (the comparison above is not vacuous).
+  const std::uint64_t stiffer = equal_disk_run(direct_config(1.01 * kn), radius_m, &dt_stiffer);
+  EXPECT_NE(a, stiffer);
 }
 
 }  // namespace

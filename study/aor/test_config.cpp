@@ -24,6 +24,10 @@ struct KeySpec {
   std::string doc;
   Setter set;
   Getter get;
+  // Whether to_toml writes the key: keys of an alternative input form (the direct stiffnesses)
+  // are written only when that form is in use, so that a configuration's text, and the
+  // fingerprints hashed from it, are those of the form it uses. Empty: always.
+  std::function<bool(const TestConfig&)> written = {};
 };
 
 // A configuration value as TOML float text, to six significant digits (`repose keys`, the
@@ -54,6 +58,29 @@ KeySpec number(std::string key, std::string unit, std::string doc,
             TestConfig copy = c;
             return six_digit_toml_float(field(copy));
           }};
+}
+
+bool uses_direct_stiffness(const TestConfig& c) {
+  return c.material.contact.stiffness_input == engine::StiffnessInput::direct;
+}
+
+// A direct spring stiffness (N/m, LIGGGHTS hooke/stiffness): setting it selects the direct input,
+// and the modulus keys are then not written (validate refuses a file that gives both forms).
+KeySpec direct_stiffness(std::string key, std::string doc,
+                         std::function<double&(TestConfig&)> field) {
+  KeySpec spec = number(std::move(key), "N/m", std::move(doc), field);
+  spec.set = [inner = spec.set](TestConfig& c, const toml::node& n) {
+    inner(c, n);
+    c.material.contact.stiffness_input = engine::StiffnessInput::direct;
+  };
+  spec.written = uses_direct_stiffness;
+  return spec;
+}
+
+// A key of the modulus form of the stiffness (the default), not written under the direct form.
+KeySpec modulus_form(KeySpec spec) {
+  spec.written = [](const TestConfig& c) { return !uses_direct_stiffness(c); };
+  return spec;
 }
 
 template <class Enum>
@@ -89,10 +116,18 @@ const std::vector<KeySpec>& key_table() {
       // [material]: the paper's Table 5 where it gives a value.
       number("material.density", "kg/m^3", "particle density (Table 5)",
              [](TestConfig& c) -> double& { return c.material.density_kg_m3; }),
-      number("material.effective_modulus", "Pa", "E*, kn = A E*/L (PFC deformability; Table 5)",
-             [](TestConfig& c) -> double& { return c.material.contact.effective_modulus_pa; }),
-      number("material.stiffness_ratio", "-", "kappa = kn/ks (Table 5)",
-             [](TestConfig& c) -> double& { return c.material.contact.stiffness_ratio; }),
+      modulus_form(
+          number("material.effective_modulus", "Pa", "E*, kn = A E*/L (PFC deformability; Table 5)",
+                 [](TestConfig& c) -> double& { return c.material.contact.effective_modulus_pa; })),
+      modulus_form(
+          number("material.stiffness_ratio", "-", "kappa = kn/ks (Table 5)",
+                 [](TestConfig& c) -> double& { return c.material.contact.stiffness_ratio; })),
+      direct_stiffness(
+          "material.normal_stiffness", "kn of every contact, instead of the modulus",
+          [](TestConfig& c) -> double& { return c.material.contact.normal_stiffness_n_per_m; }),
+      direct_stiffness(
+          "material.shear_stiffness", "ks of every contact, with normal_stiffness",
+          [](TestConfig& c) -> double& { return c.material.contact.shear_stiffness_n_per_m; }),
       number("material.friction", "-", "sliding friction, particle-particle (Table 5)",
              [](TestConfig& c) -> double& { return c.material.contact.friction; }),
       number("material.wall_friction", "-", "sliding friction, particle-wall (Table 5)",
@@ -333,29 +368,54 @@ TestConfig load_test_config(const std::string& path, const std::vector<Override>
   return config;
 }
 
-void validate(const TestConfig& c) {
-  auto fail = [&c](const std::string& key, const std::string& message) {
-    throw ConfigError(c.where(key) + " " + message);
-  };
-  auto positive = [&](const std::string& key, double v, const char* unit) {
-    if (!(v > 0)) fail(key, std::string("must be positive (") + unit + ")");
-  };
-  auto non_negative = [&](const std::string& key, double v) {
-    if (v < 0) fail(key, "must not be negative");
-  };
-  positive("material.density", c.material.density_kg_m3, "kg/m^3");
-  positive("material.thickness", c.material.thickness_m, "m");
-  positive("test.cylinder_diameter", c.test.cylinder_diameter_m, "m");
-  positive("test.cylinder_height", c.test.cylinder_height_m, "m");
-  positive("test.plate_width", c.test.plate_width_m, "m");
-  positive("test.lift_speed", c.test.lift_speed_m_s, "m/s");
-  non_negative("test.fill_height", c.test.fill_height_m);
-  if (c.test.plate_width_m < c.test.cylinder_diameter_m) {
-    fail("test.plate_width", "must be at least the cylinder diameter (" +
-                                 six_digit_toml_float(c.test.cylinder_diameter_m) + " m)");
+namespace {
+
+// "20 m": a value as messages show it, with its unit.
+std::string quantity(double value, const std::string& unit) {
+  return significant_digits_text(value, 6) + (unit == "-" ? "" : " " + unit);
+}
+
+// A length far above a powder test's (above 10 cm): probably given in um or mm, not metres.
+std::string metres_hint(double length_m) {
+  if (!(length_m > 0.1)) return "";
+  const std::string v = significant_digits_text(length_m, 6);
+  return "; lengths are in metres (" + v + " um is " + v + "e-6, " + v + " mm is " + v + "e-3)";
+}
+
+// The stiffness in one of its two forms: the modulus (effective_modulus, stiffness_ratio) or the
+// direct springs (normal_stiffness and shear_stiffness, both).
+void check_stiffness_form(const TestConfig& c,
+                          const std::function<void(const std::string&, const std::string&)>& fail) {
+  const auto given = [&c](const char* key) { return c.origin.count(key) > 0; };
+  const bool kn = given("material.normal_stiffness"), ks = given("material.shear_stiffness");
+  if (!kn && !ks) return;
+  const std::string direct = kn ? "material.normal_stiffness" : "material.shear_stiffness";
+  for (const char* modulus_key : {"material.effective_modulus", "material.stiffness_ratio"}) {
+    if (given(modulus_key)) {
+      fail(direct, "and " + c.where(modulus_key) +
+                       " are both given: the stiffness is either the modulus form "
+                       "(effective_modulus, stiffness_ratio) or the direct form "
+                       "(normal_stiffness, shear_stiffness); remove one");
+    }
   }
-  if (c.test.fill_height() > c.test.cylinder_height_m) {
-    fail("test.fill_height", "must not exceed the cylinder height");
+  if (!kn || !ks) {
+    fail(direct, std::string("needs ") +
+                     (kn ? "material.shear_stiffness" : "material.normal_stiffness") +
+                     " too (the direct stiffness form gives both springs, in N/m)");
+  }
+}
+
+// Sizes against each other and against the cylinder, with the values and a hint at units.
+void check_sizes(const TestConfig& c,
+                 const std::function<void(const std::string&, const std::string&)>& fail) {
+  const double d_min = c.psd.min_m, d_max = c.psd.max_m;
+  if (d_min > 0 && !(d_max > d_min)) {
+    const bool min_off = d_min > 0.1 && !(d_max > 0.1);
+    fail(min_off ? "psd.min" : "psd.max",
+         "= " + quantity(min_off ? d_min : d_max, "m") + " must be " +
+             (min_off ? "smaller than psd.max = " + quantity(d_max, "m")
+                      : "larger than psd.min = " + quantity(d_min, "m")) +
+             metres_hint(min_off ? d_min : d_max));
   }
   try {
     c.psd.validate();
@@ -364,22 +424,58 @@ void validate(const TestConfig& c) {
     const auto space = text.find(' ');
     fail(text.substr(0, space), text.substr(space + 1));
   }
-  if (c.psd.max_m >= c.test.cylinder_diameter_m) {
-    fail("psd.max", "must be smaller than the cylinder diameter");
+  if (d_max >= c.test.cylinder_diameter_m) {
+    fail("psd.max", "= " + quantity(d_max, "m") +
+                        " must be smaller than the cylinder diameter (test.cylinder_diameter = " +
+                        quantity(c.test.cylinder_diameter_m, "m") + ")" + metres_hint(d_max));
   }
-  non_negative("solver.time_step", c.solver.time_step_s);
+}
+
+}  // namespace
+
+void validate(const TestConfig& c) {
+  const std::function<void(const std::string&, const std::string&)> fail =
+      [&c](const std::string& key, const std::string& message) {
+        throw ConfigError(c.where(key) + " " + message);
+      };
+  auto positive = [&](const std::string& key, double v, const char* unit) {
+    if (!(v > 0)) fail(key, "must be positive, got " + quantity(v, unit));
+  };
+  auto non_negative = [&](const std::string& key, double v, const char* unit) {
+    if (v < 0) fail(key, "must not be negative, got " + quantity(v, unit));
+  };
+  positive("material.density", c.material.density_kg_m3, "kg/m^3");
+  positive("material.thickness", c.material.thickness_m, "m");
+  positive("test.cylinder_diameter", c.test.cylinder_diameter_m, "m");
+  positive("test.cylinder_height", c.test.cylinder_height_m, "m");
+  positive("test.plate_width", c.test.plate_width_m, "m");
+  positive("test.lift_speed", c.test.lift_speed_m_s, "m/s");
+  non_negative("test.fill_height", c.test.fill_height_m, "m");
+  if (c.test.plate_width_m < c.test.cylinder_diameter_m) {
+    fail("test.plate_width", "= " + quantity(c.test.plate_width_m, "m") +
+                                 " must be at least the cylinder diameter (" +
+                                 quantity(c.test.cylinder_diameter_m, "m") + ")");
+  }
+  if (c.test.fill_height() > c.test.cylinder_height_m) {
+    fail("test.fill_height", "= " + quantity(c.test.fill_height_m, "m") +
+                                 " must not exceed the cylinder height (" +
+                                 quantity(c.test.cylinder_height_m, "m") + ")");
+  }
+  check_sizes(c, fail);
+  check_stiffness_form(c, fail);
+  non_negative("solver.time_step", c.solver.time_step_s, "s");
   if (!(c.solver.time_step_safety > 0 && c.solver.time_step_safety <= 1)) {
     fail("solver.time_step_safety", "must be in (0, 1]");
   }
-  non_negative("solver.min_steps_per_contact", c.solver.min_steps_per_contact);
-  non_negative("solver.blowup_speed", c.solver.blowup_speed_m_s);
-  non_negative("solver.gravity", c.solver.gravity_m_s2);
+  non_negative("solver.min_steps_per_contact", c.solver.min_steps_per_contact, "-");
+  non_negative("solver.blowup_speed", c.solver.blowup_speed_m_s, "m/s");
+  non_negative("solver.gravity", c.solver.gravity_m_s2, "m/s^2");
   positive("solver.rest_speed", c.solver.rest_speed_m_s, "m/s");
-  non_negative("solver.settle_time_limit", c.solver.settle_time_limit_s);
-  non_negative("solver.rest_time_limit", c.solver.rest_time_limit_s);
-  non_negative("solver.lift_time_limit", c.solver.lift_time_limit_s);
+  non_negative("solver.settle_time_limit", c.solver.settle_time_limit_s, "s");
+  non_negative("solver.rest_time_limit", c.solver.rest_time_limit_s, "s");
+  non_negative("solver.lift_time_limit", c.solver.lift_time_limit_s, "s");
   positive("solver.check_interval", c.solver.check_interval_s, "s");
-  non_negative("measure.column_width", c.measure.column_width_m);
+  non_negative("measure.column_width", c.measure.column_width_m, "m");
   if (!(c.measure.fit_low >= 0 && c.measure.fit_low < c.measure.fit_high &&
         c.measure.fit_high <= 1)) {
     fail("measure.fit_low", "and measure.fit_high must satisfy 0 <= fit_low < fit_high <= 1");
@@ -388,6 +484,8 @@ void validate(const TestConfig& c) {
   static const std::map<std::string, std::string> engine_to_key = {
       {"contact.effective_modulus_pa", "material.effective_modulus"},
       {"contact.stiffness_ratio", "material.stiffness_ratio"},
+      {"contact.normal_stiffness_n_per_m", "material.normal_stiffness"},
+      {"contact.shear_stiffness_n_per_m", "material.shear_stiffness"},
       {"contact.normal_damping_ratio", "material.normal_damping"},
       {"contact.shear_damping_ratio", "material.shear_damping"},
       {"contact.rolling_damping_ratio", "material.rolling_damping"},
@@ -410,30 +508,47 @@ void validate(const TestConfig& c) {
   if (c.material.damping.local < 0 || c.material.damping.local >= 1) {
     fail("material.local_damping", "must be in [0, 1)");
   }
-  non_negative("material.global_damping", c.material.damping.global_rate_per_s);
+  non_negative("material.global_damping", c.material.damping.global_rate_per_s, "1/s");
 }
 
-std::string documented_defaults() {
-  return to_toml(TestConfig{},
-                 "# Repose test configuration: every key with its default value and unit.\n"
-                 "# Copy what you change into your own file; keys left out take these values.\n");
-}
+namespace {
 
-std::string to_toml(const TestConfig& defaults, const std::string& heading) {
+// The keys as TOML, one line each with its unit and meaning; a key of the form not in use is left
+// out, or written as a comment when `comment_unwritten` (the documented defaults).
+std::string toml_lines(const TestConfig& config, const std::string& heading,
+                       bool comment_unwritten) {
   std::ostringstream out;
   out << heading;
   std::string section;
   for (const KeySpec& spec : key_table()) {
+    const bool written = !spec.written || spec.written(config);
+    if (!written && !comment_unwritten) continue;
     const std::string this_section = spec.key.substr(0, spec.key.find('.'));
     if (this_section != section) {
       section = this_section;
       out << "\n[" << section << "]\n";
     }
-    const std::string line = spec.key.substr(spec.key.find('.') + 1) + " = " + spec.get(defaults);
+    const std::string line = std::string(written ? "" : "# ") +
+                             spec.key.substr(spec.key.find('.') + 1) + " = " + spec.get(config);
     out << line << std::string(line.size() < 36 ? 36 - line.size() : 1, ' ') << "# "
         << (spec.unit == "-" ? "" : "[" + spec.unit + "] ") << spec.doc << "\n";
   }
   return out.str();
+}
+
+}  // namespace
+
+std::string documented_defaults() {
+  return toml_lines(TestConfig{},
+                    "# Repose test configuration: every key with its default value and unit.\n"
+                    "# Copy what you change into your own file; keys left out take these values.\n"
+                    "# The stiffness is given either as effective_modulus and stiffness_ratio or\n"
+                    "# as normal_stiffness and shear_stiffness (commented out here), not both.\n",
+                    true);
+}
+
+std::string to_toml(const TestConfig& config, const std::string& heading) {
+  return toml_lines(config, heading, false);
 }
 
 }  // namespace repose::study

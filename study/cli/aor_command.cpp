@@ -8,9 +8,11 @@
 #include <thread>
 
 #include "study/aor/aor_output.hpp"
+#include "study/aor/plausibility.hpp"
 #include "study/aor/progress.hpp"
 #include "study/cli/commands.hpp"
 #include "study/common/atomic_file.hpp"
+#include "study/runner/aor_directory.hpp"
 #include "study/runner/checkpointed_run.hpp"
 #include "study/runner/study_runner.hpp"
 
@@ -23,21 +25,22 @@ namespace {
 struct AorRequest {
   std::string config_path;
   std::vector<std::string> sets;
-  std::optional<unsigned long> seed;
+  std::optional<std::int64_t> seed;
   std::string out_dir;
   std::int64_t vtk_every = 0;
   unsigned threads = 0;
   double checkpoint_every_s = kDefaultCheckpointEvery_s;
-  bool quiet = false, defaults = false;
+  bool quiet = false, defaults = false, force = false;
 };
 
 // The run's header (mass model, Bond numbers, PSD, time step) goes to stderr as soon as the world
-// is built, and into DIR/log.txt.
+// is built (not with --quiet), and into DIR/log.txt.
 struct Tee : std::streambuf {
   std::ostringstream copy;
+  bool echo = true;
   int overflow(int c) override {
     if (c != EOF) {
-      std::cerr.put(static_cast<char>(c));
+      if (echo) std::cerr.put(static_cast<char>(c));
       copy.put(static_cast<char>(c));
     }
     return c;
@@ -111,20 +114,48 @@ int write_outputs(const AorRequest& request, const TestConfig& config, const Aor
   return kExitOk;
 }
 
-int run_aor(AorRequest request) {
+// The configuration of the command line: the file, --set, then --seed.
+TestConfig aor_config(const AorRequest& request) {
   std::vector<Override> overrides;
   for (const std::string& s : request.sets) overrides.push_back(parse_override(s));
-  if (request.seed) overrides.push_back({"solver.seed", std::to_string(*request.seed)});
-  const TestConfig config = load_test_config(request.config_path, overrides);
+  TestConfig config = load_test_config(request.config_path, overrides);
+  if (request.seed) {
+    if (*request.seed < 0) {
+      throw ConfigError("--seed must be a non-negative integer, got " +
+                        std::to_string(*request.seed));
+    }
+    config.solver.seed = static_cast<unsigned long>(*request.seed);
+    config.origin["solver.seed"] = "--seed";
+  }
+  return config;
+}
+
+// Refuses DIR when it is a study's, or holds another configuration's results (unless --force);
+// then prints the plausibility warnings.
+void check_before_running(const AorRequest& request, const TestConfig& config) {
+  if (const auto conflict = aor_directory_conflict(request.out_dir, config)) {
+    if (conflict->study || !request.force) {
+      throw ConfigError(conflict->message +
+                        (conflict->study ? "" : "; use another --out, or --force to replace them"));
+    }
+    std::cerr << "warning: --force: " << conflict->message << "; replacing them\n";
+  }
+  for (const std::string& w : plausibility_warnings(config)) std::cerr << "warning: " << w << "\n";
+}
+
+int run_aor(AorRequest request) {
+  const TestConfig config = aor_config(request);
   if (request.out_dir.empty()) {
     request.out_dir = "results/" + std::filesystem::path(request.config_path).stem().string();
   }
+  check_before_running(request, config);
   // Nothing in DIR is touched before the run has finished (a refused configuration leaves an
   // earlier result as it was), except the VTK frames and the checkpoint, written as the run goes.
   // DIR/checkpoint: a run interrupted before resumes from it.
   const std::string checkpoint_path = request.out_dir + "/checkpoint";
   const std::optional<AorCheckpoint> resume = read_checkpoint_file(checkpoint_path);
   Tee tee;
+  tee.echo = !request.quiet;
   std::ostream log(&tee);
   ProgressPrinter printer;
   AorOptions options = aor_options(request, checkpoint_path, printer);
@@ -135,8 +166,10 @@ int run_aor(AorRequest request) {
     options.frame_every = request.vtk_every;
     options.frame = [&vtk](const repose::engine::World& w) { vtk->write_frame(w); };
   }
-  std::cerr << "repose aor " << request.config_path << " (seed " << config.solver.seed << ") -> "
-            << request.out_dir << "\n";
+  if (!request.quiet) {
+    std::cerr << "repose aor " << request.config_path << " (seed " << config.solver.seed << ") -> "
+              << request.out_dir << "\n";
+  }
   options.resume = resume ? &*resume : nullptr;
   if (resume) {
     std::cerr << "resuming from " << checkpoint_path << ": " << to_string(resume->phase)
@@ -168,12 +201,16 @@ Command add_aor_command(CLI::App& app) {
   aor->add_option("--vtk-every", r->vtk_every,
                   "write a VTK frame every N steps (ParaView: "
                   "DIR/vtk/series.pvd)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(at_least(0));
   aor->add_option("--threads", r->threads,
-                  "threads for the run (default: all cores; at most one per 1000 disks); the "
+                  "threads for the run (default 0: all cores; at most one per 1000 disks); the "
                   "result does not depend on it");
   add_checkpoint_option(aor, r->checkpoint_every_s, "DIR/checkpoint");
-  aor->add_flag("--quiet", r->quiet, "no progress lines");
+  aor->add_flag("--force", r->force,
+                "write into DIR even when it holds another configuration's results (never a "
+                "study's directory)");
+  aor->add_flag("--quiet", r->quiet,
+                "no header or progress lines: only warnings, errors and the result");
   aor->add_flag("--defaults", r->defaults,
                 "print every configuration key with its default and exit");
   return {aor, [r] {

@@ -37,6 +37,10 @@ Command add_calibrate_command(CLI::App& app);
 std::vector<Command> add_measure_commands(CLI::App& app);
 std::vector<Command> add_design_commands(CLI::App& app);
 
+// A number option of at least `minimum`: "--jobs: must be at least 1, got 0" (CLI11's
+// PositiveNumber and NonNegativeNumber print the range of a double in full, ~300 digits).
+CLI::Validator at_least(double minimum);
+
 // --checkpoint-every of repose aor and repose run (study/aor/aor_checkpoint.hpp).
 void add_checkpoint_option(CLI::App* command, double& seconds, const std::string& where);
 

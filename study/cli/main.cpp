@@ -5,6 +5,7 @@
 #include "study/cli/commands.hpp"
 #include "study/common/build_fingerprint.hpp"
 #include "study/common/config_error.hpp"
+#include "study/common/number_text.hpp"
 
 namespace repose::cli {
 
@@ -21,13 +22,26 @@ void catch_interrupts() {
   std::signal(SIGTERM, on_interrupt);
 }
 
+CLI::Validator at_least(double minimum) {
+  const std::string bound = study::significant_digits_text(minimum, 6);
+  return CLI::Validator(
+      [minimum, bound](const std::string& text) {
+        double value = 0;
+        if (!CLI::detail::lexical_cast(text, value) || !(value >= minimum)) {
+          return "must be at least " + bound + ", got " + text;
+        }
+        return std::string();
+      },
+      ">= " + bound);
+}
+
 void add_checkpoint_option(CLI::App* command, double& seconds, const std::string& where) {
   command
       ->add_option("--checkpoint-every", seconds,
                    "seconds of wall time between checkpoints (" + where +
                        ", also written on Ctrl-C; the same command again resumes from it); "
                        "0: none")
-      ->check(CLI::NonNegativeNumber)
+      ->check(at_least(0))
       ->capture_default_str();
 }
 

@@ -1,5 +1,6 @@
 // repose run (a study, here or over MPI ranks, whole or one shard), merge (its shards), analyze
 // (range analysis and ANOVA of its results) and calibrate.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -11,6 +12,7 @@
 #include "study/common/number_text.hpp"
 #include "study/runner/design.hpp"
 #include "study/runner/study_analysis.hpp"
+#include "study/runner/study_directory.hpp"
 #include "study/runner/study_runner.hpp"
 #ifdef REPOSE_WITH_MPI
 #include "study/runner/mpi_study.hpp"
@@ -52,9 +54,19 @@ struct AnalyzeRequest {
   std::string missing_policy = "refuse";
 };
 
+// --pool naming every factor leaves none to test.
+void refuse_pooling_every_factor(const StudyDesign& design, const std::vector<std::string>& pool) {
+  for (const FactorDef& f : design.factors) {
+    if (std::find(pool.begin(), pool.end(), f.name) == pool.end()) return;
+  }
+  throw ConfigError("--pool names every factor of " + design.name +
+                    ": none would be left to test against the error; pool only the small ones");
+}
+
 int run_analyze(const AnalyzeRequest& r) {
   const MissingPolicy policy = parse_missing_policy(r.missing_policy);
   const StudyDesign design = load_design(r.design);
+  refuse_pooling_every_factor(design, r.pool);
   const std::string out_dir = r.out_dir.empty() ? "results/" + design.name : r.out_dir;
   std::vector<std::vector<double>> y;
   std::vector<MissingValue> missing;
@@ -154,6 +166,9 @@ int run_loaded_design(StudyDesign design, const RunRequest& request, const Study
   if (request.replicates) design.replicates = *request.replicates;
   if (request.dry_run) {
     std::cout << describe_plan(design) << "\n" << dry_run_table(design);
+    if (const auto problem = study_directory_conflict(design, request.out_dir, shard_k, shard_n)) {
+      std::cerr << "warning: " << *problem << " (repose run would refuse it)\n";
+    }
     return kExitOk;
   }
   if (!request.quiet) std::cerr << describe_plan(design);
@@ -234,9 +249,9 @@ Command add_run_command(CLI::App& app) {
       ->required();
   run->add_option("--jobs", r->jobs,
                   "cores: parallel jobs, and threads for the last jobs once fewer are left "
-                  "(default: all cores)");
+                  "(default 0: all cores)");
   run->add_option("--replicates", r->replicates, "replicates per run (overrides study.replicates)")
-      ->check(CLI::PositiveNumber);
+      ->check(at_least(1));
   run->add_option("--out", r->out_dir, "output directory (default results/<study name>)");
   run->add_flag("--dry-run", r->dry_run, "print the run table and the estimated cost, run nothing");
   run->add_option("--shard", r->shard,
@@ -358,7 +373,7 @@ Command add_calibrate_command(CLI::App& app) {
   calibrate->add_flag("--sweep", r->sweep,
                       "run every sweep value (grid, or one parameter at a time) instead of the "
                       "automatic root finder");
-  calibrate->add_option("--jobs", r->jobs, "parallel simulations (default: all cores)");
+  calibrate->add_option("--jobs", r->jobs, "parallel simulations (default 0: all cores)");
   calibrate->add_option("--out", r->out_dir, "output directory (default results/<name>)");
   calibrate->add_flag("--dry-run", r->dry_run, "print the plan and the estimated cost only");
   calibrate->add_flag("--quiet", r->quiet, "no progress lines");

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "engine/fnv1a.hpp"
@@ -53,22 +54,39 @@ std::string shard_text(const StudyDirectory& s) {
   return s.sharded() ? "shard = " + s.shard_tag().substr(6) + "\n" : "";
 }
 
-// A directory that already holds results must hold this study's, and the same shard of it.
-void refuse_another_study(const StudyDirectory& s, const std::string& print) {
-  if (!fs::exists(s.dir / "fingerprint.txt")) return;
+// Why a directory that already holds results cannot take this session: another study's
+// results, or another shard of this one (nullopt: it can).
+std::optional<std::string> another_study(const StudyDirectory& s, const std::string& print) {
+  if (!fs::exists(s.dir / "fingerprint.txt")) return std::nullopt;
   if (read_text_file(s.dir / "fingerprint.txt") != print) {
-    throw ConfigError(s.out_dir +
-                      " holds the results of a different design or "
-                      "configuration (fingerprint.txt differs); use another --out or remove it");
+    return s.out_dir +
+           " holds the results of a different design or "
+           "configuration (fingerprint.txt differs); use another --out or remove it";
   }
   const bool has_shard = fs::exists(s.dir / "shard.txt");
   if (has_shard != s.sharded() ||
       (s.sharded() && read_text_file(s.dir / "shard.txt") != shard_text(s))) {
-    throw ConfigError(s.out_dir + " holds " +
-                      (has_shard ? "another shard of the study (shard.txt)"
-                                 : std::string("a whole study's results")) +
-                      "; use another --out");
+    return s.out_dir + " holds " +
+           (has_shard ? "another shard of the study (shard.txt)"
+                      : std::string("a whole study's results")) +
+           "; use another --out";
   }
+  return std::nullopt;
+}
+
+// DIR as given, or the default of the study or its shard.
+StudyDirectory locate(const StudyDesign& d, const std::string& out_dir, std::size_t shard,
+                      std::size_t shards) {
+  StudyDirectory s;
+  s.shard = shard;
+  s.shards = shards;
+  s.out_dir = !out_dir.empty() ? out_dir
+              : s.sharded()    ? "results/" + d.name + "_shard_" + std::to_string(shard) + "_of_" +
+                                  std::to_string(shards)
+                            : "results/" + d.name;
+  s.dir = s.out_dir;
+  s.runs_dir = s.dir / "runs";
+  return s;
 }
 
 // Temporary files of jobs interrupted while being written, and checkpoints of finished jobs
@@ -92,19 +110,18 @@ void describe(const fs::path& path, const std::string& text) {
 
 }  // namespace
 
+std::optional<std::string> study_directory_conflict(const StudyDesign& design,
+                                                    const std::string& out_dir, std::size_t shard,
+                                                    std::size_t shards) {
+  const StudyDirectory s = locate(design, out_dir, shard, shards);
+  return another_study(s, study_fingerprint(design));
+}
+
 StudyDirectory prepare_study_directory(const StudyDesign& d, const std::string& out_dir,
                                        std::size_t shard, std::size_t shards) {
-  StudyDirectory s;
-  s.shard = shard;
-  s.shards = shards;
-  s.out_dir = !out_dir.empty() ? out_dir
-              : s.sharded()    ? "results/" + d.name + "_shard_" + std::to_string(shard) + "_of_" +
-                                  std::to_string(shards)
-                            : "results/" + d.name;
-  s.dir = s.out_dir;
-  s.runs_dir = s.dir / "runs";
+  const StudyDirectory s = locate(d, out_dir, shard, shards);
   const std::string print = study_fingerprint(d);
-  refuse_another_study(s, print);
+  if (const auto problem = another_study(s, print)) throw ConfigError(*problem);
   std::error_code error;
   fs::create_directories(s.runs_dir, error);
   if (error) {

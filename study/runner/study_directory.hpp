@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "study/runner/design.hpp"
@@ -27,6 +28,12 @@ struct StudyDirectory {
   bool sharded() const { return shards > 0; }
   std::string shard_tag() const;  // "shard K/N", or empty
 };
+
+// Why prepare_study_directory would refuse DIR (another study, another shard), without touching
+// it (--dry-run warns with it); nullopt when it would not.
+std::optional<std::string> study_directory_conflict(const StudyDesign& design,
+                                                    const std::string& out_dir, std::size_t shard,
+                                                    std::size_t shards);
 
 // Makes DIR ready for a session: refuses one that holds another study or another shard (throws
 // ConfigError), creates DIR/runs (std::runtime_error when it cannot), removes what an earlier

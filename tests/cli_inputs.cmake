@@ -1,0 +1,112 @@
+# Results are never silently lost or mixed, and implausible inputs are named:
+# - repose aor refuses a directory holding another configuration's results (exit 2, naming the
+#   keys that differ, the result left as it was) unless --force, and never writes into a study's
+#   directory, even with --force;
+# - repose run --dry-run into another study's directory warns as the real run would refuse;
+# - repose aor prints the plausibility warnings before it runs;
+# - options: --seed -1 blames --seed, --replicates 0 gives a short message, --quiet prints only the
+#   result, --pool naming every factor is refused, --help says what --jobs 0 means.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_inputs)
+file(REMOVE_RECURSE ${dir})
+file(MAKE_DIRECTORY ${dir})
+set(tiny ${SOURCE}/tests/data/tiny_base.toml)
+
+function(repose_run)
+  cmake_parse_arguments(R "" "CODE" "ARGS" ${ARGN})
+  execute_process(COMMAND ${REPOSE} ${R_ARGS} RESULT_VARIABLE code OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err)
+  if(NOT code MATCHES "^(${R_CODE})$")
+    message(FATAL_ERROR "repose ${R_ARGS}: expected exit code ${R_CODE}, got ${code}:\n${out}\n${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+  set(err "${err}" PARENT_SCOPE)
+endfunction()
+
+function(expect_match text regex what)
+  if(NOT text MATCHES "${regex}")
+    message(FATAL_ERROR "${what}: expected '${regex}' in:\n${text}")
+  endif()
+endfunction()
+
+# --quiet: the result's three lines on stdout, nothing on stderr (no header, no progress).
+repose_run(CODE 0 ARGS aor ${tiny} --out ${dir}/single --quiet)
+string(REGEX MATCHALL "\n" lines "${out}")
+list(LENGTH lines count)
+if(NOT count EQUAL 3 OR NOT err STREQUAL "")
+  message(FATAL_ERROR "--quiet printed ${count} lines on stdout (expected 3) and on stderr:\n${err}")
+endif()
+file(READ ${dir}/single/result.csv first_result)
+
+# Another configuration into the same directory: refused, the result untouched.
+repose_run(CODE 2 ARGS aor ${tiny} --set material.friction=0.3 --out ${dir}/single --quiet)
+expect_match("${err}" "holds the results of another configuration \\(material.friction = 0.3 now, 0.5 there\\); use another --out, or --force"
+             "another configuration")
+file(READ ${dir}/single/result.csv after_refusal)
+if(NOT after_refusal STREQUAL first_result)
+  message(FATAL_ERROR "a refused run changed result.csv")
+endif()
+# Another seed is another configuration too.
+repose_run(CODE 2 ARGS aor ${tiny} --seed 2 --out ${dir}/single --quiet)
+expect_match("${err}" "solver.seed = 2 now, 1 there" "another seed")
+# The same configuration again is written (a rerun); --force replaces another's.
+repose_run(CODE 0 ARGS aor ${tiny} --out ${dir}/single --quiet)
+repose_run(CODE 0 ARGS aor ${tiny} --set material.friction=0.3 --out ${dir}/single --quiet --force)
+expect_match("${err}" "warning: --force: .* replacing them" "--force")
+file(READ ${dir}/single/config.toml forced)
+expect_match("${forced}" "\nfriction = 0.3 " "--force wrote the new configuration")
+
+# A study's directory: never written, even with --force.
+file(MAKE_DIRECTORY ${dir}/study)
+file(WRITE ${dir}/study/fingerprint.txt "# another study\nfingerprint = 0\n")
+repose_run(CODE 2 ARGS aor ${tiny} --out ${dir}/study --force --quiet)
+expect_match("${err}" "is a study's or calibration's results directory \\(it holds fingerprint.txt\\)"
+             "a study's directory")
+if(EXISTS ${dir}/study/result.csv OR EXISTS ${dir}/study/config.toml)
+  message(FATAL_ERROR "repose aor wrote into a study's directory")
+endif()
+
+# repose run --dry-run into that directory warns as the real run refuses, and writes nothing.
+repose_run(CODE 0 ARGS run ${SOURCE}/tests/data/tiny_study.toml --dry-run --out ${dir}/study)
+expect_match("${err}" "warning: .*study holds the results of a different design or configuration.*\\(repose run would refuse it\\)"
+             "--dry-run into another study's directory")
+if(EXISTS ${dir}/study/runs)
+  message(FATAL_ERROR "--dry-run wrote into the directory")
+endif()
+repose_run(CODE 2 ARGS run ${SOURCE}/tests/data/tiny_study.toml --out ${dir}/study --quiet)
+expect_match("${err}" "holds the results of a different design" "the real run refuses")
+
+# Plausibility: a lift speed meant in mm/s warns, before the run's header (the run goes on: its
+# heap may or may not be measurable).
+repose_run(CODE "0|1" ARGS aor ${tiny} --set test.lift_speed=50 --set solver.rest_time_limit=0.02
+           --out ${dir}/fast_lift)
+expect_match("${err}" "warning: --set test.lift_speed: test.lift_speed = 50 m/s is faster than free fall"
+             "the lift speed warning")
+string(FIND "${err}" "test.lift_speed = 50 m/s" warning_at)
+string(FIND "${err}" "mass model:" header_at)
+if(header_at LESS warning_at)
+  message(FATAL_ERROR "the warning came after the run's header:\n${err}")
+endif()
+
+# psd.min meant in um: blamed, with the values in metres.
+repose_run(CODE 2 ARGS aor ${tiny} --set psd.min=20 --out ${dir}/um)
+expect_match("${err}" "--set psd.min: psd.min = 20 m must be smaller than psd.max = 0.0006 m; lengths are in metres"
+             "psd.min in um")
+
+# Options.
+repose_run(CODE 2 ARGS aor ${tiny} --seed -1 --out ${dir}/seed)
+expect_match("${err}" "--seed must be a non-negative integer, got -1" "--seed -1")
+if(err MATCHES "--set")
+  message(FATAL_ERROR "--seed -1 blames --set: ${err}")
+endif()
+repose_run(CODE 2 ARGS run ${SOURCE}/tests/data/tiny_study.toml --replicates 0 --dry-run)
+expect_match("${err}" "--replicates: must be at least 1, got 0" "--replicates 0")
+string(LENGTH "${err}" length)
+if(length GREATER 200)
+  message(FATAL_ERROR "--replicates 0: a ${length}-character message:\n${err}")
+endif()
+file(WRITE ${dir}/responses.csv "run,r1,r2\n1,30,31\n2,32,33\n3,29,30\n4,34,35\n")
+repose_run(CODE 2 ARGS analyze ${SOURCE}/tests/data/tiny_study.toml --responses ${dir}/responses.csv
+           --pool mu,mu_r --out ${dir}/analysis)
+expect_match("${err}" "--pool names every factor of tiny" "--pool of every factor")
+repose_run(CODE 0 ARGS run --help)
+expect_match("${out}" "default 0: all cores" "--jobs 0 in --help")
