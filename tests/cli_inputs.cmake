@@ -92,6 +92,19 @@ repose_run(CODE 2 ARGS aor ${tiny} --set psd.min=20 --out ${dir}/um)
 expect_match("${err}" "--set psd.min: psd.min = 20 m must be smaller than psd.max = 0.0006 m; lengths are in metres"
              "psd.min in um")
 
+# The direct stiffness form runs, and its config.toml reads back as the same configuration.
+file(READ ${tiny} tiny_text)
+string(REPLACE "effective_modulus = 1.0e5" "normal_stiffness = 1.0e5\nshear_stiffness = 6.0e4"
+               direct_text "${tiny_text}")
+file(WRITE ${dir}/direct.toml "${direct_text}")
+repose_run(CODE 0 ARGS aor ${dir}/direct.toml --out ${dir}/direct --quiet)
+file(READ ${dir}/direct/config.toml direct_config)
+expect_match("${direct_config}" "\nnormal_stiffness = 100000.0 " "the direct form in config.toml")
+if(direct_config MATCHES "effective_modulus")
+  message(FATAL_ERROR "config.toml of the direct form writes the modulus keys:\n${direct_config}")
+endif()
+repose_run(CODE 0 ARGS aor ${dir}/direct.toml --out ${dir}/direct --quiet)
+
 # Options.
 repose_run(CODE 2 ARGS aor ${tiny} --seed -1 --out ${dir}/seed)
 expect_match("${err}" "--seed must be a non-negative integer, got -1" "--seed -1")
