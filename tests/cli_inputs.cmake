@@ -87,6 +87,15 @@ if(header_at LESS warning_at)
   message(FATAL_ERROR "the warning came after the run's header:\n${err}")
 endif()
 
+# A study's runs are checked too, each warning once with the runs it concerns.
+file(WRITE ${dir}/fast_study.toml "[study]\nname = \"fast\"\nbase = \"${tiny}\"\narray = \"L4(2^3)\"\n"
+     "[[factor]]\nname = \"V\"\nlabel = \"Lift speed\"\nlevels = [\n"
+     "  { label = \"0.05\", set = { \"test.lift_speed\" = 0.05 } },\n"
+     "  { label = \"50\", set = { \"test.lift_speed\" = 50.0 } },\n]\n")
+repose_run(CODE 0 ARGS run ${dir}/fast_study.toml --dry-run)
+expect_match("${err}" "warning \\(runs 3, 4\\): [^\n]*factor V: test.lift_speed = 50 m/s is faster than free fall"
+             "a study's plausibility warnings")
+
 # psd.min meant in um: blamed, with the values in metres.
 repose_run(CODE 2 ARGS aor ${tiny} --set psd.min=20 --out ${dir}/um)
 expect_match("${err}" "--set psd.min: psd.min = 20 m must be smaller than psd.max = 0.0006 m; lengths are in metres"

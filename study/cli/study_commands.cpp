@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "study/aor/plausibility.hpp"
 #include "study/calibration/calibration.hpp"
 #include "study/cli/commands.hpp"
 #include "study/common/atomic_file.hpp"
@@ -159,11 +160,29 @@ int conclude_run(const StudyDesign& design, const RunRequest& request, const Stu
   return s.failed > 0 ? kExitRunFailed : kExitOk;
 }
 
+// The plausibility warnings of the design's runs, each once with the runs it concerns.
+void print_plausibility_warnings(const StudyDesign& design) {
+  std::vector<std::pair<std::string, std::string>> warnings;  // warning, its runs
+  for (std::size_t r = 0; r < design.array.runs(); ++r) {
+    for (const std::string& w : plausibility_warnings(design.run_config(r, 0))) {
+      auto it = std::find_if(warnings.begin(), warnings.end(),
+                             [&w](const auto& entry) { return entry.first == w; });
+      if (it == warnings.end()) it = warnings.insert(warnings.end(), {w, ""});
+      it->second += (it->second.empty() ? "" : ", ") + std::to_string(r + 1);
+    }
+  }
+  for (const auto& [w, runs] : warnings) {
+    std::cerr << "warning (run" << (runs.find(',') == std::string::npos ? " " : "s ") << runs
+              << "): " << w << "\n";
+  }
+}
+
 // repose run, once the design is loaded; `runner` runs the jobs (here, or over MPI ranks).
 int run_loaded_design(StudyDesign design, const RunRequest& request, const StudyRunner& runner) {
   const auto [shard_k, shard_n] = request.shard.empty() ? std::pair<std::size_t, std::size_t>{0, 0}
                                                         : parse_shard(request.shard);
   if (request.replicates) design.replicates = *request.replicates;
+  print_plausibility_warnings(design);
   if (request.dry_run) {
     std::cout << describe_plan(design) << "\n" << dry_run_table(design);
     if (const auto problem = study_directory_conflict(design, request.out_dir, shard_k, shard_n)) {
