@@ -1,16 +1,19 @@
 // repose run (a study, here or over MPI ranks, whole or one shard), merge (its shards), analyze
 // (range analysis and ANOVA of its results) and calibrate.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
 
+#include "study/aor/plausibility.hpp"
 #include "study/calibration/calibration.hpp"
 #include "study/cli/commands.hpp"
 #include "study/common/atomic_file.hpp"
 #include "study/common/number_text.hpp"
 #include "study/runner/design.hpp"
 #include "study/runner/study_analysis.hpp"
+#include "study/runner/study_directory.hpp"
 #include "study/runner/study_runner.hpp"
 #ifdef REPOSE_WITH_MPI
 #include "study/runner/mpi_study.hpp"
@@ -52,9 +55,19 @@ struct AnalyzeRequest {
   std::string missing_policy = "refuse";
 };
 
+// --pool naming every factor leaves none to test.
+void refuse_pooling_every_factor(const StudyDesign& design, const std::vector<std::string>& pool) {
+  for (const FactorDef& f : design.factors) {
+    if (std::find(pool.begin(), pool.end(), f.name) == pool.end()) return;
+  }
+  throw ConfigError("--pool names every factor of " + design.name +
+                    ": none would be left to test against the error; pool only the small ones");
+}
+
 int run_analyze(const AnalyzeRequest& r) {
   const MissingPolicy policy = parse_missing_policy(r.missing_policy);
   const StudyDesign design = load_design(r.design);
+  refuse_pooling_every_factor(design, r.pool);
   const std::string out_dir = r.out_dir.empty() ? "results/" + design.name : r.out_dir;
   std::vector<std::vector<double>> y;
   std::vector<MissingValue> missing;
@@ -147,13 +160,34 @@ int conclude_run(const StudyDesign& design, const RunRequest& request, const Stu
   return s.failed > 0 ? kExitRunFailed : kExitOk;
 }
 
+// The plausibility warnings of the design's runs, each once with the runs it concerns.
+void print_plausibility_warnings(const StudyDesign& design) {
+  std::vector<std::pair<std::string, std::string>> warnings;  // warning, its runs
+  for (std::size_t r = 0; r < design.array.runs(); ++r) {
+    for (const std::string& w : plausibility_warnings(design.run_config(r, 0))) {
+      auto it = std::find_if(warnings.begin(), warnings.end(),
+                             [&w](const auto& entry) { return entry.first == w; });
+      if (it == warnings.end()) it = warnings.insert(warnings.end(), {w, ""});
+      it->second += (it->second.empty() ? "" : ", ") + std::to_string(r + 1);
+    }
+  }
+  for (const auto& [w, runs] : warnings) {
+    std::cerr << "warning (run" << (runs.find(',') == std::string::npos ? " " : "s ") << runs
+              << "): " << w << "\n";
+  }
+}
+
 // repose run, once the design is loaded; `runner` runs the jobs (here, or over MPI ranks).
 int run_loaded_design(StudyDesign design, const RunRequest& request, const StudyRunner& runner) {
   const auto [shard_k, shard_n] = request.shard.empty() ? std::pair<std::size_t, std::size_t>{0, 0}
                                                         : parse_shard(request.shard);
   if (request.replicates) design.replicates = *request.replicates;
+  print_plausibility_warnings(design);
   if (request.dry_run) {
     std::cout << describe_plan(design) << "\n" << dry_run_table(design);
+    if (const auto problem = study_directory_conflict(design, request.out_dir, shard_k, shard_n)) {
+      std::cerr << "warning: " << *problem << " (repose run would refuse it)\n";
+    }
     return kExitOk;
   }
   if (!request.quiet) std::cerr << describe_plan(design);
@@ -234,9 +268,9 @@ Command add_run_command(CLI::App& app) {
       ->required();
   run->add_option("--jobs", r->jobs,
                   "cores: parallel jobs, and threads for the last jobs once fewer are left "
-                  "(default: all cores)");
+                  "(default 0: all cores)");
   run->add_option("--replicates", r->replicates, "replicates per run (overrides study.replicates)")
-      ->check(CLI::PositiveNumber);
+      ->check(at_least(1));
   run->add_option("--out", r->out_dir, "output directory (default results/<study name>)");
   run->add_flag("--dry-run", r->dry_run, "print the run table and the estimated cost, run nothing");
   run->add_option("--shard", r->shard,
@@ -358,7 +392,7 @@ Command add_calibrate_command(CLI::App& app) {
   calibrate->add_flag("--sweep", r->sweep,
                       "run every sweep value (grid, or one parameter at a time) instead of the "
                       "automatic root finder");
-  calibrate->add_option("--jobs", r->jobs, "parallel simulations (default: all cores)");
+  calibrate->add_option("--jobs", r->jobs, "parallel simulations (default 0: all cores)");
   calibrate->add_option("--out", r->out_dir, "output directory (default results/<name>)");
   calibrate->add_flag("--dry-run", r->dry_run, "print the plan and the estimated cost only");
   calibrate->add_flag("--quiet", r->quiet, "no progress lines");
