@@ -93,4 +93,11 @@ if(REPOSE_MPI)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_mpi
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_mpi.cmake)
   set_tests_properties(cli.mpi_matches_local PROPERTIES LABELS "cli;mpi" TIMEOUT 300)
+  # SIGTERM on both ranks, SIGUSR1 to mpirun and to a local run, resumed with -np 2, locally and
+  # with -np 1: runs.csv equals an uninterrupted run's (tests/mpi_interrupt_resume.sh).
+  add_test(NAME cli.mpi_interrupt_and_resume
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_interrupt_resume.sh ${MPIEXEC_EXECUTABLE}
+                   "${repose_mpi_flags}" $<TARGET_FILE:repose> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_interrupt_resume)
+  set_tests_properties(cli.mpi_interrupt_and_resume PROPERTIES LABELS "cli;mpi" TIMEOUT 300)
 endif()

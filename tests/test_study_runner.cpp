@@ -104,6 +104,60 @@ TEST(StudyRunner, AnInterruptKeepsFinishedJobsAndTheStudyResumes) {
   EXPECT_EQ(read(dir / "runs.csv"), read(reference / "runs.csv"));
 }
 
+// A job stopped by the interrupt is checkpointed (summary.stopped: the time its checkpoint file
+// holds), and the next session resumes it from there (summary.resumed) to the same runs.csv.
+TEST(StudyRunner, AStoppedJobIsCheckpointedAndTheNextSessionResumesItFromThere) {
+  const study::StudyDesign d = tiny();
+  const fs::path reference = fresh("reference_checkpointed"), dir = fresh("checkpointed");
+  run(d, reference, 1);
+  const fs::path checkpoint = dir / "runs" / "run_0001_rep_01.checkpoint";
+  std::atomic<bool> stop{false};
+  std::thread trigger([&] {
+    while (!fs::exists(checkpoint)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    stop = true;
+  });
+  study::StudyRunOptions o;
+  o.out_dir = dir.string();
+  o.jobs = 1;
+  o.quiet = true;
+  o.interrupt = &stop;
+  o.checkpoint_every_s = 0.05;
+  const study::StudyRunSummary cut = study::run_study(d, o);
+  trigger.join();
+  ASSERT_TRUE(cut.interrupted);
+  ASSERT_EQ(cut.stopped.size(), 1u);
+  EXPECT_TRUE(cut.resumed.empty());
+  const study::AorCheckpoint saved = study::parse_checkpoint(read(checkpoint));
+  EXPECT_EQ(cut.stopped[0].run, 0u);
+  EXPECT_EQ(cut.stopped[0].replicate, 0u);
+  EXPECT_EQ(cut.stopped[0].rank, 0);
+  EXPECT_EQ(cut.stopped[0].time_s, saved.time_s);
+  EXPECT_GT(saved.time_s, 0.0);
+  o.interrupt = nullptr;
+  const study::StudyRunSummary rest = study::run_study(d, o);
+  ASSERT_EQ(rest.resumed.size(), 1u);
+  EXPECT_EQ(rest.resumed[0].run, 0u);
+  EXPECT_EQ(rest.resumed[0].time_s, saved.time_s);
+  EXPECT_TRUE(rest.stopped.empty());
+  EXPECT_FALSE(fs::exists(checkpoint));
+  EXPECT_EQ(read(dir / "runs.csv"), read(reference / "runs.csv"));
+}
+
+TEST(StudyRunner, RanksCsvListsEachRanksResumedAndCheckpointedJobsInJobOrder) {
+  study::StudyRunSummary s;
+  s.ranks = 3;
+  s.busy_s_by_rank = {12.5, 30.25, 0};
+  s.jobs_by_rank = {1, 2, 0};
+  s.resumed = {{2, 1, 1, 0.5}, {0, 0, 1, 0.125}, {1, 0, 0, 0.25}};
+  s.stopped = {{3, 0, 1, 1.0 / 3.0}};
+  EXPECT_EQ(study::ranks_csv_text(s),
+            "rank,jobs,busy_s,resumed,checkpointed\n"
+            "0,1,12.500,run_0002_rep_01@0.250000,\n"
+            "1,2,30.250,run_0001_rep_01@0.125000 run_0003_rep_02@0.500000,"
+            "run_0004_rep_01@0.333333\n"
+            "2,0,0.000,,\n");
+}
+
 }  // namespace
 }  // namespace repose::test
 

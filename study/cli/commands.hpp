@@ -14,9 +14,9 @@ namespace repose::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitRunFailed = 1;
 inline constexpr int kExitBadInput = 2;
-inline constexpr int kExitInterrupted = 130;
+inline constexpr int kExitInterrupted = 130;  // interrupted, resumable
 
-// Set by SIGINT and SIGTERM once catch_interrupts() has run.
+// Set by SIGINT, SIGTERM and SIGUSR1 once catch_interrupts() has run.
 extern std::atomic<bool> g_interrupt;
 void catch_interrupts();
 

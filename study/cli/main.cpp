@@ -19,6 +19,7 @@ extern "C" void on_interrupt(int) {
 void catch_interrupts() {
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
+  std::signal(SIGUSR1, on_interrupt);  // a batch scheduler's warning (Slurm --signal=B:USR1@300)
 }
 
 void add_checkpoint_option(CLI::App* command, double& seconds, const std::string& where) {
@@ -37,8 +38,9 @@ void describe_app(CLI::App& app) {
   app.footer(
       "Exit codes: 0 success, 1 a run failed (nothing that looks like a result is written) or "
       "results could not be written, "
-      "2 bad input (file, key or option), 130 interrupted (finished jobs are kept, running ones "
-      "checkpointed).");
+      "2 bad input (file, key or option), 130 interrupted by Ctrl-C, SIGTERM or SIGUSR1 and "
+      "resumable: finished jobs are kept, running ones checkpointed (under mpirun, on every "
+      "rank); the same command again resumes.");
   // The build fingerprint says which checkpoints this binary continues
   // (study/common/build_fingerprint.hpp).
   app.set_version_flag("--version", "repose " + std::string(study::repose_version()) + " (build " +

@@ -110,17 +110,13 @@ using StudyRunner = std::function<StudyRunSummary(const StudyDesign&, const Stud
 
 // The busy time of each MPI rank, printed and written to DIR/ranks.csv.
 void report_ranks(const StudyRunSummary& s) {
-  if (s.busy_s_by_rank.size() <= 1) return;
-  std::string csv = "rank,jobs,busy_s\n";
+  if (s.ranks == 0) return;  // not under mpirun
   std::printf("busy time by MPI rank (wall seconds in jobs run now):");
   for (std::size_t r = 0; r < s.busy_s_by_rank.size(); ++r) {
-    char line[96];
-    std::snprintf(line, sizeof line, "%zu,%zu,%.3f\n", r, s.jobs_by_rank[r], s.busy_s_by_rank[r]);
-    csv += line;
     std::printf(" rank %zu %.1f s (%zu jobs)%s", r, s.busy_s_by_rank[r], s.jobs_by_rank[r],
                 r + 1 < s.busy_s_by_rank.size() ? "," : "\n");
   }
-  write_file_atomically(s.out_dir + "/ranks.csv", csv);
+  write_file_atomically(s.out_dir + "/ranks.csv", ranks_csv_text(s));
 }
 
 // What follows a session: resume when interrupted, merge when a shard, else the analysis when
@@ -211,8 +207,7 @@ int run_design_mpi(const RunRequest& request) {
   options.quiet = true;
   options.interrupt = &g_interrupt;
   if (request.replicates) design->replicates = *request.replicates;
-  mpi::run_study(session, *design, options);
-  return kExitOk;
+  return mpi::run_study(session, *design, options).interrupted ? kExitInterrupted : kExitOk;
 }
 #endif
 

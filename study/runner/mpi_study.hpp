@@ -7,6 +7,16 @@
 // divided by the ranks on that node). A job's row does not depend on where it ran, so runs.csv is
 // byte-identical to a local run's.
 //
+// Checkpoints: every rank's running jobs take them (--checkpoint-every, and when interrupted); a
+// worker sends each to rank 0, which writes it atomically to DIR/runs/<job>.checkpoint, and sends
+// a job's checkpoint along with the job, so a resumed study (any number of ranks, or a local run)
+// continues every job from its latest checkpoint, bit for bit, and only rank 0 needs to reach DIR.
+//
+// Interrupts: a signal on any rank (SIGINT, SIGTERM, SIGUSR1: the interrupt flag) stops the whole
+// study: a worker tells rank 0, rank 0 tells every worker; each rank checkpoints its running jobs
+// (within a fraction of a second: AorOptions::cancelled is polled every 1024 steps), sends them
+// to rank 0 and ends; rank 0 records them (StudyRunSummary::stopped) and returns.
+//
 // Only rank 0's main thread and the workers' main threads call MPI (MPI_THREAD_FUNNELED).
 #pragma once
 
@@ -35,9 +45,10 @@ class Session {
   int rank_ = 0, size_ = 1, node_size_ = 1;
 };
 
-// Called on every rank. Rank 0 returns the summary of run_study (and throws as it does); the
-// other ranks serve jobs until rank 0 has none left or the interrupt is set, and return a summary
-// with an empty out_dir. When rank 0 fails before the jobs start, the others return at once.
+// Called on every rank. Rank 0 returns the summary of run_study (and throws as it does), with
+// `ranks` set; the other ranks serve jobs until rank 0 has none left or the study is interrupted,
+// and return a summary with an empty out_dir and `interrupted` set when it was. When rank 0 fails
+// before the jobs start, the others return at once.
 StudyRunSummary run_study(const Session& session, const StudyDesign& design,
                           StudyRunOptions options);
 

@@ -1,6 +1,7 @@
 #include "study/runner/study_jobs.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -12,8 +13,13 @@ namespace repose::study {
 namespace fs = std::filesystem;
 
 StudyJobs::StudyJobs(const StudyDesign& d, const StudyDirectory& dir, const std::vector<bool>& mine,
-                     const std::atomic<bool>* interrupt, StudyRunSummary& summary)
-    : design_(d), dir_(dir), interrupt_(interrupt), summary_(summary), cost_(d.array.runs()) {
+                     const std::atomic<bool>* interrupt, bool quiet, StudyRunSummary& summary)
+    : design_(d),
+      dir_(dir),
+      interrupt_(interrupt),
+      quiet_(quiet),
+      summary_(summary),
+      cost_(d.array.runs()) {
   for (std::size_t r = 0; r < d.array.runs(); ++r) {
     for (std::size_t q = 0; q < d.replicates; ++q) {
       if (mine[r * d.replicates + q] && !fs::exists(dir.runs_dir / (job_name(r, q) + ".csv")))
@@ -27,6 +33,7 @@ StudyJobs::StudyJobs(const StudyDesign& d, const StudyDirectory& dir, const std:
   for (std::size_t k = 0; k < pending_.size(); ++k) pending_[k].index = k;
   status_.resize(pending_.size());
   job_wall_.assign(pending_.size(), 0.0);
+  checkpoint_t_.assign(pending_.size(), std::nan(""));
 }
 
 bool StudyJobs::is_running(const std::string& p) {
@@ -50,6 +57,46 @@ std::optional<JobQueue::Job> StudyJobs::take(int rank) {
   return job;
 }
 
+std::string StudyJobs::checkpoint_path(std::size_t k) const {
+  return (dir_.runs_dir / (job_name(pending_[k].run, pending_[k].replicate) + ".checkpoint"))
+      .string();
+}
+
+// A job's checkpoint: read when the job starts (here or on another rank), written atomically while
+// it runs (checkpointed), removed once its result is written (record_files).
+std::optional<AorCheckpoint> StudyJobs::resume_point(std::size_t k, int rank) {
+  std::optional<AorCheckpoint> resume = read_checkpoint_file(checkpoint_path(k));
+  if (!resume) return resume;
+  const Job& job = pending_[k];
+  if (!quiet_) {
+    const std::string where = rank > 0 ? " on rank " + std::to_string(rank) : "";
+    std::fprintf(stderr,
+                 "%s resumes from its checkpoint%s: %s phase, t = %.6f s, %.0f s of wall time "
+                 "done\n",
+                 job_name(job.run, job.replicate).c_str(), where.c_str(), to_string(resume->phase),
+                 resume->time_s, resume->wall_time_s);
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  summary_.resumed.push_back({job.run, job.replicate, rank, resume->time_s});
+  if (rank > 0) {
+    char phase[80];
+    std::snprintf(phase, sizeof phase, "rank %d, from t = %.4g s", rank, resume->time_s);
+    status_[k].phase = phase;
+  }
+  return resume;
+}
+
+void StudyJobs::checkpointed(std::size_t k, const AorCheckpoint& c) {
+  try {
+    write_file_atomically(checkpoint_path(k), checkpoint_bytes(c));
+  } catch (const std::exception& e) {  // the job goes on; only its checkpoint is lost
+    std::fprintf(stderr, "warning: %s\n", e.what());
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  checkpoint_t_[k] = c.time_s;
+}
+
 void StudyJobs::set_phase(std::size_t k, const std::string& phase) {
   std::lock_guard<std::mutex> lock(mutex_);
   status_[k].phase = phase;
@@ -71,7 +118,17 @@ void StudyJobs::record_files(const Job& job, const JobOutcome& outcome) const {
 // Records a finished job (from a local worker or a remote one): its files, then its status.
 void StudyJobs::finish(std::size_t k, const JobOutcome& outcome, int rank) {
   if (outcome.cancelled) {
-    set_phase(k, "stopped");
+    std::lock_guard<std::mutex> lock(mutex_);
+    status_[k].phase = "stopped";
+    if (std::isnan(checkpoint_t_[k])) return;  // stopped before its first checkpoint (the fill)
+    const Job& job = pending_[k];
+    summary_.stopped.push_back({job.run, job.replicate, rank, checkpoint_t_[k]});
+    if (!quiet_) {
+      std::fprintf(stderr, "%s stopped%s, checkpointed at t = %.6f s\n",
+                   job_name(job.run, job.replicate).c_str(),
+                   rank > 0 ? (" on rank " + std::to_string(rank)).c_str() : "",
+                   checkpoint_t_[k]);
+    }
     return;
   }
   try {
@@ -105,18 +162,7 @@ void StudyJobs::work(const StudyRunOptions& options, unsigned cores, bool share_
   };
   while (const std::optional<Job> job = next_job()) {
     const std::size_t k = job->index;
-    // A job's checkpoint: read when the job starts, written atomically while it runs, removed
-    // once its result is written (record_files).
-    const std::string checkpoint =
-        (dir_.runs_dir / (job_name(job->run, job->replicate) + ".checkpoint")).string();
-    const std::optional<AorCheckpoint> resume = read_checkpoint_file(checkpoint);
-    if (resume && !options.quiet) {
-      std::fprintf(stderr,
-                   "%s resumes from its checkpoint: %s phase, t = %.4g s, %.0f s of wall time "
-                   "done\n",
-                   job_name(job->run, job->replicate).c_str(), to_string(resume->phase),
-                   resume->time_s, resume->wall_time_s);
-    }
+    const std::optional<AorCheckpoint> resume = resume_point(k, 0);
     {
       std::lock_guard<std::mutex> lock(mutex_);
       // A resumed job counts the wall time it had run before (for the time left).
@@ -128,7 +174,7 @@ void StudyJobs::work(const StudyRunOptions& options, unsigned cores, bool share_
     checkpoints.resume = resume ? &*resume : nullptr;
     if (options.checkpoint_every_s > 0) {
       checkpoints.every_s = options.checkpoint_every_s;
-      checkpoints.save = checkpoint_writer(checkpoint);
+      checkpoints.save = [this, k](const AorCheckpoint& c) { checkpointed(k, c); };
     }
     ++jobs_running_;
     const JobOutcome outcome = run_job(

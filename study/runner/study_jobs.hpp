@@ -21,16 +21,22 @@ class StudyJobs : public JobQueue {
   using Clock = std::chrono::steady_clock;
 
   // The session's jobs: those of `mine` (by index run * replicates + replicate) not finished in
-  // DIR/runs. `summary` receives the busy time and job count of each rank.
+  // DIR/runs. `summary` receives the busy time and job count of each rank, and the jobs resumed
+  // and stopped with a checkpoint; quiet: no messages on stderr about them.
   StudyJobs(const StudyDesign& design, const StudyDirectory& dir, const std::vector<bool>& mine,
-            const std::atomic<bool>* interrupt, StudyRunSummary& summary);
+            const std::atomic<bool>* interrupt, bool quiet, StudyRunSummary& summary);
 
   std::size_t size() const { return pending_.size(); }
   std::size_t finished_now() const { return done_now_.load(); }
   bool interrupted() const { return interrupt_ && interrupt_->load(); }
 
-  // JobQueue: a remote rank's job is shown as "rank N" while it runs.
+  // JobQueue: a remote rank's job is shown as "rank N" while it runs ("rank N, from t = T s"
+  // when it resumed from a checkpoint). Any thread may call resume_point and checkpointed; a job
+  // that resumes is reported on stderr and in summary.resumed, one that the interrupt stops with
+  // a checkpoint on stderr and in summary.stopped.
   std::optional<Job> take(int rank) override;
+  std::optional<AorCheckpoint> resume_point(std::size_t index, int rank) override;
+  void checkpointed(std::size_t index, const AorCheckpoint& checkpoint) override;
   void finish(std::size_t index, const JobOutcome& outcome, int rank) override;
 
   // Runs jobs on this thread until none is left, the study is interrupted or a write failed.
@@ -56,10 +62,12 @@ class StudyJobs : public JobQueue {
   void set_phase(std::size_t k, const std::string& phase);
   std::string time_left(Clock::time_point now, unsigned slots) const;  // under mutex_
   void record_files(const Job& job, const JobOutcome& outcome) const;
+  std::string checkpoint_path(std::size_t k) const;
 
   const StudyDesign& design_;
   const StudyDirectory& dir_;
   const std::atomic<bool>* interrupt_;
+  bool quiet_;
   StudyRunSummary& summary_;
   std::vector<double> cost_;  // estimated wall seconds of each run
   std::vector<Job> pending_;
@@ -68,6 +76,7 @@ class StudyJobs : public JobQueue {
   mutable std::mutex mutex_;  // guards what follows
   std::vector<Status> status_;
   std::vector<double> job_wall_;  // wall seconds of the jobs finished now
+  std::vector<double> checkpoint_t_;  // simulated time of each job's checkpoint now (NaN: none)
   std::string write_error_;
 };
 

@@ -166,6 +166,33 @@ std::vector<std::size_t> shard_assignment(const StudyDesign& d, std::size_t shar
   return shard;
 }
 
+std::string ranks_csv_text(const StudyRunSummary& s) {
+  // JOB@T for the notes of one rank, in job order.
+  const auto notes_of = [](std::vector<CheckpointNote> notes, std::size_t rank) {
+    std::stable_sort(notes.begin(), notes.end(), [](const CheckpointNote& a, const CheckpointNote& b) {
+      return std::pair(a.run, a.replicate) < std::pair(b.run, b.replicate);
+    });
+    std::string text;
+    for (const CheckpointNote& n : notes) {
+      if (static_cast<std::size_t>(n.rank) != rank) continue;
+      char note[96];
+      std::snprintf(note, sizeof note, "%s%s@%.6f", text.empty() ? "" : " ",
+                    job_name(n.run, n.replicate).c_str(), n.time_s);
+      text += note;
+    }
+    return text;
+  };
+  std::string csv = "rank,jobs,busy_s,resumed,checkpointed\n";
+  for (std::size_t r = 0; r < s.ranks; ++r) {
+    char line[64];
+    std::snprintf(line, sizeof line, "%zu,%zu,%.3f,", r,
+                  r < s.jobs_by_rank.size() ? s.jobs_by_rank[r] : 0,
+                  r < s.busy_s_by_rank.size() ? s.busy_s_by_rank[r] : 0.0);
+    csv += line + notes_of(s.resumed, r) + "," + notes_of(s.stopped, r) + "\n";
+  }
+  return csv;
+}
+
 std::string job_progress(const AorProgress& p) {
   std::string text = to_string(p.phase);
   if (std::isfinite(p.phase_eta_s) && p.phase_eta_s > 0) {
@@ -225,7 +252,7 @@ StudyRunSummary run_study(const StudyDesign& d, const StudyRunOptions& options) 
   summary.out_dir = dir.out_dir;
   const std::vector<bool> mine = jobs_of(d, dir);
   summary.total = static_cast<std::size_t>(std::count(mine.begin(), mine.end(), true));
-  StudyJobs jobs(d, dir, mine, options.interrupt, summary);
+  StudyJobs jobs(d, dir, mine, options.interrupt, options.quiet, summary);
   const unsigned cores =
       options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   const unsigned workers =

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "study/aor/aor_checkpoint.hpp"
 #include "study/aor/aor_test.hpp"
 #include "study/runner/design.hpp"
 #include "study/runner/runs_table.hpp"
@@ -59,6 +60,11 @@ class JobQueue {
   };
   // The next job for the given MPI rank, or none (all taken, interrupted or a write failed).
   virtual std::optional<Job> take(int rank) = 0;
+  // The checkpoint the job (just taken by `rank`) resumes from, DIR/runs/<job>.checkpoint, or
+  // none: it starts from the beginning.
+  virtual std::optional<AorCheckpoint> resume_point(std::size_t index, int rank) = 0;
+  // A running job's new checkpoint: written atomically to DIR/runs/<job>.checkpoint.
+  virtual void checkpointed(std::size_t index, const AorCheckpoint& checkpoint) = 0;
   // Writes the job's files (the one place that writes) and marks it finished or stopped.
   virtual void finish(std::size_t index, const JobOutcome& outcome, int rank) = 0;
 
@@ -88,9 +94,17 @@ struct StudyRunOptions {
   std::size_t shard = 0, shards = 0;  // 0: the whole study
   RemoteWorkers* remote = nullptr;    // MPI ranks sharing the jobs; null: this process only
   // A running job's checkpoint, DIR/runs/<job>.checkpoint, is written every this many seconds of
-  // wall time and when the study is interrupted (0: never); a job that has one resumes from it.
-  // Local jobs only (not those of MPI ranks).
+  // wall time and when the study is interrupted (0: never); a job that has one resumes from it,
+  // whichever rank runs it (the MPI ranks send theirs to rank 0, mpi_study.hpp).
   double checkpoint_every_s = kDefaultCheckpointEvery_s;
+};
+
+// A job that continued from a checkpoint in this session, or that the interrupt stopped with one:
+// the simulated time of the checkpoint and the MPI rank that ran the job (0: this process).
+struct CheckpointNote {
+  std::size_t run = 0, replicate = 0;
+  int rank = 0;
+  double time_s = 0;
 };
 
 struct StudyRunSummary {
@@ -104,7 +118,16 @@ struct StudyRunSummary {
   // Wall seconds spent in jobs finished now, and their number, by MPI rank (0: this process).
   std::vector<double> busy_s_by_rank;
   std::vector<std::size_t> jobs_by_rank;
+  std::size_t ranks = 0;                // MPI ranks of the session (0: not started by mpirun)
+  std::vector<CheckpointNote> resumed;  // jobs resumed from a checkpoint now
+  std::vector<CheckpointNote> stopped;  // jobs stopped by the interrupt, with their checkpoint
 };
+
+// DIR/ranks.csv of an MPI session: "rank,jobs,busy_s,resumed,checkpointed", one line per rank:
+// the jobs it finished now and their wall seconds; `resumed` lists JOB@T for each job it
+// continued from a checkpoint at simulated time T s, `checkpointed` JOB@T for each job the
+// interrupt stopped, checkpointed at T s (space-separated, in job order; T as %.6f).
+std::string ranks_csv_text(const StudyRunSummary& summary);
 
 // Throws ConfigError when the directory holds a different study, std::runtime_error when it
 // cannot be written.
