@@ -16,6 +16,8 @@ function(expect_help)
 endfunction()
 
 expect_help(NAMES "aor" "run" "merge" "analyze" "calibrate" "measure" "design")
+# The exit code of an interrupted, resumable run and the signals that give it.
+expect_help(NAMES "130 interrupted by Ctrl-C, SIGTERM or SIGUSR1" "resumable")
 expect_help(ARGS aor NAMES "config" "--set" "--seed" "--out" "--vtk-every" "--threads" "--quiet"
                            "--defaults" "--checkpoint-every")
 expect_help(ARGS run NAMES "design" "--jobs" "--replicates" "--out" "--dry-run" "--shard")

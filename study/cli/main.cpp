@@ -24,10 +24,11 @@ void catch_interrupts() {
 
 void add_checkpoint_option(CLI::App* command, double& seconds, const std::string& where) {
   command
-      ->add_option("--checkpoint-every", seconds,
-                   "seconds of wall time between checkpoints (" + where +
-                       ", also written on Ctrl-C; the same command again resumes from it); "
-                       "0: none")
+      ->add_option(
+          "--checkpoint-every", seconds,
+          "seconds of wall time between checkpoints (" + where +
+              ", also written on Ctrl-C, SIGTERM or SIGUSR1; the same command again resumes "
+              "from it); 0: none")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
 }

@@ -324,8 +324,8 @@ class Worker {
   const std::atomic<bool>* interrupt_;
   std::vector<std::unique_ptr<Slot>> slots_;
   std::atomic<bool> stop_{false};
-  bool told_ = false;            // rank 0 knows of this rank's interrupt
-  bool stop_received_ = false;   // rank 0's kStop received
+  bool told_ = false;           // rank 0 knows of this rank's interrupt
+  bool stop_received_ = false;  // rank 0's kStop received
   bool interrupted_ = false;
 };
 

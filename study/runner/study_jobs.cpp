@@ -126,8 +126,7 @@ void StudyJobs::finish(std::size_t k, const JobOutcome& outcome, int rank) {
     if (!quiet_) {
       std::fprintf(stderr, "%s stopped%s, checkpointed at t = %.6f s\n",
                    job_name(job.run, job.replicate).c_str(),
-                   rank > 0 ? (" on rank " + std::to_string(rank)).c_str() : "",
-                   checkpoint_t_[k]);
+                   rank > 0 ? (" on rank " + std::to_string(rank)).c_str() : "", checkpoint_t_[k]);
     }
     return;
   }

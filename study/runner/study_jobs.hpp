@@ -75,7 +75,7 @@ class StudyJobs : public JobQueue {
   std::atomic<int> jobs_running_{0};
   mutable std::mutex mutex_;  // guards what follows
   std::vector<Status> status_;
-  std::vector<double> job_wall_;  // wall seconds of the jobs finished now
+  std::vector<double> job_wall_;      // wall seconds of the jobs finished now
   std::vector<double> checkpoint_t_;  // simulated time of each job's checkpoint now (NaN: none)
   std::string write_error_;
 };

@@ -169,9 +169,10 @@ std::vector<std::size_t> shard_assignment(const StudyDesign& d, std::size_t shar
 std::string ranks_csv_text(const StudyRunSummary& s) {
   // JOB@T for the notes of one rank, in job order.
   const auto notes_of = [](std::vector<CheckpointNote> notes, std::size_t rank) {
-    std::stable_sort(notes.begin(), notes.end(), [](const CheckpointNote& a, const CheckpointNote& b) {
-      return std::pair(a.run, a.replicate) < std::pair(b.run, b.replicate);
-    });
+    std::stable_sort(notes.begin(), notes.end(),
+                     [](const CheckpointNote& a, const CheckpointNote& b) {
+                       return std::pair(a.run, a.replicate) < std::pair(b.run, b.replicate);
+                     });
     std::string text;
     for (const CheckpointNote& n : notes) {
       if (static_cast<std::size_t>(n.rank) != rank) continue;

@@ -4,8 +4,9 @@
 // A job's seed comes from (study seed, run, replicate) and runs.csv leaves out wall times, so
 // runs.csv does not depend on scheduling or on the number of workers. Running again resumes:
 // finished jobs are kept; a directory holding another design's or configuration's results is
-// refused (DIR/fingerprint.txt). An interrupt stops the running jobs and keeps every finished
-// one; a job whose simulation fails is recorded as failed with its reason and the study goes on.
+// refused (DIR/fingerprint.txt). An interrupt stops the running jobs, checkpointing them, and
+// keeps every finished one; a job whose simulation fails is recorded as failed with its reason and
+// the study goes on.
 #pragma once
 
 #include <atomic>
