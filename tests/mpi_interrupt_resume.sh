@@ -31,6 +31,14 @@ checkpoint_notes() {
 # Column C of ranks.csv (4 resumed, 5 checkpointed), every rank's notes, one a line, sorted.
 ranks_notes() { tail -n +2 "$dir/ranks.csv" | cut -d, -f"$1" | tr ' ' '\n' | sed '/^$/d' | sort; }
 fail() { echo "$*"; exit 1; }
+# The repose processes mpirun $1 started (its children; from /proc, without procps).
+ranks_of() {
+  local stat pid comm state ppid rest
+  for stat in /proc/[0-9]*/stat; do
+    read -r pid comm state ppid rest < "$stat" 2> /dev/null || continue
+    if [ "$ppid" = "$1" ] && [ "$comm" = "(repose)" ]; then echo "$pid"; fi
+  done
+}
 # Waits (up to 5 minutes) until the test in $1 holds while process $2 runs.
 wait_until() {
   local tries=0
@@ -78,7 +86,7 @@ check_later() {
   --checkpoint-every 0.2 > "$work/first.out" 2> "$work/first.err" &
 pid=$!
 wait_until '[ "$(checkpoints)" -ge 2 ]' "$pid"
-mapfile -t ranks < <(pgrep -P "$pid" -x repose)
+mapfile -t ranks < <(ranks_of "$pid")
 [ "${#ranks[@]}" -eq 2 ] || fail "expected 2 ranks under mpirun, found ${#ranks[@]}"
 kill -TERM "${ranks[@]}"
 expect_interrupted "$pid" first

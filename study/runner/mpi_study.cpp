@@ -18,8 +18,8 @@ namespace {
 // Message tags. A worker sends kRequest (one int: its rank) and waits for kAssign (three longs:
 // queue index, run, replicate; index -1: no job), then for a job kResume (the bytes of the
 // checkpoint it resumes from; none: it starts from the beginning); sends kCheckpoint ("index\n"
-// then a checkpoint's bytes) for rank 0 to write, kResult (text "index wall cancelled\n" then
-// the row) when a job ends, and kBye when it will ask for nothing more. kStop (one int) goes
+// then a checkpoint's bytes) for rank 0 to write, kResult (text "index wall cancelled restarted\n"
+// then the row) when a job ends, and kBye when it will ask for nothing more. kStop (one int) goes
 // from a worker that was interrupted to rank 0, and from rank 0 exactly once to every worker:
 // "stop now" when the study is interrupted, else in answer to its kBye.
 constexpr int kRequest = 1, kAssign = 2, kResult = 3, kBye = 4, kResume = 5, kCheckpoint = 6,
@@ -151,15 +151,17 @@ class Ranks final : public RemoteWorkers {
   void receive_result(JobQueue& queue, const MPI_Status& st) {
     const std::string text = receive_bytes(st);
     std::size_t index = 0;
-    int cancelled = 0;
+    int cancelled = 0, restarted = 0;
     JobOutcome outcome;
     const std::size_t eol = text.find('\n');
     if (eol == std::string::npos ||
-        std::sscanf(text.c_str(), "%zu %lf %d", &index, &outcome.wall_time_s, &cancelled) != 3) {
+        std::sscanf(text.c_str(), "%zu %lf %d %d", &index, &outcome.wall_time_s, &cancelled,
+                    &restarted) != 4) {
       throw std::runtime_error("MPI: a malformed result from rank " +
                                std::to_string(st.MPI_SOURCE));
     }
     outcome.cancelled = cancelled != 0;
+    outcome.restarted = restarted != 0;
     if (!outcome.cancelled) {
       outcome.row = parse_runs_row(text.substr(eol + 1),
                                    "MPI: the result from rank " + std::to_string(st.MPI_SOURCE));
@@ -312,8 +314,8 @@ class Worker {
 
   void send_result(const Slot& slot) {
     char head[96];
-    std::snprintf(head, sizeof head, "%ld %.6f %d\n", slot.index, slot.outcome.wall_time_s,
-                  slot.outcome.cancelled ? 1 : 0);
+    std::snprintf(head, sizeof head, "%ld %.6f %d %d\n", slot.index, slot.outcome.wall_time_s,
+                  slot.outcome.cancelled ? 1 : 0, slot.outcome.restarted ? 1 : 0);
     send_bytes(head + (slot.outcome.cancelled ? std::string() : runs_csv_row(slot.outcome.row)), 0,
                kResult);
   }

@@ -117,6 +117,12 @@ void StudyJobs::record_files(const Job& job, const JobOutcome& outcome) const {
 
 // Records a finished job (from a local worker or a remote one): its files, then its status.
 void StudyJobs::finish(std::size_t k, const JobOutcome& outcome, int rank) {
+  if (outcome.restarted) {  // it did not resume after all (run_job warned why)
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::erase_if(summary_.resumed, [this, k](const CheckpointNote& n) {
+      return n.run == pending_[k].run && n.replicate == pending_[k].replicate;
+    });
+  }
   if (outcome.cancelled) {
     std::lock_guard<std::mutex> lock(mutex_);
     status_[k].phase = "stopped";

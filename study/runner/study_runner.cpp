@@ -229,6 +229,7 @@ JobOutcome run_job(const StudyDesign& d, std::size_t run, std::size_t replicate,
     fields = result_fields(result, config);
   } catch (const RunCancelled&) {
     outcome.cancelled = true;
+    outcome.restarted = checkpoints.resume && !aor.resume;
     return outcome;
   } catch (const std::exception& e) {
     failure = e.what();
@@ -238,6 +239,7 @@ JobOutcome run_job(const StudyDesign& d, std::size_t run, std::size_t replicate,
   outcome.wall_time_s =
       wall_before_s + std::chrono::duration<double>(Clock::now() - job_start).count();
   outcome.row = job_row(d, run, replicate, config, failure, fields);
+  outcome.restarted = checkpoints.resume && !aor.resume;
   return outcome;
 }
 

@@ -28,6 +28,7 @@ struct JobOutcome {
   RunsRow row;
   double wall_time_s = 0;
   bool cancelled = false;  // stopped by the interrupt: nothing to record
+  bool restarted = false;  // its checkpoint did not fit (another build): it started again
 };
 
 // A job's checkpoints (aor_checkpoint.hpp): the one it resumes from (null: none), where new ones
