@@ -20,6 +20,7 @@ extern "C" void on_interrupt(int) {
 void catch_interrupts() {
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
+  std::signal(SIGUSR1, on_interrupt);  // a batch scheduler's warning (Slurm --signal=B:USR1@300)
 }
 
 CLI::Validator at_least(double minimum) {
@@ -37,10 +38,11 @@ CLI::Validator at_least(double minimum) {
 
 void add_checkpoint_option(CLI::App* command, double& seconds, const std::string& where) {
   command
-      ->add_option("--checkpoint-every", seconds,
-                   "seconds of wall time between checkpoints (" + where +
-                       ", also written on Ctrl-C; the same command again resumes from it); "
-                       "0: none")
+      ->add_option(
+          "--checkpoint-every", seconds,
+          "seconds of wall time between checkpoints (" + where +
+              ", also written on Ctrl-C, SIGTERM or SIGUSR1; the same command again resumes "
+              "from it); 0: none")
       ->check(at_least(0))
       ->capture_default_str();
 }
@@ -51,8 +53,9 @@ void describe_app(CLI::App& app) {
   app.footer(
       "Exit codes: 0 success, 1 a run failed (nothing that looks like a result is written) or "
       "results could not be written, "
-      "2 bad input (file, key or option), 130 interrupted (finished jobs are kept, running ones "
-      "checkpointed).");
+      "2 bad input (file, key or option), 130 interrupted by Ctrl-C, SIGTERM or SIGUSR1 and "
+      "resumable: finished jobs are kept, running ones checkpointed (under mpirun, on every "
+      "rank); the same command again resumes.");
   // The build fingerprint says which checkpoints this binary continues
   // (study/common/build_fingerprint.hpp).
   app.set_version_flag("--version", "repose " + std::string(study::repose_version()) + " (build " +
