@@ -53,7 +53,7 @@ endif()
 # Resume: nothing left to run.
 execute_process(COMMAND ${mpirun} ${REPOSE} run ${design} --out ${dir}/mpi --jobs 1 --quiet
                 RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT code EQUAL 0 OR NOT out MATCHES "0 run now")
+if(NOT code EQUAL 0 OR NOT out MATCHES "0 of them in this session")
   message(FATAL_ERROR "resume: exit code ${code}, expected nothing to run: ${out}${err}")
 endif()
 

@@ -72,3 +72,44 @@ TEST(ColumnAssignment, LevelCountsTheColumnsCannotHoldAreRefused) {
 
 }  // namespace
 }  // namespace repose::test
+
+namespace repose::test {
+namespace {
+
+// array = "auto": the full factorial when it has no more runs than the smallest catalogue array
+// that holds the factors (issue 26: a 2 x 3 study got L18's 18 runs for its 6 combinations).
+TEST(ColumnAssignment, AutoTakesTheFullFactorialWhenItIsNoLarger) {
+  const std::optional<study::AutoArray> two_by_three =
+      study::choose_auto_array({{"A", 2, {}}, {"B", 3, {}}});
+  ASSERT_TRUE(two_by_three);
+  EXPECT_EQ(two_by_three->array.runs(), 6u);
+  EXPECT_EQ(two_by_three->array.columns(), 2u);
+  EXPECT_NE(two_by_three->choice.find("the full factorial (6 runs) is no larger than the "
+                                      "smallest catalogue array that holds the factors, L18"),
+            std::string::npos)
+      << two_by_three->choice;
+  // 4 x 2: both have 8 runs; the full factorial wins the tie.
+  const std::optional<study::AutoArray> four_by_two =
+      study::choose_auto_array({{"A", 4, {}}, {"B", 2, {}}});
+  ASSERT_TRUE(four_by_two);
+  EXPECT_EQ(four_by_two->array.runs(), 8u);
+  EXPECT_EQ(four_by_two->array.columns(), 2u);
+  // Four two-level factors: 16 combinations, L8(2^7) has 8 runs.
+  const std::optional<study::AutoArray> four =
+      study::choose_auto_array({{"A", 2, {}}, {"B", 2, {}}, {"C", 2, {}}, {"D", 2, {}}});
+  ASSERT_TRUE(four);
+  EXPECT_EQ(four->array.runs(), 8u);
+  EXPECT_NE(four->choice.find("the smallest catalogue array that holds the factors (their full "
+                              "factorial has 16 runs)"),
+            std::string::npos)
+      << four->choice;
+  // A requested column beyond the full factorial's two: the catalogue array.
+  const std::optional<study::AutoArray> placed =
+      study::choose_auto_array({{"A", 2, {}}, {"B", 3, std::size_t{4}}});
+  ASSERT_TRUE(placed);
+  EXPECT_EQ(placed->array.runs(), 18u);
+  EXPECT_EQ(placed->assignment.columns, (std::vector<std::size_t>{0, 4}));
+}
+
+}  // namespace
+}  // namespace repose::test

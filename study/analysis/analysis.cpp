@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <numeric>
+#include <set>
 #include <sstream>
 
 #include "study/common/config_error.hpp"
@@ -42,23 +43,35 @@ AnovaRow error_row(const std::string& name, double ss, double df) {
   return r;
 }
 
-// Fills the F tests and contributions of `t` against t.error.
-void finish_table(AnovaTable& t, std::size_t runs, std::size_t replicates) {
-  const double df_e = t.error.df, ms_e = t.error.ms;
-  for (AnovaRow& row : t.factors) {
-    row.f.reset();
-    row.p.reset();
-    row.critical.reset();
-    row.contribution_percent.reset();
-    if (df_e > 0 && ms_e > 0) {
-      row.f = row.ms / ms_e;
-      row.p = f_upper_tail(*row.f, row.df, df_e);
-      std::array<double, 4> c{};
-      for (std::size_t a = 0; a < kAlphas.size(); ++a) c[a] = f_critical(kAlphas[a], row.df, df_e);
-      row.critical = c;
-      row.contribution_percent = 100 * (row.ss - row.df * ms_e) / t.total.ss;
-    }
+// The F test of an effect (factor or interaction) against the error (df_e, ms_e).
+void test_effect(AnovaRow& row, double df_e, double ms_e, double ss_total) {
+  row.f.reset();
+  row.p.reset();
+  row.critical.reset();
+  row.contribution_percent.reset();
+  if (df_e > 0 && ms_e > 0) {
+    row.f = row.ms / ms_e;
+    row.p = f_upper_tail(*row.f, row.df, df_e);
+    std::array<double, 4> c{};
+    for (std::size_t a = 0; a < kAlphas.size(); ++a) c[a] = f_critical(kAlphas[a], row.df, df_e);
+    row.critical = c;
+    row.contribution_percent = 100 * (row.ss - row.df * ms_e) / ss_total;
   }
+}
+
+// Fills the F tests, contributions and shares of `t` against t.error.
+void finish_table(AnovaTable& t, std::size_t runs, std::size_t replicates) {
+  const double df_e = t.error.df, ms_e = t.error.ms, ss_t = t.total.ss;
+  for (AnovaRow& row : t.factors) test_effect(row, df_e, ms_e, ss_t);
+  for (AnovaRow& row : t.interactions) test_effect(row, df_e, ms_e, ss_t);
+  for (AnovaRow* row : {&t.empty_error, &t.pure_error, &t.error, &t.total})
+    row->share_percent.reset();
+  auto share = [ss_t](AnovaRow& row) {
+    if (ss_t > 0) row.share_percent = 100 * row.ss / ss_t;
+  };
+  for (AnovaRow& row : t.factors) share(row);
+  for (AnovaRow& row : t.interactions) share(row);
+  for (AnovaRow* row : {&t.empty_error, &t.pure_error, &t.error, &t.total}) share(*row);
   t.error_note.clear();
   if (df_e <= 0) {
     t.error_note = "The error has no degrees of freedom: the " + std::to_string(runs) +
@@ -131,33 +144,141 @@ ColumnRange column_range(const AnalysisInput& in, std::size_t c, double grand_me
   return cr;
 }
 
+// Whether the assigned columns hold every combination of the factors' levels, each in one run
+// (then the between-run variation the factors leave is their interaction).
+bool is_full_factorial(const AnalysisInput& in) {
+  std::size_t combinations = 1;
+  for (const AnalysisFactor& f : in.factors)
+    combinations *= static_cast<std::size_t>(in.array.levels[f.column]);
+  std::set<std::vector<int>> seen;
+  for (const std::vector<int>& row : in.array.rows) {
+    std::vector<int> levels;
+    for (const AnalysisFactor& f : in.factors) levels.push_back(row[f.column]);
+    seen.insert(levels);
+  }
+  return in.factors.size() >= 2 && seen.size() == combinations && in.array.runs() == combinations;
+}
+
+// The cell (level of column i, level of column j) of each run, numbered from 0.
+std::vector<std::size_t> cells_of(const OrthogonalArray& array, std::size_t i, std::size_t j) {
+  std::vector<std::size_t> cell;
+  for (const std::vector<int>& row : array.rows) {
+    cell.push_back(static_cast<std::size_t>((row[i] - 1) * array.levels[j] + (row[j] - 1)));
+  }
+  return cell;
+}
+
+// Whether the interaction of columns i and j is orthogonal to every other column: each cell
+// holds runs, and within each cell every other column shows its levels in the proportions of
+// the whole array (L18's columns 1 and 2: three runs per cell, levels 1, 2, 3 once each).
+bool interaction_stands_apart(const OrthogonalArray& array, std::size_t i, std::size_t j) {
+  const std::vector<std::size_t> cell = cells_of(array, i, j);
+  const auto cells = static_cast<std::size_t>(array.levels[i] * array.levels[j]);
+  std::vector<std::size_t> in_cell(cells, 0);
+  for (std::size_t c : cell) ++in_cell[c];
+  if (std::count(in_cell.begin(), in_cell.end(), 0u) > 0) return false;
+  for (std::size_t c = 0; c < array.columns(); ++c) {
+    if (c == i || c == j) continue;
+    const auto levels = static_cast<std::size_t>(array.levels[c]);
+    std::vector<std::size_t> at_level(levels, 0), both(cells * levels, 0);
+    for (std::size_t r = 0; r < array.runs(); ++r) {
+      const auto l = static_cast<std::size_t>(array.rows[r][c] - 1);
+      ++at_level[l];
+      ++both[cell[r] * levels + l];
+    }
+    for (std::size_t k = 0; k < cells; ++k) {
+      for (std::size_t l = 0; l < levels; ++l) {
+        if (both[k * levels + l] * array.runs() != in_cell[k] * at_level[l]) return false;
+      }
+    }
+  }
+  return true;
+}
+
+// SS of the two-way table of columns i and j less CF: the two factors' SS plus their
+// interaction's.
+double two_way_ss(const AnalysisInput& in, std::size_t i, std::size_t j, double cf) {
+  const std::vector<std::size_t> cell = cells_of(in.array, i, j);
+  const auto cells = static_cast<std::size_t>(in.array.levels[i] * in.array.levels[j]);
+  std::vector<double> total(cells, 0), n(cells, 0);
+  for (std::size_t r = 0; r < in.y.size(); ++r) {
+    for (double v : in.y[r]) total[cell[r]] += v;
+    n[cell[r]] += static_cast<double>(in.y[r].size());
+  }
+  double ss = -cf;
+  for (std::size_t k = 0; k < cells; ++k) ss += total[k] * total[k] / n[k];
+  return ss;
+}
+
+AnovaRow effect_row(const std::string& name, double ss, double df) {
+  AnovaRow row;
+  row.source = name;
+  row.ss = std::max(0.0, ss);
+  row.df = df;
+  row.ms = row.ss / df;
+  return row;
+}
+
+// The interactions that get their own row (the file comment says when): `runs_left` is the
+// between-run SS and df the factors leave; with `replicated` false a full factorial's
+// interaction stays the error.
+std::vector<AnovaRow> interaction_rows(const AnalysisInput& in, const std::vector<AnovaRow>& rows,
+                                       double cf, double ss_left, double df_left, bool replicated) {
+  std::vector<AnovaRow> out;
+  if (is_full_factorial(in)) {
+    if (!replicated || !(df_left > 0)) return out;
+    std::string name;
+    for (const AnalysisFactor& f : in.factors) name += (name.empty() ? "" : " x ") + f.name;
+    if (in.factors.size() > 2) name = "interactions " + name;
+    out.push_back(effect_row(name, ss_left, df_left));
+    return out;
+  }
+  double hidden_df = static_cast<double>(in.array.runs()) - 1;
+  for (int levels : in.array.levels) hidden_df -= levels - 1;
+  for (std::size_t a = 0; a < in.factors.size(); ++a) {
+    for (std::size_t b = a + 1; b < in.factors.size(); ++b) {
+      const std::size_t i = std::min(in.factors[a].column, in.factors[b].column);
+      const std::size_t j = std::max(in.factors[a].column, in.factors[b].column);
+      const double df = (rows[a].df) * (rows[b].df);
+      if (df > hidden_df || !interaction_stands_apart(in.array, i, j)) continue;
+      hidden_df -= df;
+      out.push_back(effect_row(in.factors[a].name + " x " + in.factors[b].name,
+                               two_way_ss(in, i, j, cf) - rows[a].ss - rows[b].ss, df));
+    }
+  }
+  return out;
+}
+
 // The ANOVA (eq. 18, with the correct degrees of freedom) of the factors' columns.
-AnovaTable anova_table(const Analysis& a, const std::vector<const ColumnRange*>& assigned,
-                       const ResponseSums& sums, double estimated) {
+AnovaTable anova_table(const AnalysisInput& in, const Analysis& a,
+                       const std::vector<const ColumnRange*>& assigned, const ResponseSums& sums,
+                       double estimated) {
   const double r = static_cast<double>(a.replicates);
   const double n_total = static_cast<double>(a.runs) * r;
   const double cf = sums.total * sums.total / n_total;  // CF = T^2 / N
   AnovaTable t;
-  double factor_ss = 0, factor_df = 0;
+  double effect_ss = 0, effect_df = 0;
   for (const ColumnRange* cr : assigned) {
     double ss = -cf;
     for (std::size_t i = 0; i < cr->K.size(); ++i)
       ss += cr->K[i] * cr->K[i] / static_cast<double>(cr->n[i]);
-    AnovaRow row;
-    row.source = cr->factor;
-    row.ss = std::max(0.0, ss);
-    row.df = static_cast<double>(cr->K.size() - 1);
-    row.ms = row.ss / row.df;
-    factor_ss += row.ss;
-    factor_df += row.df;
-    t.factors.push_back(row);
+    t.factors.push_back(effect_row(cr->factor, ss, static_cast<double>(cr->K.size() - 1)));
+    effect_ss += t.factors.back().ss;
+    effect_df += t.factors.back().df;
   }
   const double ss_runs = sums.between - cf;
-  t.empty_error = error_row("error (empty columns)", ss_runs - factor_ss,
-                            static_cast<double>(a.runs - 1) - factor_df);
   // Each estimated value adds nothing to the replicate error and takes one degree of freedom.
   t.pure_error = error_row("error (replicates)", sums.squares - sums.between,
                            static_cast<double>(a.runs) * (r - 1) - estimated);
+  t.interactions =
+      interaction_rows(in, t.factors, cf, ss_runs - effect_ss,
+                       static_cast<double>(a.runs - 1) - effect_df, t.pure_error.df > 0);
+  for (const AnovaRow& row : t.interactions) {
+    effect_ss += row.ss;
+    effect_df += row.df;
+  }
+  t.empty_error = error_row("error (empty columns)", ss_runs - effect_ss,
+                            static_cast<double>(a.runs - 1) - effect_df);
   // The F tests' error: both terms combined, named after the one there is if only one has df.
   const char* error_name = t.pure_error.df <= 0    ? "error (empty columns)"
                            : t.empty_error.df <= 0 ? "error (replicates)"
@@ -169,38 +290,52 @@ AnovaTable anova_table(const Analysis& a, const std::vector<const ColumnRange*>&
   return t;
 }
 
-// The table with the factors asked for (by name, or by F < 1) moved into the error; none when
-// none is.
+// The table with the factors and interactions asked for (by name, or by F < 1) moved into the
+// error; none when none is.
 std::optional<AnovaTable> pooled_table(const AnovaTable& t, const PoolRequest& pool,
                                        std::size_t runs, std::size_t replicates) {
   std::vector<std::string> to_pool = pool.factors;
+  auto named = [](const std::vector<AnovaRow>& rows, const std::string& name) {
+    return std::any_of(rows.begin(), rows.end(),
+                       [&name](const AnovaRow& row) { return row.source == name; });
+  };
   for (const std::string& name : to_pool) {
-    if (std::none_of(t.factors.begin(), t.factors.end(),
-                     [&name](const AnovaRow& row) { return row.source == name; })) {
-      throw ConfigError("--pool: the design has no factor '" + name + "'");
+    if (!named(t.factors, name) && !named(t.interactions, name)) {
+      std::string known;
+      for (const auto* rows : {&t.factors, &t.interactions})
+        for (const AnovaRow& row : *rows) known += (known.empty() ? "" : ", ") + row.source;
+      throw ConfigError("--pool: the design has no factor or interaction '" + name + "' (it has " +
+                        known + ")");
     }
   }
   if (pool.f_below_one) {
-    for (const AnovaRow& row : t.factors) {
-      if (row.f && *row.f < 1 &&
-          std::find(to_pool.begin(), to_pool.end(), row.source) == to_pool.end()) {
-        to_pool.push_back(row.source);
+    for (const auto* rows : {&t.factors, &t.interactions}) {
+      for (const AnovaRow& row : *rows) {
+        if (row.f && *row.f < 1 &&
+            std::find(to_pool.begin(), to_pool.end(), row.source) == to_pool.end()) {
+          to_pool.push_back(row.source);
+        }
       }
     }
   }
   if (to_pool.empty()) return std::nullopt;
   AnovaTable p = t;
   p.factors.clear();
+  p.interactions.clear();
   double ss = t.error.ss, df = t.error.df;
-  for (const AnovaRow& row : t.factors) {
-    if (std::find(to_pool.begin(), to_pool.end(), row.source) != to_pool.end()) {
-      ss += row.ss;
-      df += row.df;
-      p.pooled.push_back(row.source);
-    } else {
-      p.factors.push_back(row);
+  auto sort = [&](const std::vector<AnovaRow>& rows, std::vector<AnovaRow>& kept) {
+    for (const AnovaRow& row : rows) {
+      if (std::find(to_pool.begin(), to_pool.end(), row.source) != to_pool.end()) {
+        ss += row.ss;
+        df += row.df;
+        p.pooled.push_back(row.source);
+      } else {
+        kept.push_back(row);
+      }
     }
-  }
+  };
+  sort(t.factors, p.factors);
+  sort(t.interactions, p.interactions);
   std::string name = "error (pooled:";
   for (const std::string& s : p.pooled) name += " " + s;
   p.error = error_row(name + ")", ss, df);
@@ -208,33 +343,64 @@ std::optional<AnovaTable> pooled_table(const AnovaTable& t, const PoolRequest& p
   return p;
 }
 
-// The predicted optimum (DOMAIN.md section 4) from the factors tested in the table used for F,
-// and with replicates the 95 % half-width of each level mean.
-void optimum_and_intervals(Analysis& a, const std::vector<const ColumnRange*>& assigned) {
+// The prediction at the best levels of `factors` (rows of `used`), against used's error.
+Prediction predict(const Analysis& a, const std::vector<const ColumnRange*>& assigned,
+                   const AnovaTable& used, const std::vector<std::string>& factors,
+                   const PoolRequest& options) {
+  Prediction p;
+  p.factors = factors;
+  p.value = a.grand_mean;
+  double df_used = 0;
+  for (const std::string& name : factors) {
+    const ColumnRange* cr =
+        *std::find_if(assigned.begin(), assigned.end(),
+                      [&name](const ColumnRange* c) { return c->factor == name; });
+    p.value += cr->k[cr->optimal_level] - a.grand_mean;
+    df_used += static_cast<double>(cr->K.size() - 1);
+  }
+  p.effective_n = static_cast<double>(a.runs * a.replicates) / (1 + df_used);
+  p.confirmation_runs = options.confirmation_runs;
+  p.alpha = options.alpha;
+  const double f = f_critical(options.alpha, 1, used.error.df);
+  p.mean_half_width = std::sqrt(f * used.error.ms / p.effective_n);
+  p.confirmation_half_width = std::sqrt(
+      f * used.error.ms * (1 / p.effective_n + 1 / static_cast<double>(p.confirmation_runs)));
+  return p;
+}
+
+// The significant factors and the predicted optimum (DOMAIN.md section 4) from the table used
+// for F, and with replicates the confidence half-width of each level mean.
+void optimum_and_intervals(Analysis& a, const std::vector<const ColumnRange*>& assigned,
+                           const PoolRequest& options) {
   const AnovaTable& used = a.pooled ? *a.pooled : a.unpooled;
-  const double n_total = static_cast<double>(a.runs * a.replicates);
+  a.alpha = options.alpha;
   if (used.error.df > 0 && used.error.ms > 0) {
-    double value = 0, df_used = 0;
+    std::vector<std::string> tested;
     for (const AnovaRow& row : used.factors) {
-      const ColumnRange* cr =
-          *std::find_if(assigned.begin(), assigned.end(),
-                        [&row](const ColumnRange* c) { return c->factor == row.source; });
-      value += cr->k[cr->optimal_level];
-      df_used += row.df;
+      tested.push_back(row.source);
+      if (row.p && *row.p < options.alpha) a.significant.push_back(row.source);
     }
-    value -= (static_cast<double>(used.factors.size()) - 1) * a.grand_mean;
-    const double n_e = n_total / (1 + df_used);
-    a.optimum =
-        Prediction{value, std::sqrt(f_critical(0.05, 1, used.error.df) * used.error.ms / n_e), n_e};
+    a.optimum = predict(a, assigned, used, a.significant, options);
+    a.optimum_all_factors = predict(a, assigned, used, tested, options);
   }
   if (a.replicates > 1 && used.error.df > 0) {
-    const double t95 = t_critical_two_sided(0.05, used.error.df);
+    const double t = t_critical_two_sided(options.alpha, used.error.df);
     for (const ColumnRange* cr : assigned) {
       std::vector<double> half;
       for (std::size_t n : cr->n)
-        half.push_back(t95 * std::sqrt(used.error.ms / static_cast<double>(n)));
+        half.push_back(t * std::sqrt(used.error.ms / static_cast<double>(n)));
       a.level_mean_half_width.push_back(half);
     }
+  }
+}
+
+// The significance level and the number of confirmation runs make sense.
+void check_options(const PoolRequest& options) {
+  if (!(options.alpha > 0 && options.alpha < 1)) {
+    throw ConfigError("--alpha must lie between 0 and 1, got " + std::to_string(options.alpha));
+  }
+  if (options.confirmation_runs < 1) {
+    throw ConfigError("--confirmation-runs must be 1 or more");
   }
 }
 
@@ -255,6 +421,7 @@ void check_responses(const AnalysisInput& in) {
 
 Analysis analyze(const AnalysisInput& in, const PoolRequest& pool) {
   check_responses(in);
+  check_options(pool);
   Analysis a;
   a.response_name = in.response_name;
   a.missing = in.missing;
@@ -271,9 +438,9 @@ Analysis analyze(const AnalysisInput& in, const PoolRequest& pool) {
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t i, std::size_t j) { return assigned[i]->R > assigned[j]->R; });
   for (std::size_t i : order) a.rank.push_back(in.factors[i].name);
-  a.unpooled = anova_table(a, assigned, sums, static_cast<double>(in.missing.size()));
+  a.unpooled = anova_table(in, a, assigned, sums, static_cast<double>(in.missing.size()));
   a.pooled = pooled_table(a.unpooled, pool, a.runs, a.replicates);
-  optimum_and_intervals(a, assigned);
+  optimum_and_intervals(a, assigned, pool);
   return a;
 }
 
@@ -287,7 +454,10 @@ StudyAnalysis analyze_study(AnalysisInput input, const PoolRequest& pool) {
     sn.missing.clear();
     sn.y.clear();
     for (const auto& run : input.y) sn.y.push_back({signal_to_noise(input.objective, run)});
-    s.signal_to_noise = analyze(sn);
+    PoolRequest sn_options;
+    sn_options.alpha = pool.alpha;
+    sn_options.confirmation_runs = pool.confirmation_runs;
+    s.signal_to_noise = analyze(sn, sn_options);
   }
   s.input = std::move(input);
   return s;

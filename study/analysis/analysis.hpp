@@ -10,6 +10,20 @@
 // both are shown and combined. p-values from GSL's upper tail, critical values F_alpha at
 // 0.01, 0.05, 0.10, 0.25. Pooling moves named factors, or those with F < 1, into the error; the
 // unpooled table is kept beside the pooled one.
+//
+// Interactions get their own row where the data can tell them from the error: in a full
+// factorial with replicates, the between-run variation the factors leave is their interaction
+// (A x B), tested against the pure error; in an array where two assigned columns' interaction is
+// orthogonal to every other column (L18's columns 1 and 2), its SS is the two-way table's less
+// the two factors'. Without replicates a full factorial's interaction stays the error (there is
+// nothing else to test it against), as the report says.
+//
+// The prediction at the optimum (Taguchi; Ross, "Taguchi Techniques for Quality Engineering",
+// 2nd ed., ch. 5 and 11): mu = T_bar + sum over the significant factors (k_best - T_bar),
+// n_eff = N / (1 + sum of their df); CI_1 = sqrt(F_alpha(1, f_e) V_e / n_eff), the confidence
+// interval of the mean response at those levels, and CI_2 = sqrt(F_alpha(1, f_e) V_e (1 / n_eff
+// + 1 / r)), the prediction interval of the mean of r confirmation runs (Ross numbers these CI_2
+// and CI_3, his CI_1 being the interval of one level mean).
 #pragma once
 
 #include <array>
@@ -41,23 +55,32 @@ struct AnovaRow {
   double ms = 0;
   std::optional<double> f, p;                     // factors only, when the error has df
   std::optional<std::array<double, 4>> critical;  // F_alpha(df, df_error) for kAlphas
-  std::optional<double> contribution_percent;     // (SS - df MS_e) / SS_T
+  std::optional<double> contribution_percent;     // pure: (SS - df MS_e) / SS_T, may be < 0
+  std::optional<double> share_percent;            // plain: SS / SS_T
 };
 
 struct AnovaTable {
   std::vector<AnovaRow> factors;
-  AnovaRow empty_error;  // "error (empty columns)"
-  AnovaRow pure_error;   // "error (replicates)"
-  AnovaRow error;        // "error (combined)" plus pooled factors: the F tests' denominator
+  std::vector<AnovaRow> interactions;  // "A x B", tested like the factors (see the file comment)
+  AnovaRow empty_error;                // "error (empty columns)"
+  AnovaRow pure_error;                 // "error (replicates)"
+  AnovaRow error;  // "error (combined)" plus pooled factors: the F tests' denominator
   AnovaRow total;
   std::vector<std::string> pooled;
   std::string error_note;  // why there is no F test, and what would give one
 };
 
+// The predicted response at the best levels of some factors (the file comment gives the
+// formulas).
 struct Prediction {
-  double value;
-  double half_width;  // of the 95 % confidence interval
-  double effective_n;
+  std::vector<std::string> factors;  // whose best levels it combines; none: the grand mean
+  double value = 0;
+  double effective_n = 0;      // n_eff = N / (1 + sum of those factors' df)
+  double mean_half_width = 0;  // CI_1: confidence interval of the mean response
+  double confirmation_half_width =
+      0;  // CI_2: prediction interval of the mean of r confirmation runs
+  std::size_t confirmation_runs = 1;  // r
+  double alpha = 0.05;                // both at 1 - alpha
 };
 
 // A job whose response is missing (failed or not run) and what stands in for it.
@@ -91,15 +114,23 @@ struct Analysis {
   std::vector<ColumnRange> ranges;  // every column of the array
   std::vector<std::string> rank;    // factor names by R, largest first
   AnovaTable unpooled;
-  std::optional<AnovaTable> pooled;   // when pooling was asked for and changed something
-  std::optional<Prediction> optimum;  // at the optimal levels, against the table used for F
+  std::optional<AnovaTable> pooled;  // when pooling was asked for and changed something
+  // Against the table used for F (pooled, when it exists): the factors significant at alpha, the
+  // prediction from those, and the prediction from every tested factor (shown only as such).
+  double alpha = 0.05;
+  std::vector<std::string> significant;
+  std::optional<Prediction> optimum;
+  std::optional<Prediction> optimum_all_factors;
   // With replicates: 95 % confidence half-width of each level mean (per factor, per level).
   std::vector<std::vector<double>> level_mean_half_width;
 };
 
+// What the analysis is asked beyond the data: pooling, the significance level, confirmations.
 struct PoolRequest {
-  std::vector<std::string> factors;  // explicit
-  bool f_below_one = false;          // the rule
+  std::vector<std::string> factors;   // explicit: factor names or interaction names ("A x B")
+  bool f_below_one = false;           // the rule: every factor or interaction with F < 1
+  double alpha = 0.05;                // significance level, and the intervals' 1 - confidence
+  std::size_t confirmation_runs = 1;  // r of CI_2
 };
 
 // What the analysis of a study's runs.csv does with missing jobs.

@@ -28,76 +28,126 @@ bool shows_error_row(const AnovaTable& t) {
   return !t.pooled.empty() || (t.empty_error.df > 0 && t.pure_error.df > 0);
 }
 
+// The rows of a table as printed: effects, the error terms that have degrees of freedom (the
+// empty columns' once, with 0 df, when neither has any), the F tests' error, the total.
+std::vector<const AnovaRow*> printed_rows(const AnovaTable& t) {
+  std::vector<const AnovaRow*> rows;
+  for (const AnovaRow& r : t.factors) rows.push_back(&r);
+  for (const AnovaRow& r : t.interactions) rows.push_back(&r);
+  if (t.empty_error.df > 0 || t.pure_error.df <= 0) rows.push_back(&t.empty_error);
+  if (t.pure_error.df > 0) rows.push_back(&t.pure_error);
+  if (shows_error_row(t)) rows.push_back(&t.error);
+  rows.push_back(&t.total);
+  return rows;
+}
+
 std::string anova_csv(const Analysis& a) {
-  std::string out = "source,ss,df,ms,f,p,F_0.01,F_0.05,F_0.10,F_0.25,contribution_percent,table\n";
+  std::string out =
+      "source,ss,df,ms,f,p,F_0.01,F_0.05,F_0.10,F_0.25,contribution_percent,share_percent,"
+      "table\n";
   auto rows = [&out](const std::string& table, const AnovaTable& t) {
-    auto line = [&](const AnovaRow& r) {
+    for (const AnovaRow* row : printed_rows(t)) {
+      const AnovaRow& r = *row;
       out += csv_field(r.source) + "," + g(r.ss, 10) + "," + g(r.df) + "," +
              (r.df > 0 ? g(r.ms, 10) : "") + "," + (r.f ? g(*r.f, 10) : "") + "," +
              (r.p ? g(*r.p, 10) : "") + ",";
       for (std::size_t k = 0; k < kAlphas.size(); ++k) {
         out += (r.critical ? g((*r.critical)[k], 10) : "") + ",";
       }
-      out += (r.contribution_percent ? g(*r.contribution_percent, 6) : "") + "," + table + "\n";
-    };
-    for (const AnovaRow& r : t.factors) line(r);
-    line(t.empty_error);
-    line(t.pure_error);
-    if (shows_error_row(t)) line(t.error);
-    line(t.total);
+      out += (r.contribution_percent ? g(*r.contribution_percent, 6) : "") + "," +
+             (r.share_percent ? g(*r.share_percent, 6) : "") + "," + table + "\n";
+    }
   };
   rows("unpooled", a.unpooled);
   if (a.pooled) rows("pooled", *a.pooled);
   return out;
 }
 
+// Taguchi's pure contribution; a negative one means the row's mean square is below the error's.
+std::string contribution_text(const AnovaRow& r) {
+  if (!r.contribution_percent) return "-";
+  if (*r.contribution_percent < 0) return "below the noise";
+  return fixed(*r.contribution_percent, 1) + " %";
+}
+
 std::string anova_markdown(const AnovaTable& t) {
   std::string out =
-      "| source | SS | df | MS | F | p | F_0.01 | F_0.05 | F_0.10 | F_0.25 | contribution |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  auto line = [&out](const AnovaRow& r) {
+      "| source | SS | df | MS | F | p | F_0.01 | F_0.05 | F_0.10 | F_0.25 | share | "
+      "contribution |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  bool any_contribution = false;
+  for (const AnovaRow* row : printed_rows(t)) {
+    const AnovaRow& r = *row;
+    any_contribution = any_contribution || r.contribution_percent.has_value();
     out += "| " + r.source + " | " + fixed(r.ss, 4) + " | " + g(r.df) + " | " +
            (r.df > 0 ? fixed(r.ms, 4) : "-") + " | " + (r.f ? fixed(*r.f, 2) : "-") + " | " +
            (r.p ? fixed(*r.p, 3) : "-") + " |";
     for (std::size_t k = 0; k < kAlphas.size(); ++k) {
       out += " " + (r.critical ? fixed((*r.critical)[k], 3) : std::string("-")) + " |";
     }
-    out += " " +
-           (r.contribution_percent ? fixed(*r.contribution_percent, 1) + " %" : std::string("-")) +
-           " |\n";
-  };
-  for (const AnovaRow& r : t.factors) line(r);
-  line(t.empty_error);
-  line(t.pure_error);
-  if (shows_error_row(t)) line(t.error);
-  line(t.total);
+    out += " " + (r.share_percent ? fixed(*r.share_percent, 1) + " %" : std::string("-")) + " | " +
+           contribution_text(r) + " |\n";
+  }
+  if (any_contribution) {
+    out +=
+        "\nshare = SS / SS_T; contribution = (SS - df MS_e) / SS_T, the share left once the part "
+        "the error alone would give the row is taken away (Taguchi's pure contribution): "
+        "\"below the noise\" where the row's mean square is smaller than the error's.\n";
+  }
   return out;
+}
+
+// The significance of one effect in words.
+std::string significance_sentence(const AnovaRow& r, const AnovaTable& t) {
+  // The smallest alpha at which the row is significant, and the next one at which it is not.
+  std::size_t k = 0;
+  while (k < kAlphas.size() && !(*r.f > (*r.critical)[k])) ++k;
+  const std::string df = "(" + g(r.df) + ", " + g(t.error.df) + ")";
+  std::string level;
+  if (k == kAlphas.size()) {
+    level = "not significant even at alpha = 0.25 (F_0.25" + df + " = " +
+            fixed((*r.critical)[3], 3) + ")";
+  } else if (k == 0) {
+    level = "significant at alpha = 0.01 (F_0.01" + df + " = " + fixed((*r.critical)[0], 3) + ")";
+  } else {
+    level = "significant at alpha = " + g(kAlphas[k]) + " but not at alpha = " + g(kAlphas[k - 1]) +
+            " (F_" + fixed(kAlphas[k - 1], 2) + df + " = " + fixed((*r.critical)[k - 1], 3) + ")";
+  }
+  return "- " + r.source + ": F = " + fixed(*r.f, 2) + " on " + df + " df against " +
+         t.error.source + ", p = " + fixed(*r.p, 3) + ": " + level + ".\n";
 }
 
 std::string significance_sentences(const AnovaTable& t) {
   if (!t.error_note.empty()) return t.error_note + "\n";
   std::string out;
-  for (const AnovaRow& r : t.factors) {
-    if (!r.f) continue;
-    // The smallest alpha at which the factor is significant, and the next one at which it is not.
-    std::size_t k = 0;
-    while (k < kAlphas.size() && !(*r.f > (*r.critical)[k])) ++k;
-    const std::string df = "(" + g(r.df) + ", " + g(t.error.df) + ")";
-    std::string level;
-    if (k == kAlphas.size()) {
-      level = "not significant even at alpha = 0.25 (F_0.25" + df + " = " +
-              fixed((*r.critical)[3], 3) + ")";
-    } else if (k == 0) {
-      level = "significant at alpha = 0.01 (F_0.01" + df + " = " + fixed((*r.critical)[0], 3) + ")";
-    } else {
-      level = "significant at alpha = " + g(kAlphas[k]) +
-              " but not at alpha = " + g(kAlphas[k - 1]) + " (F_" + fixed(kAlphas[k - 1], 2) + df +
-              " = " + fixed((*r.critical)[k - 1], 3) + ")";
+  for (const auto* rows : {&t.factors, &t.interactions}) {
+    for (const AnovaRow& r : *rows) {
+      if (r.f) out += significance_sentence(r, t);
     }
-    out += "- " + r.source + ": F = " + fixed(*r.f, 2) + " on " + df + " df against " +
-           t.error.source + ", p = " + fixed(*r.p, 3) + ": " + level + ".\n";
   }
   return out;
+}
+
+// Round tick values for an axis over [lo, hi]: steps of 1, 2 or 5 x 10^k, about five of them.
+struct Ticks {
+  double first = 0, step = 1;
+  int count = 0, decimals = 0;
+};
+Ticks round_ticks(double lo, double hi) {
+  const double raw = (hi - lo) / 5;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  Ticks t;
+  t.step = 10 * magnitude;
+  for (double m : {1.0, 2.0, 5.0}) {
+    if (m * magnitude >= raw) {
+      t.step = m * magnitude;
+      break;
+    }
+  }
+  t.first = std::floor(lo / t.step) * t.step;
+  t.count = static_cast<int>(std::ceil(hi / t.step - 1e-9) - std::floor(lo / t.step)) + 1;
+  t.decimals = std::max(0, -static_cast<int>(std::floor(std::log10(t.step) + 1e-9)));
+  return t;
 }
 
 std::string main_effects_svg(const std::vector<AnalysisFactor>& factors, const Analysis& a) {
@@ -114,8 +164,9 @@ std::string main_effects_svg(const std::vector<AnalysisFactor>& factors, const A
     }
   }
   const double pad = 0.1 * std::max(hi - lo, 1e-9);
-  lo -= pad;
-  hi += pad;
+  const Ticks ticks = round_ticks(lo - pad, hi + pad);
+  lo = ticks.first;
+  hi = ticks.first + ticks.step * (ticks.count - 1);
   const std::string unit =
       a.response_name.size() > 4 && a.response_name.substr(a.response_name.size() - 4) == "_deg"
           ? " (deg)"
@@ -135,10 +186,11 @@ std::string main_effects_svg(const std::vector<AnalysisFactor>& factors, const A
     auto Y = [&](double v) { return top + ph * (hi - v) / (hi - lo); };
     s << "<rect x='" << x0 << "' y='" << top << "' width='" << pw << "' height='" << ph
       << "' fill='none' stroke='#888'/>\n";
-    for (int t = 0; t <= 4; ++t) {
-      const double v = lo + (hi - lo) * t / 4;
-      s << "<text x='" << x0 - 6 << "' y='" << Y(v) + 4 << "' font-size='11' text-anchor='end'>"
-        << fixed(v, 2) << "</text>\n";
+    for (int t = 0; t < ticks.count; ++t) {
+      const double v = ticks.first + ticks.step * t;
+      s << "<line x1='" << x0 - 4 << "' y1='" << Y(v) << "' x2='" << x0 << "' y2='" << Y(v)
+        << "' stroke='#888'/>\n<text x='" << x0 - 6 << "' y='" << Y(v) + 4
+        << "' font-size='11' text-anchor='end'>" << fixed(v, ticks.decimals) << "</text>\n";
     }
     s << "<line x1='" << x0 << "' y1='" << Y(a.grand_mean) << "' x2='" << x0 + pw << "' y2='"
       << Y(a.grand_mean) << "' stroke='#aaa' stroke-dasharray='4 3'/>\n<polyline fill='none' "
@@ -195,6 +247,13 @@ std::string missing_values_note(const Analysis& a) {
   return r.str();
 }
 
+const AnalysisFactor* factor_named(const AnalysisInput& in, const std::string& name) {
+  for (const AnalysisFactor& f : in.factors) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
 std::size_t most_levels(const std::vector<AnalysisFactor>& factors) {
   std::size_t most = 0;
   for (const AnalysisFactor& f : factors) most = std::max(most, f.levels.size());
@@ -234,25 +293,125 @@ std::string design_and_range_table(const StudyAnalysis& sa) {
   }
   r << "| R |";
   for (const AnalysisFactor& f : in.factors) r << " " << fixed(a.ranges[f.column].R, 4) << " |";
-  r << " |\n\nEmpty columns:";
+  r << " |\n\n";
+  std::string empty;
   for (const ColumnRange& c : a.ranges) {
-    if (c.factor.empty()) r << " " << c.column + 1 << " (R = " << fixed(c.R, 4) << ")";
+    if (c.factor.empty())
+      empty += (empty.empty() ? "" : ", ") + std::to_string(c.column + 1) +
+               " (R = " + fixed(c.R, 4) + ")";
   }
-  r << ".\n\nRanking by R: ";
-  for (std::size_t i = 0; i < a.rank.size(); ++i) r << (i ? " > " : "") << a.rank[i];
+  r << (empty.empty() ? std::string("No empty columns.") : "Empty columns: " + empty + ".");
+  r << "\n\nFactors by their range R = max k - min k, largest first: ";
+  for (std::size_t i = 0; i < a.rank.size(); ++i) {
+    const AnalysisFactor* f = factor_named(in, a.rank[i]);
+    r << (i ? ", " : "") << a.rank[i] << " (R = " << fixed(a.ranges[f->column].R, 4) << ")";
+  }
   r << ". Optimal levels (" << to_string(in.objective) << " is better):";
   for (const AnalysisFactor& f : in.factors)
     r << " " << f.name << " = " << f.levels[a.ranges[f.column].optimal_level] << ";";
   return r.str();
 }
 
-std::string anova_section(const Analysis& a, bool full_factorial) {
-  std::ostringstream r;
-  r << "\n\n## ANOVA\n\n";
+// Where the interaction rows come from, in a sentence each.
+std::string interaction_notes(const StudyAnalysis& sa, bool full_factorial) {
+  const Analysis& a = sa.response;
+  std::string out;
   if (full_factorial && !a.ranges.empty()) {
-    r << "The factors form a full factorial, so the empty columns hold their interactions: the "
-         "\"error (empty columns)\" term is the interaction, not pure error.\n\n";
+    if (a.unpooled.interactions.empty()) {
+      return "The factors form a full factorial, so the empty columns hold their interactions: the "
+             "\"error (empty columns)\" term is the interaction, not pure error; with replicates "
+             "(--replicates 2) it would be tested against the pure error.\n\n";
+    }
+    return "The factors form a full factorial, so the variation between runs that the factors "
+           "leave (the empty columns) is their interaction: the row " +
+           a.unpooled.interactions.front().source +
+           ", tested against the pure error; it is pooled into the error only when asked (--pool "
+           "\"" +
+           a.unpooled.interactions.front().source + "\", or --pool-below-one when its F < 1).\n\n";
   }
+  for (const AnovaRow& row : a.unpooled.interactions) {
+    const std::size_t x = row.source.find(" x ");
+    const AnalysisFactor* f1 = factor_named(sa.input, row.source.substr(0, x));
+    const AnalysisFactor* f2 = factor_named(sa.input, row.source.substr(x + 3));
+    if (!f1 || !f2) continue;
+    out += "The interaction " + row.source + " of columns " + std::to_string(f1->column + 1) +
+           " and " + std::to_string(f2->column + 1) +
+           " is orthogonal to every column of the array, so its " + g(row.df) +
+           " df are its own row, not error.\n\n";
+  }
+  return out;
+}
+
+// The best levels of some factors, "A = 60-80, B = uniform".
+std::string best_levels(const StudyAnalysis& sa, const std::vector<std::string>& factors) {
+  std::string out;
+  for (const std::string& name : factors) {
+    const AnalysisFactor* f = factor_named(sa.input, name);
+    out += (out.empty() ? "" : ", ") + name + " = " +
+           f->levels[sa.response.ranges[f->column].optimal_level];
+  }
+  return out;
+}
+
+// The prediction with its two intervals.
+std::string prediction_lines(const Prediction& p, const std::string& response) {
+  const std::string confidence = g(100 * (1 - p.alpha)) + " %";
+  std::ostringstream r;
+  r << "- CI_1, the " << confidence << " confidence interval of the mean " << response
+    << " at these levels: " << fixed(p.value, 3) << " +- " << fixed(p.mean_half_width, 3) << " ["
+    << fixed(p.value - p.mean_half_width, 3) << ", " << fixed(p.value + p.mean_half_width, 3)
+    << "] (n_eff = " << fixed(p.effective_n, 2) << ").\n- CI_2, the " << confidence
+    << " prediction interval of "
+    << (p.confirmation_runs == 1 ? "one confirmation run" : "the mean of ")
+    << (p.confirmation_runs == 1 ? "" : std::to_string(p.confirmation_runs) + " confirmation runs")
+    << " there: " << fixed(p.value, 3) << " +- " << fixed(p.confirmation_half_width, 3) << " ["
+    << fixed(p.value - p.confirmation_half_width, 3) << ", "
+    << fixed(p.value + p.confirmation_half_width, 3) << "] (r = " << p.confirmation_runs
+    << "; --confirmation-runs).\n";
+  return r.str();
+}
+
+// Which factors are significant, and the predictions at the optimum.
+std::string optimum_section(const StudyAnalysis& sa) {
+  const Analysis& a = sa.response;
+  if (!a.optimum) return "";
+  const AnovaTable& used = a.pooled ? *a.pooled : a.unpooled;
+  std::ostringstream r;
+  r << "\n### Prediction at the optimum\n\n";
+  if (a.significant.empty()) {
+    r << "No factor is significant at alpha = " << g(a.alpha) << " (against " << used.error.source
+      << "): the prediction is the grand mean " << fixed(a.grand_mean, 3) << ".\n";
+  } else {
+    r << "Significant at alpha = " << g(a.alpha) << " (against " << used.error.source << "): ";
+    for (std::size_t i = 0; i < a.significant.size(); ++i) r << (i ? ", " : "") << a.significant[i];
+    r << ". Predicted " << a.response_name << " at their best levels ("
+      << best_levels(sa, a.significant) << "), mu = T_bar + sum (k_best - T_bar):\n";
+  }
+  r << "\n" << prediction_lines(*a.optimum, a.response_name);
+  for (const AnovaRow& row : used.interactions) {
+    if (row.p && *row.p < a.alpha) {
+      r << "\nThe interaction " << row.source << " is significant at alpha = " << g(a.alpha)
+        << ": the effect of one factor depends on the level of the other, so this additive "
+           "prediction can miss; compare the cell means.\n";
+    }
+  }
+  const Prediction& all = *a.optimum_all_factors;
+  if (all.factors.size() > a.significant.size()) {
+    r << "\nFor comparison only, the prediction from every tested factor's best level, "
+         "significant or not ("
+      << best_levels(sa, all.factors) << "): " << fixed(all.value, 3) << ", CI_1 +- "
+      << fixed(all.mean_half_width, 3) << ", CI_2 +- " << fixed(all.confirmation_half_width, 3)
+      << " (n_eff = " << fixed(all.effective_n, 2) << ").\n";
+  }
+  r << "\nCI_1 says where the mean of many runs at these levels lies; CI_2, wider, where the mean "
+       "of r new runs will fall (F_alpha(1, f_e) V_e (1 / n_eff + 1 / r) under the root).\n";
+  return r.str();
+}
+
+std::string anova_section(const StudyAnalysis& sa, bool full_factorial) {
+  const Analysis& a = sa.response;
+  std::ostringstream r;
+  r << "\n\n## ANOVA\n\n" << interaction_notes(sa, full_factorial);
   r << anova_markdown(a.unpooled) << "\n" << significance_sentences(a.unpooled);
   if (a.pooled) {
     r << "\n### Pooled: ";
@@ -261,12 +420,7 @@ std::string anova_section(const Analysis& a, bool full_factorial) {
       << anova_markdown(*a.pooled) << "\n"
       << significance_sentences(*a.pooled);
   }
-  if (a.optimum) {
-    r << "\nPredicted " << a.response_name
-      << " at the optimal levels: " << fixed(a.optimum->value, 3) << " +- "
-      << fixed(a.optimum->half_width, 3) << " (95 %, n_e = " << fixed(a.optimum->effective_n, 2)
-      << ", against " << (a.pooled ? a.pooled->error.source : a.unpooled.error.source) << ").\n";
-  }
+  r << optimum_section(sa);
   return r.str();
 }
 
@@ -332,10 +486,21 @@ std::string console_summary(const StudyAnalysis& sa) {
   out += "\n";
   const AnovaTable& t = a.pooled ? *a.pooled : a.unpooled;
   if (!t.error_note.empty()) return out + t.error_note + "\n";
-  for (const AnovaRow& r : t.factors) {
-    if (r.f)
-      out += "  " + r.source + ": F = " + fixed(*r.f, 2) + ", p = " + fixed(*r.p, 3) + " (" +
-             t.error.source + ", " + g(t.error.df) + " df)\n";
+  for (const auto* rows : {&t.factors, &t.interactions}) {
+    for (const AnovaRow& r : *rows) {
+      if (r.f)
+        out += "  " + r.source + ": F = " + fixed(*r.f, 2) + ", p = " + fixed(*r.p, 3) + " (" +
+               t.error.source + ", " + g(t.error.df) + " df)\n";
+    }
+  }
+  if (a.optimum) {
+    out += "  significant at alpha = " + g(a.alpha) + ":";
+    for (const std::string& f : a.significant) out += " " + f;
+    if (a.significant.empty()) out += " none";
+    const Prediction& p = *a.optimum;
+    out += "; predicted " + a.response_name + " " + fixed(p.value, 3) + ", CI_1 +- " +
+           fixed(p.mean_half_width, 3) + ", CI_2 (r = " + std::to_string(p.confirmation_runs) +
+           ") +- " + fixed(p.confirmation_half_width, 3) + "\n";
   }
   return out;
 }
@@ -351,7 +516,7 @@ void write_analysis(const StudyAnalysis& sa, const ReportHeading& heading, const
     << "`, objective: " << to_string(sa.input.objective) << " is better; " << a.runs << " runs x "
     << a.replicates << " replicate(s).\n"
     << missing_values_note(a) << design_and_range_table(sa)
-    << anova_section(a, heading.full_factorial) << signal_to_noise_section(sa)
+    << anova_section(sa, heading.full_factorial) << signal_to_noise_section(sa)
     << level_means_section(sa);
   write_file_atomically(dir + "/report.md", r.str());
   write_file_atomically(dir + "/main_effects.svg", main_effects_svg(sa.input.factors, a));

@@ -50,6 +50,8 @@ struct AnalyzeRequest {
   std::vector<std::string> pool;
   bool pool_below_one = false;
   std::string missing_policy = "refuse";
+  double alpha = 0.05;
+  std::size_t confirmation_runs = 1;
 };
 
 int run_analyze(const AnalyzeRequest& r) {
@@ -64,7 +66,8 @@ int run_analyze(const AnalyzeRequest& r) {
   } else {
     y = responses_from_runs_csv(design, out_dir + "/runs.csv", policy, &missing);
   }
-  analyze_and_report(design, std::move(y), response, {r.pool, r.pool_below_one}, out_dir, missing);
+  analyze_and_report(design, std::move(y), response,
+                     {r.pool, r.pool_below_one, r.alpha, r.confirmation_runs}, out_dir, missing);
   return kExitOk;
 }
 
@@ -167,7 +170,8 @@ int run_loaded_design(StudyDesign design, const RunRequest& request, const Study
   options.shards = shard_n;
   const StudyRunSummary s = runner(design, options);
   std::printf(
-      "%s: %zu of %zu jobs finished (%zu failed), %zu run now in %.1f s; results in "
+      "%s: %zu of %zu jobs finished (%zu failed), %zu of them in this session, in %.1f s; results "
+      "in "
       "%s/runs.csv\n",
       design.name.c_str(), s.finished, s.total, s.failed, s.ran_now, s.wall_time_s,
       s.out_dir.c_str());
@@ -267,9 +271,19 @@ Command add_analyze_command(CLI::App& app) {
   analyze->add_option("--responses", r->responses,
                       "responses CSV: a header, a 'run' column (1-based, array order) and one "
                       "column per replicate (default: DIR/runs.csv of the study)");
-  analyze->add_option("--pool", r->pool, "factors to pool into the error, e.g. --pool B")
+  analyze
+      ->add_option("--pool", r->pool,
+                   "factors or interactions to pool into the error, e.g. --pool B or "
+                   "--pool \"A x B\"")
       ->delimiter(',');
-  analyze->add_flag("--pool-below-one", r->pool_below_one, "pool every factor whose F < 1");
+  analyze->add_flag("--pool-below-one", r->pool_below_one,
+                    "pool every factor and interaction whose F < 1");
+  analyze->add_option("--alpha", r->alpha,
+                      "significance level of the factors the prediction uses, and 1 - the "
+                      "confidence of its intervals (default 0.05)");
+  analyze->add_option("--confirmation-runs", r->confirmation_runs,
+                      "r of CI_2, the prediction interval of the mean of r confirmation runs "
+                      "(default 1)");
   analyze
       ->add_option("--missing", r->missing_policy,
                    "failed or missing jobs: refuse (default: no analysis) or run-mean (each "

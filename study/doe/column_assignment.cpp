@@ -1,5 +1,9 @@
 #include "study/doe/column_assignment.hpp"
 
+#include <optional>
+
+#include "study/common/number_text.hpp"
+
 namespace repose::study {
 
 namespace {
@@ -66,6 +70,46 @@ ColumnAssignment assign_columns(const OrthogonalArray& array,
                   ") cannot hold factors with levels " + level_signature(levels);
   }
   return out;
+}
+
+std::optional<AutoArray> choose_auto_array(const std::vector<ColumnRequest>& factors) {
+  std::optional<AutoArray> smallest;
+  for (const std::string& name : catalogue_names()) {
+    OrthogonalArray array = catalogue_array(name);
+    ColumnAssignment assignment = assign_columns(array, factors);
+    if (assignment.fits()) {
+      smallest = AutoArray{std::move(array), std::move(assignment), ""};
+      break;
+    }
+  }
+  std::vector<int> levels;
+  double combinations = 1;  // in double: many factors overflow an integer
+  for (const ColumnRequest& f : factors) {
+    levels.push_back(f.levels);
+    combinations *= f.levels;
+  }
+  const bool small =
+      !factors.empty() && (smallest ? combinations <= static_cast<double>(smallest->array.runs())
+                                    : combinations <= 4096);
+  OrthogonalArray full = small ? full_factorial(levels) : OrthogonalArray{};
+  ColumnAssignment full_assignment;
+  if (small) full_assignment = assign_columns(full, factors);
+  if (small && full_assignment.fits()) {
+    std::string choice = "auto: the full factorial (" + std::to_string(full.runs()) + " runs)";
+    choice += smallest
+                  ? " is no larger than the smallest catalogue array that holds the factors, " +
+                        smallest->array.name + " (" + std::to_string(smallest->array.runs()) +
+                        " runs)"
+                  : std::string(" (no catalogue array holds the factors)");
+    return AutoArray{std::move(full), std::move(full_assignment), choice};
+  }
+  if (smallest) {
+    smallest->choice = "auto: " + smallest->array.name +
+                       ", the smallest catalogue array that holds the factors (their full "
+                       "factorial has " +
+                       significant_digits_text(combinations, 12) + " runs)";
+  }
+  return smallest;
 }
 
 }  // namespace repose::study

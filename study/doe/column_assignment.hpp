@@ -31,4 +31,15 @@ struct ColumnAssignment {
 ColumnAssignment assign_columns(const OrthogonalArray& array,
                                 const std::vector<ColumnRequest>& factors);
 
+// What array = "auto" picks: the full factorial of the factors when it holds them and has no
+// more runs than the smallest catalogue array that does (it estimates every interaction too),
+// else that array; `choice` says which and why in a sentence.
+struct AutoArray {
+  OrthogonalArray array;
+  ColumnAssignment assignment;
+  std::string choice;
+};
+// None when neither the catalogue nor the full factorial holds the factors.
+std::optional<AutoArray> choose_auto_array(const std::vector<ColumnRequest>& factors);
+
 }  // namespace repose::study

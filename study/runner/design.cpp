@@ -240,18 +240,17 @@ void set_columns(StudyDesign& d, const ColumnAssignment& assignment) {
   for (std::size_t f = 0; f < d.factors.size(); ++f) d.factors[f].column = assignment.columns[f];
 }
 
-// study.array: "auto" (the smallest catalogue array that holds the factors), "full_factorial", a
+// study.array: "auto" (the full factorial when it is no larger than the smallest catalogue array
+// that holds the factors, else that array: doe/column_assignment.hpp), "full_factorial", a
 // CSV file (relative to the design) or a catalogue name; then the factors' columns in it.
 void choose_array(StudyDesign& d, const std::vector<ColumnRequest>& requests) {
   const std::string where = d.path + ": study.array";
   if (d.array_spec == "auto") {
-    for (const std::string& n : catalogue_names()) {
-      d.array = catalogue_array(n);
-      const ColumnAssignment assignment = assign_columns(d.array, requests);
-      if (assignment.fits()) {
-        set_columns(d, assignment);
-        return;
-      }
+    if (std::optional<AutoArray> chosen = choose_auto_array(requests)) {
+      d.array = std::move(chosen->array);
+      d.array_choice = chosen->choice;
+      set_columns(d, chosen->assignment);
+      return;
     }
     throw ConfigError(where + ": no catalogue array holds these factors (levels " +
                       level_signature(factor_levels(requests)) +
@@ -323,6 +322,7 @@ std::string describe_plan(const StudyDesign& d) {
   std::string out = "study " + d.name + ": array " + d.array.name + ", " +
                     std::to_string(d.array.runs()) + " runs x " + std::to_string(d.replicates) +
                     " replicate(s) = " + std::to_string(d.array.runs() * d.replicates) + " jobs\n";
+  if (!d.array_choice.empty()) out += "  " + d.array_choice + "\n";
   for (const FactorDef& f : d.factors) {
     out += "  column " + std::to_string(f.column + 1) + ": factor " + f.name + " (" + f.label +
            "), levels";

@@ -33,6 +33,7 @@ struct StudyDesign {
   std::string name;
   std::string base_path;  // resolved relative to the design file
   std::string array_spec;
+  std::string array_choice;  // with array = "auto": which array it chose and why, in a sentence
   std::size_t replicates = 1;
   unsigned long seed = 1;
   std::string response = "aor_mean_deg";

@@ -4,8 +4,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
+#include <sstream>
 
 #include "study/common/config_error.hpp"
+#include "study/runner/study_directory.hpp"
+#include "study/runner/study_runner.hpp"
 
 namespace repose::study {
 
@@ -113,12 +116,74 @@ std::vector<std::vector<double>> responses_from_runs(const StudyDesign& d, const
   return out;
 }
 
+namespace {
+
+// The value of "key = value" in a fingerprint.txt, or "".
+std::string fingerprint_value(const std::string& text, const std::string& key) {
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(key + " = ", 0) == 0) return line.substr(key.size() + 3);
+  }
+  return "";
+}
+
+// Up to three lines that differ between what the results were made with and the design gives
+// now, "'old' -> 'new'"; lines starting with '#' are skipped.
+std::string differing_lines(const std::string& recorded, const std::string& now) {
+  auto lines = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+      if (line.empty() || line[0] != '#') out.push_back(line);
+    }
+    return out;
+  };
+  const std::vector<std::string> a = lines(recorded), b = lines(now);
+  std::string out;
+  int shown = 0;
+  for (std::size_t i = 0; i < std::max(a.size(), b.size()) && shown < 3; ++i) {
+    const std::string x = i < a.size() ? a[i] : "(none)", y = i < b.size() ? b[i] : "(none)";
+    if (x == y) continue;
+    out += std::string(shown++ ? "; " : "") + "'" + x + "' -> '" + y + "'";
+  }
+  return out;
+}
+
+}  // namespace
+
+void check_results_belong_to(const StudyDesign& d, const std::string& dir) {
+  const std::filesystem::path path = std::filesystem::path(dir) / "fingerprint.txt";
+  if (!std::filesystem::exists(path)) return;
+  const std::string recorded = read_text_file(path), now = study_fingerprint(d);
+  if (recorded == now) return;
+  const std::string jobs = fingerprint_value(recorded, "jobs");
+  const std::string head = dir + " holds the results of another design or configuration than " +
+                           d.path + " (fingerprint.txt differs): ";
+  const std::string advice = "; analyse it with the design that made it (" + dir +
+                             "/design.toml), or run this one into "
+                             "another --out";
+  if (jobs != std::to_string(d.array.runs() * d.replicates)) {
+    throw ConfigError(head + "a differently sized design: the results have " + jobs +
+                      " jobs (study " + fingerprint_value(recorded, "study") + "), the design " +
+                      std::to_string(d.array.runs()) + " runs x " + std::to_string(d.replicates) +
+                      " replicate(s) = " + std::to_string(d.array.runs() * d.replicates) + advice);
+  }
+  std::string what = differing_lines(read_text_file(std::filesystem::path(dir) / "plan.txt"),
+                                     describe_plan(d) + "\n" + dry_run_table(d));
+  if (!what.empty()) throw ConfigError(head + "the plan differs: " + what + advice);
+  what = differing_lines(read_text_file(std::filesystem::path(dir) / "base.toml"),
+                         to_toml(d.base, ""));
+  if (!what.empty()) throw ConfigError(head + "the base configuration differs: " + what + advice);
+  throw ConfigError(head + "the jobs' configurations or seeds differ" + advice);
+}
+
 std::vector<std::vector<double>> responses_from_runs_csv(const StudyDesign& d,
                                                          const std::string& path,
                                                          MissingPolicy policy,
                                                          std::vector<MissingValue>* missing) {
   if (!std::filesystem::exists(path))
     throw ConfigError(path + ": no results (run the study first)");
+  check_results_belong_to(d, std::filesystem::path(path).parent_path().string());
   return responses_from_runs(d, read_runs_csv(path), path, policy, missing);
 }
 

@@ -26,7 +26,12 @@ std::vector<std::vector<double>> responses_from_runs(const StudyDesign& design,
                                                      const RunsTable& runs, const std::string& path,
                                                      MissingPolicy policy = MissingPolicy::refuse,
                                                      std::vector<MissingValue>* missing = nullptr);
-// responses_from_runs of DIR/runs.csv; a missing file is refused ("run the study first").
+// Refuses (ConfigError) a results directory whose fingerprint.txt says another design or
+// configuration made it, naming what differs: a differently sized design, the plan's lines
+// (array, factors, levels, values set), the base configuration's; none: nothing to check.
+void check_results_belong_to(const StudyDesign& design, const std::string& dir);
+// responses_from_runs of DIR/runs.csv, after check_results_belong_to(DIR); a missing file is
+// refused ("run the study first").
 std::vector<std::vector<double>> responses_from_runs_csv(
     const StudyDesign& design, const std::string& runs_csv_path,
     MissingPolicy policy = MissingPolicy::refuse, std::vector<MissingValue>* missing = nullptr);
