@@ -19,3 +19,22 @@ string(FIND "${report}" "| 4 | the \"fine\" cut | ok |" at)
 if(at EQUAL -1)
   message(FATAL_ERROR "report.md lacks run 4's labels:\n${report}")
 endif()
+# The same results analysed with a changed design (another value under the same label, then
+# another replicate count): refused, naming what differs (issue 26).
+file(READ ${SOURCE}/tests/data/labels_study.toml design)
+file(COPY ${SOURCE}/tests/data/tiny_base.toml DESTINATION ${dir}_changed)
+string(REPLACE "\"material.rolling_resistance\" = 0.5" "\"material.rolling_resistance\" = 0.7"
+               changed "${design}")
+file(WRITE ${dir}_changed/labels_study.toml "${changed}")
+execute_process(COMMAND ${REPOSE} analyze ${dir}_changed/labels_study.toml --out ${dir}
+                RESULT_VARIABLE code ERROR_VARIABLE err OUTPUT_VARIABLE out)
+if(NOT code EQUAL 2 OR NOT err MATCHES "fingerprint.txt differs\\): the plan differs: .*material.rolling_resistance = 0.7")
+  message(FATAL_ERROR "analyze of a changed design: exit ${code}\n${out}\n${err}")
+endif()
+string(REPLACE "replicates = 2" "replicates = 3" changed "${design}")
+file(WRITE ${dir}_changed/labels_study.toml "${changed}")
+execute_process(COMMAND ${REPOSE} analyze ${dir}_changed/labels_study.toml --out ${dir}
+                RESULT_VARIABLE code ERROR_VARIABLE err OUTPUT_VARIABLE out)
+if(NOT code EQUAL 2 OR NOT err MATCHES "a differently sized design: the results have 8 jobs")
+  message(FATAL_ERROR "analyze of a larger design: exit ${code}\n${out}\n${err}")
+endif()
