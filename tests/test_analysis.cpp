@@ -360,6 +360,35 @@ TEST(Analysis, SumsOfSquaresAgreeWithLeastSquaresOnRandomData) {
   }
 }
 
+// L18 with factors on columns 1 and 2: their interaction's 2 df are named, not called empty
+// columns (issue 26).
+TEST(Analysis, L18NamesTheInteractionOfColumnsOneAndTwo) {
+  // Four factors (54 combinations in 18 runs; three would be a full factorial, 2 x 3 x 3).
+  const study::StudyDesign d = design_on("L18(2^1 3^7)", 4, 1);
+  std::vector<std::vector<double>> y;
+  for (std::size_t r = 0; r < d.array.runs(); ++r) {
+    const int a = d.array.rows[r][0], b = d.array.rows[r][1];
+    y.push_back({30 + 0.1 * static_cast<double>(r % 5) + (a == 2 && b == 3 ? 2.0 : 0.0)});
+  }
+  const fs::path dir = fs::temp_directory_path() / "repose_analysis_l18";
+  fs::remove_all(dir);
+  report(d, y, "y", {}, {}, dir);
+  std::ifstream in(dir / "report.md");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("The interaction F0 x F1 of columns 1 and 2 is orthogonal to every column of "
+                      "the array, so its 2 df are its own row, not error."),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("| F0 x F1 | "), std::string::npos) << text;
+  const study::Analysis a = analyze(d, y, "y");
+  ASSERT_EQ(a.unpooled.interactions.size(), 1u);
+  // Empty columns 5 .. 8 hold 8 df; the hidden 2 df are the interaction's, not error.
+  EXPECT_EQ(a.unpooled.empty_error.df, 8);
+  // A factor alone on column 1: no interaction row, column 2 is empty.
+  const study::StudyDesign other = design_on("L18(2^1 3^7)", 1, 1);
+  EXPECT_TRUE(analyze(other, y, "y").unpooled.interactions.empty());
+}
+
 TEST(FDistribution, CriticalValuesMatchTablesAndLargeDegreesOfFreedom) {
   EXPECT_NEAR(study::f_critical(0.05, 3, 3), 9.277, 5e-4);
   EXPECT_NEAR(study::f_critical(0.05, 1, 3), 10.128, 5e-4);

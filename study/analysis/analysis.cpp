@@ -219,8 +219,8 @@ AnovaRow effect_row(const std::string& name, double ss, double df) {
   return row;
 }
 
-// The interactions that get their own row (the file comment says when): `runs_left` is the
-// between-run SS and df the factors leave; with `replicated` false a full factorial's
+// The interactions that get their own row (the file comment says when): ss_left and df_left are
+// the between-run SS and df the factors leave; with `replicated` false a full factorial's
 // interaction stays the error.
 std::vector<AnovaRow> interaction_rows(const AnalysisInput& in, const std::vector<AnovaRow>& rows,
                                        double cf, double ss_left, double df_left, bool replicated) {

@@ -358,10 +358,10 @@ std::string prediction_lines(const Prediction& p, const std::string& response) {
   const std::string confidence = g(100 * (1 - p.alpha)) + " %";
   std::ostringstream r;
   r << "- CI_1, the " << confidence << " confidence interval of the mean " << response
-    << " at these levels: " << fixed(p.value, 3) << " +- " << fixed(p.mean_half_width, 3) << " ["
-    << fixed(p.value - p.mean_half_width, 3) << ", " << fixed(p.value + p.mean_half_width, 3)
-    << "] (n_eff = " << fixed(p.effective_n, 2) << ").\n- CI_2, the " << confidence
-    << " prediction interval of "
+    << (p.factors.empty() ? " (at any levels)" : " at these levels") << ": " << fixed(p.value, 3)
+    << " +- " << fixed(p.mean_half_width, 3) << " [" << fixed(p.value - p.mean_half_width, 3)
+    << ", " << fixed(p.value + p.mean_half_width, 3) << "] (n_eff = " << fixed(p.effective_n, 2)
+    << ").\n- CI_2, the " << confidence << " prediction interval of "
     << (p.confirmation_runs == 1 ? "one confirmation run" : "the mean of ")
     << (p.confirmation_runs == 1 ? "" : std::to_string(p.confirmation_runs) + " confirmation runs")
     << " there: " << fixed(p.value, 3) << " +- " << fixed(p.confirmation_half_width, 3) << " ["

@@ -88,9 +88,11 @@ std::optional<AutoArray> choose_auto_array(const std::vector<ColumnRequest>& fac
     levels.push_back(f.levels);
     combinations *= f.levels;
   }
+  // One factor's "full factorial" is its levels once each, with no degree of freedom left for
+  // the error: the catalogue array repeats them instead.
   const bool small =
-      !factors.empty() && (smallest ? combinations <= static_cast<double>(smallest->array.runs())
-                                    : combinations <= 4096);
+      factors.size() >= 2 && (smallest ? combinations <= static_cast<double>(smallest->array.runs())
+                                       : combinations <= 4096);
   OrthogonalArray full = small ? full_factorial(levels) : OrthogonalArray{};
   ColumnAssignment full_assignment;
   if (small) full_assignment = assign_columns(full, factors);

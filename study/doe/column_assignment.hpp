@@ -31,8 +31,8 @@ struct ColumnAssignment {
 ColumnAssignment assign_columns(const OrthogonalArray& array,
                                 const std::vector<ColumnRequest>& factors);
 
-// What array = "auto" picks: the full factorial of the factors when it holds them and has no
-// more runs than the smallest catalogue array that does (it estimates every interaction too),
+// What array = "auto" picks: the full factorial of two or more factors when it has no more runs
+// than the smallest catalogue array that holds them (it estimates every interaction too),
 // else that array; `choice` says which and why in a sentence.
 struct AutoArray {
   OrthogonalArray array;

@@ -159,9 +159,8 @@ void check_results_belong_to(const StudyDesign& d, const std::string& dir) {
   const std::string jobs = fingerprint_value(recorded, "jobs");
   const std::string head = dir + " holds the results of another design or configuration than " +
                            d.path + " (fingerprint.txt differs): ";
-  const std::string advice = "; analyse it with the design that made it (" + dir +
-                             "/design.toml), or run this one into "
-                             "another --out";
+  const std::string advice = "; analyse it with the design that made it (copied to " + dir +
+                             "/design.toml), or run this one into another --out";
   if (jobs != std::to_string(d.array.runs() * d.replicates)) {
     throw ConfigError(head + "a differently sized design: the results have " + jobs +
                       " jobs (study " + fingerprint_value(recorded, "study") + "), the design " +
