@@ -21,6 +21,7 @@ add_executable(study_tests
   test_config.cpp
   test_csv.cpp
   test_design.cpp
+  test_heap_places.cpp
   test_calibration_file.cpp
   test_column_assignment.cpp
   test_measurements.cpp

@@ -68,7 +68,7 @@ TEST(AorCheckpoint, ADamagedHeaderIsRefusedSayingWhatIsWrong) {
   };
   EXPECT_NE(refusal("").find("not a Repose AOR checkpoint"), std::string::npos);
   EXPECT_NE(refusal("repose aor checkpoint 1\nconfiguration 0123456789abcdef\n")
-                .find("a checkpoint of format version 1; this build reads version 2"),
+                .find("a checkpoint of format version 1; this build reads version 3"),
             std::string::npos);
   EXPECT_NE(refusal(replaced("build ", "bulid ")).find("expected 'build'"), std::string::npos);
   EXPECT_NE(refusal(replaced("phase rest", "phase pour")).find("unknown phase 'pour'"),

@@ -53,21 +53,7 @@ TEST(HeapMeasurement, MeasuresSyntheticFlanksWithinHalfADegree) {
   }
 }
 
-TEST(HeapMeasurement, RefusesAnEmptyPlateAndAFlatLayer) {
-  const study::HeapMeasurement empty = study::measure_heap({}, {}, {4e-3, 0, 0.15, 0.85});
-  EXPECT_FALSE(empty.ok);
-  EXPECT_NE(empty.problem.find("no particles"), std::string::npos);
-  // One layer of equal disks: every column has the same height, no flank points in 15-85 %.
-  std::vector<Vec> x;
-  std::vector<double> r;
-  for (double xc = -1.99e-3; xc < 2e-3; xc += 40e-6) {
-    x.emplace_back(xc, 20e-6);
-    r.push_back(20e-6);
-  }
-  const study::HeapMeasurement flat = study::measure_heap(x, r, {4e-3, 0, 0.15, 0.85});
-  EXPECT_FALSE(flat.ok);
-  EXPECT_NE(flat.problem.find("flank"), std::string::npos) << flat.problem;
-}
+// An empty plate and a flat layer: test_heap_places.cpp.
 
 TEST(HeapMeasurement, IgnoresParticlesOffThePlate) {
   std::vector<Vec> x;

@@ -17,7 +17,7 @@ namespace {
 
 // Version 2 added the build line.
 constexpr std::string_view kMagic = "repose aor checkpoint ";
-constexpr std::string_view kFirstLine = "repose aor checkpoint 2\n";
+constexpr std::string_view kFirstLine = "repose aor checkpoint 3\n";
 
 AorPhase phase_named(const std::string& name) {
   for (AorPhase p : {AorPhase::settle, AorPhase::lift, AorPhase::rest}) {
@@ -105,6 +105,7 @@ std::string checkpoint_bytes(const AorCheckpoint& c) {
   line("lifted", c.lifted ? "1" : "0");
   line("settle_time_s", exact_hex_text(c.settle_time_s));
   line("lift_time_s", exact_hex_text(c.lift_time_s));
+  line("wall_mass_end_of_lift_kg", exact_hex_text(c.wall_mass_end_of_lift_kg));
   line("sampled_count", std::to_string(c.sampled.count));
   line("sampled_number_mean_m", exact_hex_text(c.sampled.number_mean_m));
   line("sampled_d10_m", exact_hex_text(c.sampled.d10_m));
@@ -143,6 +144,7 @@ AorCheckpoint parse_checkpoint(std::string_view bytes) {
   c.lifted = r.flag("lifted");
   c.settle_time_s = r.real("settle_time_s");
   c.lift_time_s = r.real("lift_time_s");
+  c.wall_mass_end_of_lift_kg = r.real("wall_mass_end_of_lift_kg");
   c.sampled.count = static_cast<std::size_t>(r.whole("sampled_count"));
   c.sampled.number_mean_m = r.real("sampled_number_mean_m");
   c.sampled.d10_m = r.real("sampled_d10_m");

@@ -34,6 +34,7 @@ struct AorCheckpoint {
   bool settled = false;
   bool lifted = false;
   double settle_time_s = 0, lift_time_s = 0;
+  double wall_mass_end_of_lift_kg = 0;
   PsdSummary sampled;
   std::size_t particles_generated = 0;
   double wall_time_s = 0;   // wall time the run had taken when the checkpoint was taken

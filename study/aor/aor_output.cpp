@@ -18,6 +18,22 @@ std::string ten_digits(double v) {
   return significant_digits_text(v, 10);
 }
 
+// Text for an SVG element: the markup characters escaped.
+std::string xml_text(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> result_fields(const AorResult& r,
@@ -29,10 +45,16 @@ std::vector<std::pair<std::string, std::string>> result_fields(const AorResult& 
           {"fit_r2", ten_digits(std::min(h.left.r2, h.right.r2))},
           {"fit_r2_left", ten_digits(h.left.r2)},
           {"fit_r2_right", ten_digits(h.right.r2)},
+          {"heap", to_string(h.shape)},
+          {"fit_residual_left_m", ten_digits(h.left.residual_m)},
+          {"fit_residual_right_m", ten_digits(h.right.residual_m)},
           {"heap_height_m", ten_digits(h.heap_height_m)},
           {"fixed_base_angle_deg", ten_digits(h.fixed_base_angle_deg)},
           {"particles_generated", std::to_string(r.particles_generated)},
           {"particles_retained", std::to_string(r.particles_retained)},
+          {"wall_mass_end_of_lift_kg", ten_digits(r.wall_mass_end_of_lift_kg)},
+          {"wall_mass_kg", ten_digits(r.wall_mass_kg)},
+          {"wall_particles", std::to_string(r.wall_particles)},
           {"steps", std::to_string(r.steps)},
           {"simulated_time_s", ten_digits(r.simulated_time_s)},
           {"wall_time_s", ten_digits(r.wall_time_s)},
@@ -67,15 +89,16 @@ std::string result_csv(const AorResult& r, const TestConfig& config) {
   return header + "\n" + row + "\n";
 }
 
-std::string profile_csv(const HeapMeasurement& heap) {
-  std::string out = "x_m,height_m,occupied\n";
+std::string profile_csv(const HeapMeasurement& heap, const std::string& failure) {
+  std::string out = failure.empty() ? "" : "# failed run: " + failure + "\n";
+  out += "x_m,height_m,occupied\n";
   for (const ContourColumn& c : heap.contour) {
     out += ten_digits(c.x_m) + "," + ten_digits(c.height_m) + "," + (c.occupied ? "1" : "0") + "\n";
   }
   return out;
 }
 
-std::string pile_svg(const AorResult& r, const TestConfig& config) {
+std::string pile_svg(const AorResult& r, const TestConfig& config, const std::string& failure) {
   // Scene coordinates in mm; the picture spans the plate and the heap (y up in the scene).
   const double half = 0.5 * config.test.plate_width_m;
   const double top = std::max(r.heap.heap_height_m * 1.4, 0.25 * config.test.plate_width_m);
@@ -117,7 +140,14 @@ std::string pile_svg(const AorResult& r, const TestConfig& config) {
                 r.heap.aor_mean_deg, r.heap.left.angle_deg, r.heap.right.angle_deg, r.heap.left.r2,
                 r.heap.right.r2, r.heap.heap_height_m * 1e3, r.heap.fixed_base_angle_deg,
                 r.particles_retained);
-  s << "<text x='20' y='30' font-family='sans-serif' font-size='14'>" << text << "</text>\n";
+  if (failure.empty()) {
+    s << "<text x='20' y='30' font-family='sans-serif' font-size='14'>" << text
+      << (r.heap.shape == HeapShape::flat ? "; flat heap (flanks fitted to every column)" : "")
+      << "</text>\n";
+  } else {
+    s << "<text x='20' y='30' font-family='sans-serif' font-size='14' fill='#d0312d'>"
+      << "FAILED run, no result: " << xml_text(failure) << "</text>\n";
+  }
   s << "<text x='20' y='" << ten_digits(height - 25) << "' font-family='sans-serif' font-size='13'>"
     << "plate " << ten_digits(config.test.plate_width_m * 1e3) << " mm; contour (blue), flank fits "
     << "(red) between " << ten_digits(config.measure.fit_low * 100) << " % and "

@@ -17,8 +17,11 @@ std::vector<std::pair<std::string, std::string>> result_fields(const AorResult& 
 std::vector<std::string> result_columns();
 // The header and data row of result.csv for a finished run.
 std::string result_csv(const AorResult& result, const TestConfig& config);
-std::string profile_csv(const HeapMeasurement& heap);
-std::string pile_svg(const AorResult& result, const TestConfig& config);
+// profile.csv and pile.svg; a failed run's (failure: why) are marked as such: profile.csv's first
+// line is "# failed run: <why>", pile.svg's title says it.
+std::string profile_csv(const HeapMeasurement& heap, const std::string& failure = "");
+std::string pile_svg(const AorResult& result, const TestConfig& config,
+                     const std::string& failure = "");
 
 // A VTK time series ParaView opens: DIR/vtk/frame_NNNNNN.vtp (positions, radius, velocity, id)
 // and DIR/vtk/series.pvd listing them with their times.

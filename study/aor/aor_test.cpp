@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <tuple>
+#include <utility>
 
 #include "engine/mass_model.hpp"
 #include "engine/time_step.hpp"
@@ -210,6 +212,7 @@ class PhaseRunner {
     c.lifted = result_.lifted;
     c.settle_time_s = result_.settle_time_s;
     c.lift_time_s = result_.lift_time_s;
+    c.wall_mass_end_of_lift_kg = result_.wall_mass_end_of_lift_kg;
     c.sampled = result_.sampled;
     c.particles_generated = result_.particles_generated;
     c.wall_time_s = wall_before_s_ + seconds_since(wall_start_);
@@ -323,6 +326,7 @@ void resume_from(const AorCheckpoint& resume, engine::World& world, AorResult& r
   result.lifted = resume.lifted;
   result.settle_time_s = resume.settle_time_s;
   result.lift_time_s = resume.lift_time_s;
+  result.wall_mass_end_of_lift_kg = resume.wall_mass_end_of_lift_kg;
   result.sampled = resume.sampled;
   result.particles_generated = resume.particles_generated;
 }
@@ -402,16 +406,44 @@ void trim_to_fill_height(engine::World& world, double fill, AorResult& result) {
   result.particles_generated = diameters.size();
 }
 
+// The particles' places (aor_measure.hpp); wall 0 is the plate.
+std::vector<ParticlePlace> places_of(const engine::World& world) {
+  return place_particles(world.particle_count(), world.contacts(), 0);
+}
+
+// Height (m) of the highest top of a particle of the heap or in flight: what the walls must clear.
+// Without cohesion nothing rides on the walls and this is the highest particle's top.
+double heap_top_m(const engine::World& world) {
+  const engine::Particles& p = world.particles();
+  const std::vector<ParticlePlace> place = places_of(world);
+  double top = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (place[i] != ParticlePlace::on_wall) top = std::max(top, p.position[i].y() + p.radius[i]);
+  }
+  return top;
+}
+
+// Mass (kg) and count of the particles the cylinder's walls carry.
+std::pair<double, std::size_t> carried_by_walls(const engine::World& world) {
+  const std::vector<ParticlePlace> place = places_of(world);
+  double mass = 0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < place.size(); ++i) {
+    if (place[i] != ParticlePlace::on_wall) continue;
+    mass += world.particles().mass[i];
+    ++count;
+  }
+  return {mass, count};
+}
+
 // Lifts both cylinder walls (walls 1 and 2) at test.lift_speed until their lower ends clear the
-// powder by a largest diameter; then stops them.
+// heap by a largest diameter, whatever clings to them; then stops them.
 void lift_cylinder(PhaseRunner& runner, engine::World& world, const TestConfig& config,
                    double d_max, AorResult& result) {
   const double speed = config.test.lift_speed_m_s;
   world.set_wall_velocity(1, engine::Vec(0, speed));
   world.set_wall_velocity(2, engine::Vec(0, speed));
-  auto clearance_left = [&] {
-    return powder_top_m(world.particles()) + d_max - world.walls()[1].a.y();
-  };
+  auto clearance_left = [&] { return heap_top_m(world) + d_max - world.walls()[1].a.y(); };
   const double lift_limit = config.solver.lift_time_limit_s > 0
                                 ? config.solver.lift_time_limit_s
                                 : 2 * config.test.cylinder_height_m / speed;
@@ -421,17 +453,33 @@ void lift_cylinder(PhaseRunner& runner, engine::World& world, const TestConfig& 
   world.set_wall_velocity(1, engine::Vec(0, 0));
   world.set_wall_velocity(2, engine::Vec(0, 0));
   result.lift_time_s = world.time_s() - result.settle_time_s;
+  result.wall_mass_end_of_lift_kg = carried_by_walls(world).first;
+}
+
+// The particles (all, for the outputs) and the measurement of the heap's (without those the walls
+// carry).
+void measure_particles(const engine::World& world, const TestConfig& config, AorResult& result) {
+  const auto& p = world.particles();
+  result.position = p.position;
+  result.radius = p.radius;
+  const std::vector<ParticlePlace> place = places_of(world);
+  std::vector<engine::Vec> heap_position;
+  std::vector<double> heap_radius;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (place[i] == ParticlePlace::on_wall) continue;
+    heap_position.push_back(p.position[i]);
+    heap_radius.push_back(p.radius[i]);
+  }
+  result.heap = measure_heap(heap_position, heap_radius,
+                             {config.test.plate_width_m, config.measure.column_width_m,
+                              config.measure.fit_low, config.measure.fit_high});
+  std::tie(result.wall_mass_kg, result.wall_particles) = carried_by_walls(world);
 }
 
 // The heap at rest: its angle, and the particles and counters of the run.
 void measure_final_heap(const engine::World& world, const TestConfig& config, AorResult& result) {
-  const auto& p = world.particles();
-  result.position = p.position;
-  result.radius = p.radius;
-  result.heap = measure_heap(p.position, p.radius,
-                             {config.test.plate_width_m, config.measure.column_width_m,
-                              config.measure.fit_low, config.measure.fit_high});
-  result.particles_retained = p.size();
+  measure_particles(world, config, result);
+  result.particles_retained = world.particle_count();
   result.steps = world.step_count();
   result.simulated_time_s = world.time_s();
 }
@@ -485,16 +533,22 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   auto at_rest = [&world, rest_speed] { return world.observe().max_speed_m_s < rest_speed; };
   auto unknown = [] { return std::numeric_limits<double>::infinity(); };
   const AorPhase first = resume ? resume->phase : AorPhase::settle;
-  if (first == AorPhase::settle) {
-    result.settled =
-        runner.run(AorPhase::settle, config.solver.settle_time_limit_s, at_rest, unknown);
-    result.settle_time_s = world.time_s();
-    trim_to_fill_height(world, fill, result);
+  try {
+    if (first == AorPhase::settle) {
+      result.settled =
+          runner.run(AorPhase::settle, config.solver.settle_time_limit_s, at_rest, unknown);
+      result.settle_time_s = world.time_s();
+      trim_to_fill_height(world, fill, result);
+    }
+    if (options.log) log_fill(*options.log, config, fill, result);
+    if (first != AorPhase::rest) lift_cylinder(runner, world, config, d_max, result);
+    result.at_rest = runner.run(AorPhase::rest, config.solver.rest_time_limit_s, at_rest, unknown);
+    result.rest_time_s = world.time_s() - result.settle_time_s - result.lift_time_s;
+  } catch (const SimulationBlowUp& e) {
+    auto at_failure = std::make_shared<AorResult>(result);
+    measure_final_heap(world, config, *at_failure);
+    throw AorBlowUp(e, std::move(at_failure));
   }
-  if (options.log) log_fill(*options.log, config, fill, result);
-  if (first != AorPhase::rest) lift_cylinder(runner, world, config, d_max, result);
-  result.at_rest = runner.run(AorPhase::rest, config.solver.rest_time_limit_s, at_rest, unknown);
-  result.rest_time_s = world.time_s() - result.settle_time_s - result.lift_time_s;
 
   // Measure.
   if (options.progress) {

@@ -9,13 +9,17 @@
 //            solver.rest_speed, or solver.settle_time_limit; then particles reaching above the
 //            fill height are removed;
 //   lift   - the walls rise at V until their lower ends are a d_max above the highest particle
-//            (the powder has left them), or solver.lift_time_limit (default 2 H / V);
+//            of the heap or in flight (place_particles in aor_measure.hpp: what clings to the
+//            walls does not hold them back), or solver.lift_time_limit (default 2 H / V);
+//            particles that drop from the walls later land on the heap, as in the real test;
 //   rest   - the heap runs out until the rest criterion holds again, or solver.rest_time_limit;
 //   measure- particles that fell off the plate are deleted on the way (below y = -d_max); the
-//            contour method of aor_measure.hpp measures the heap that is left.
+//            contour method of aor_measure.hpp measures the heap that is left, without the
+//            particles still carried by the walls (their mass is reported).
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <stdexcept>
@@ -23,6 +27,7 @@
 
 #include "engine/world.hpp"
 #include "study/aor/aor_measure.hpp"
+#include "study/aor/blowup_guard.hpp"
 #include "study/aor/psd.hpp"
 #include "study/aor/test_config.hpp"
 
@@ -93,6 +98,10 @@ struct AorResult {
   bool settled = false;  // rest criterion met before the lift
   bool lifted = false;   // the walls cleared the powder within the lift time limit
   bool at_rest = false;  // rest criterion met at the end
+  // Mass (kg) of the particles carried by the cylinder's walls (ParticlePlace::on_wall) when the
+  // lift ended and at the end of the run, and their count at the end.
+  double wall_mass_end_of_lift_kg = 0, wall_mass_kg = 0;
+  std::size_t wall_particles = 0;
   // The final heap, for outputs.
   std::vector<engine::Vec> position;
   std::vector<double> radius;
@@ -120,9 +129,17 @@ AorCostEstimate estimate_cost(const TestConfig& config);
 // by fewer than solver.min_steps_per_contact steps: ConfigError naming the key to change.
 void check_time_step(const TestConfig& config);
 
+// A run that blew up: the SimulationBlowUp, with the run as it stood (the particles, the contour of
+// what was on the plate) for the failed run's pile.svg and profile.csv.
+struct AorBlowUp : SimulationBlowUp {
+  AorBlowUp(const SimulationBlowUp& e, std::shared_ptr<const AorResult> at_failure_)
+      : SimulationBlowUp(e), at_failure(std::move(at_failure_)) {}
+  std::shared_ptr<const AorResult> at_failure;
+};
+
 // Runs the whole test (or its rest, from options.resume). Throws ConfigError for a configuration
 // the engine refuses (for example a time step above the stability limit), CheckpointMismatch for
-// a checkpoint of another run.
+// a checkpoint of another run, AorBlowUp for a run that blew up.
 AorResult run_aor_test(const TestConfig& config, const AorOptions& options = {});
 
 }  // namespace repose::study

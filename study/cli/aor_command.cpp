@@ -71,6 +71,17 @@ void print_result(const AorResult& result) {
       result.heap.left.r2, result.heap.right.r2, result.heap.heap_height_m * 1e3,
       result.heap.fixed_base_angle_deg, result.particles_generated, result.particles_retained,
       static_cast<long long>(result.steps), result.simulated_time_s, result.wall_time_s);
+  if (result.heap.shape == HeapShape::flat) {
+    std::printf(
+        "the heap is flat: its flanks hold too few contour points between the fit bounds, "
+        "so each is fitted to all its columns (heap = flat in result.csv)\n");
+  }
+  if (result.wall_mass_end_of_lift_kg > 0 || result.wall_mass_kg > 0) {
+    std::printf(
+        "on the cylinder's walls: %.4g kg at the end of the lift, %.4g kg (%zu particles) "
+        "at the end; the heap was measured without them\n",
+        result.wall_mass_end_of_lift_kg, result.wall_mass_kg, result.wall_particles);
+  }
   if (!result.settled || !result.lifted || !result.at_rest) {
     std::cerr << "warning:"
               << (result.settled ? ""
@@ -84,6 +95,18 @@ void print_result(const AorResult& result) {
   }
 }
 
+// A failed run's pile.svg and profile.csv, marked as failed (that is when a user needs to see the
+// pile), and no result.csv: an earlier run's result in DIR would be mistaken for this one's.
+void write_failed_outputs(const std::string& dir, const TestConfig& config, const AorResult& result,
+                          const std::string& failure) {
+  std::filesystem::create_directories(dir);
+  std::filesystem::remove(dir + "/result.csv");
+  write_file_atomically(dir + "/profile.csv", profile_csv(result.heap, failure));
+  write_file_atomically(dir + "/pile.svg", pile_svg(result, config, failure));
+  std::cerr << "no result.csv was written; " << dir
+            << "/pile.svg and profile.csv show the failed run.\n";
+}
+
 // DIR's files once the run has ended; a heap that could not be measured leaves no result.
 int write_outputs(const AorRequest& request, const TestConfig& config, const AorResult& result,
                   const std::string& log) {
@@ -93,16 +116,14 @@ int write_outputs(const AorRequest& request, const TestConfig& config, const Aor
                         to_toml(config, "# Effective configuration of this run (" +
                                             request.config_path + " with overrides)\n"));
   write_file_atomically(dir + "/log.txt", log);
-  write_file_atomically(dir + "/profile.csv", profile_csv(result.heap));
   if (!result.heap.ok) {
-    // An earlier run's result in DIR would now be mistaken for this one's.
-    std::filesystem::remove(dir + "/result.csv");
-    std::filesystem::remove(dir + "/pile.svg");
-    std::cerr << "error: the heap could not be measured: " << result.heap.problem << "\n"
-              << "no result.csv was written.\n";
+    const std::string failure = "the heap could not be measured: " + result.heap.problem;
+    std::cerr << "error: " << failure << "\n";
+    write_failed_outputs(dir, config, result, failure);
     std::filesystem::remove(dir + "/checkpoint");  // the run has ended
     return kExitRunFailed;
   }
+  write_file_atomically(dir + "/profile.csv", profile_csv(result.heap));
   write_file_atomically(dir + "/pile.svg", pile_svg(result, config));
   write_file_atomically(dir + "/result.csv", result_csv(result, config));
   print_result(result);
@@ -146,6 +167,10 @@ int run_aor(AorRequest request) {
   try {
     const AorResult result = run_aor_resuming(config, options, checkpoint_path);
     return write_outputs(request, config, result, tee.copy.str());
+  } catch (const AorBlowUp& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    write_failed_outputs(request.out_dir, config, *e.at_failure, e.what());
+    return kExitRunFailed;
   } catch (const RunCancelled&) {
     std::cerr << "interrupted"
               << (options.checkpoint ? "; the same command continues from " + checkpoint_path
