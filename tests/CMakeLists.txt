@@ -33,7 +33,7 @@ target_link_libraries(study_tests PRIVATE repose_study GTest::gtest_main repose_
 target_compile_definitions(study_tests PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(study_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS study)
 
-add_executable(scenario_tests test_aor_scenario.cpp test_calibration.cpp test_study_runner.cpp)
+add_executable(scenario_tests test_aor_cohesive.cpp test_aor_scenario.cpp test_calibration.cpp test_study_runner.cpp)
 target_link_libraries(scenario_tests PRIVATE repose_study GTest::gtest_main repose_warnings)
 target_compile_definitions(scenario_tests PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT 300)
@@ -74,10 +74,13 @@ add_test(NAME cli.aor_interrupt_and_resume
 add_test(NAME cli.disk_errors
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_errors.sh $<TARGET_FILE:repose>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/disk_errors)
+add_test(NAME cli.flat_heap_and_failed_run
+         COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_flat_and_failed.cmake)
 set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run cli.bad_design_exits_2
                      cli.analyze_table8 cli.labels_with_commas_quotes_and_failed
                      cli.measure_and_calibrate cli.kill_and_resume cli.aor_interrupt_and_resume
-                     cli.disk_errors PROPERTIES LABELS cli)
+                     cli.disk_errors cli.flat_heap_and_failed_run PROPERTIES LABELS cli)
 
 # The MPI build: mpirun -np 2 on the tiny study equals the local run (tests/cli_mpi.cmake).
 if(REPOSE_MPI)

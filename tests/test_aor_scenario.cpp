@@ -41,12 +41,9 @@ TEST(AorScenario, FrictionlessDisksMakeALowHeap) {
                                                          {"solver.seed", "1"}}));
   EXPECT_GT(r.particles_generated, 400u);
   EXPECT_LT(r.particles_generated, 700u);
-  // Either the measured angle is low, or there is no heap left to measure at all.
-  if (r.heap.ok) {
-    EXPECT_LT(r.heap.aor_mean_deg, 12.0);
-  } else {
-    EXPECT_NE(r.heap.problem.find("flank"), std::string::npos) << r.heap.problem;
-  }
+  // A low heap or a flat one: a result either way (only an empty plate fails).
+  ASSERT_TRUE(r.heap.ok) << r.heap.problem;
+  EXPECT_LT(r.heap.aor_mean_deg, 12.0) << study::to_string(r.heap.shape) << " heap";
   EXPECT_LT(r.particles_retained, r.particles_generated) << "powder must have left the plate";
 }
 

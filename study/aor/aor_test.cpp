@@ -504,7 +504,7 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   for (const DepositedDisk& d : deposit) d_max = std::max(d_max, 2 * d.radius_m);
   result.target = target_summary(config.psd);
   // The walls reach over the deposit while it settles (the cylinder's height plays no other part:
-  // the lift ends when the walls' lower ends clear the powder).
+  // the lift ends when the walls' lower ends clear the heap).
   const double wall_height = std::max(config.test.cylinder_height_m, kDepositOverfill * fill);
   std::optional<engine::World> maybe_world;
   const engine::WorldDef def = world_definition(config, deposit, d_max, wall_height);
