@@ -2,7 +2,8 @@
 #  - a study with a frictionless level (friction and rolling resistance 0 on particles and walls)
 #    runs every job to a result and analyses (report.md), runs.csv has the heap column;
 #  - repose aor on a run that cannot be measured (5 mm contour columns: two on the 14 mm plate)
-#    exits 1, writes no result.csv, and writes pile.svg and profile.csv marked as failed.
+#    exits 1, writes no result.csv, and writes pile.svg and profile.csv marked as failed; so
+#    does a blow-up.
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_flat_and_failed)
 file(REMOVE_RECURSE ${dir})
 file(MAKE_DIRECTORY ${dir})
@@ -50,4 +51,18 @@ list(GET profile 0 first)
 list(GET profile 1 second)
 if(NOT first MATCHES "^# failed run: the heap could not be measured" OR NOT second STREQUAL "x_m,height_m,occupied")
   message(FATAL_ERROR "profile.csv is not marked as failed: ${first} / ${second}")
+endif()
+
+# A blow-up (solver.blowup_speed set below what the lift produces) also shows its pile.
+execute_process(COMMAND ${REPOSE} aor ${dir}/tiny_base.toml --set solver.blowup_speed=0.01
+                        --out ${dir}/blowup --quiet --checkpoint-every 0
+                RESULT_VARIABLE code ERROR_VARIABLE err OUTPUT_VARIABLE out)
+if(NOT code EQUAL 1 OR EXISTS ${dir}/blowup/result.csv)
+  message(FATAL_ERROR "a blow-up must exit 1 without result.csv, gave ${code}: ${err}")
+endif()
+file(READ ${dir}/blowup/pile.svg svg)
+file(READ ${dir}/blowup/profile.csv profile)
+if(NOT svg MATCHES "FAILED run, no result: numerical blow-up" OR
+   NOT profile MATCHES "^# failed run: numerical blow-up")
+  message(FATAL_ERROR "the blow-up's pile.svg and profile.csv are not marked as failed")
 endif()
