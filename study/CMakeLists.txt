@@ -8,6 +8,7 @@ add_library(repose_study
   stats/f_distribution.cpp
   stats/measurements.cpp
   stats/noisy_root.cpp
+  stats/target_set.cpp
   # aor/: the angle-of-repose test (configuration, size distributions, packing, the procedure,
   # the measurement, outputs, checkpoints, the blow-up guard)
   aor/test_config.cpp

@@ -25,6 +25,7 @@ add_executable(study_tests
   test_column_assignment.cpp
   test_measurements.cpp
   test_noisy_root.cpp
+  test_target_set.cpp
   test_orthogonal_array.cpp
   test_packing.cpp
   test_psd.cpp)

@@ -50,43 +50,48 @@ NoisyRootOptions options() {
 }
 
 TEST(NoisyRoot, ConvergesWithinItsStatedUncertaintyOverManySeeds) {
-  // Over 300 seeds the answer lies within 2 stated standard uncertainties of the true root in
-  // about 95 % of them (a normal error); we require 90 %, and the uncertainties must be honest:
-  // the root mean square of the standardised error is near 1 (0.85 measured), and they are
-  // small (the noise allows better than 0.1 in x).
+  // A monotone line over 300 seeds: nearly every answer is a point, and its stated uncertainty
+  // is honest: the answer lies within 2 u of the true root in at least 95 % of them (u is the
+  // conservative one of target_set.hpp, x +- k u covering the consistent interval), the root
+  // mean square of (x - root) / u is below 1, and the uncertainties are small (the noise allows
+  // better than 0.1 in x).
   const double root = 0.5;
-  int within = 0, converged = 0;
+  int within = 0, points = 0;
   std::vector<double> uncertainties;
   double z2 = 0;  // sum of squared standardised errors
   for (unsigned long seed = 1; seed <= 300; ++seed) {
     Synthetic s(seed);
     const NoisyRootResult r = find_noisy_root(0.0, 1.0, s.evaluator(), options());
     ASSERT_NE(r.status, NoisyRootStatus::out_of_range) << seed;
-    ASSERT_TRUE(r.at_answer.has_value());
-    if (r.status == NoisyRootStatus::converged) ++converged;
-    EXPECT_GT(r.x_se, 0.0);
-    if (std::abs(r.x - root) <= 2 * r.x_se) ++within;
-    z2 += std::pow((r.x - root) / r.x_se, 2);
-    uncertainties.push_back(r.x_se);
     std::size_t n = 0;
     for (const NoisyEvaluation& e : r.evaluations) n += e.values.size();
     EXPECT_EQ(n, r.simulations);
+    if (!r.set.is_point()) {
+      EXPECT_TRUE(std::isinf(r.x_se)) << seed;
+      continue;
+    }
+    ++points;
+    EXPECT_GT(r.x_se, 0.0);
+    EXPECT_EQ(r.x, r.set.x);
+    if (std::abs(r.x - root) <= 2 * r.x_se) ++within;
+    z2 += std::pow((r.x - root) / r.x_se, 2);
+    uncertainties.push_back(r.x_se);
   }
-  // The root mean square of (x - root) / u is 1 for an exact uncertainty.
-  const double rms_z = std::sqrt(z2 / 300);
-  EXPECT_GT(rms_z, 0.6);
-  EXPECT_LT(rms_z, 1.4);
+  EXPECT_GE(points, 285) << "point answers: " << points << " of 300";
+  const double rms_z = std::sqrt(z2 / points);
+  EXPECT_GT(rms_z, 0.2);
+  EXPECT_LT(rms_z, 1.0);
   std::sort(uncertainties.begin(), uncertainties.end());
-  EXPECT_GE(within, 270) << "coverage of +-2u: " << within << " of 300";
-  EXPECT_GT(converged, 240);
-  EXPECT_LT(uncertainties[150], 0.1);
+  EXPECT_GE(within, points * 95 / 100) << "coverage of +-2u: " << within << " of " << points;
+  EXPECT_LT(uncertainties[uncertainties.size() / 2], 0.1);
+
 }
 
 TEST(NoisyRoot, CommonSeedsAreUsedForTheDifference) {
   // A large offset shared by every x (sd 5, as the same packing would give) with little
-  // independent noise: the paired difference sees through it, so the bracket keeps shrinking
-  // and the finder converges on the root of this seed set's mean curve.
-  int converged = 0;
+  // independent noise: the paired difference sees through it, so the bracket keeps shrinking,
+  // the paired trend test finds the slope and the answer is a point near this seed set's root.
+  int points = 0, ranged = 0;
   for (unsigned long seed = 1; seed <= 50; ++seed) {
     Synthetic s(seed);
     s.sd = 0.3;
@@ -95,10 +100,79 @@ TEST(NoisyRoot, CommonSeedsAreUsedForTheDifference) {
     o.paired = true;
     const NoisyRootResult r = find_noisy_root(0.0, 1.0, s.evaluator(), o);
     if (r.status == NoisyRootStatus::out_of_range) continue;  // the shared offset moved it out
-    if (r.status == NoisyRootStatus::converged) ++converged;
-    EXPECT_LE(std::abs(r.at_answer->response.mean - 27.5), 1.0);
+    ++ranged;
+    EXPECT_TRUE(r.set.trend.significant) << seed;
+    if (!r.set.is_point()) continue;
+    ++points;
+    // The root of this seed set's mean line, 20 + 15 x + (mean offset of the n replicates).
+    const std::size_t n = r.at_answer ? r.at_answer->response.n : o.max_replicates;
+    double offset = 0;
+    for (std::size_t q = 0; q < n; ++q) offset += s.offset(q) / static_cast<double>(n);
+    const double root = (27.5 - 20 - offset) / 15;
+    EXPECT_LE(std::abs(r.x - root), 2 * r.x_se) << seed << ": " << r.x << " +- " << r.x_se;
   }
-  EXPECT_GE(converged, 30);
+  EXPECT_GE(points, ranged * 8 / 10) << points << " points of " << ranged;
+
+}
+
+TEST(NoisyRoot, FlatResponseGivesASetNeverAPoint) {
+  // y = 27 + noise (sd 2) whatever x, target 27: every value is consistent. Over 100 seeds the
+  // answer is never a point: the slope is not significant (or the set reaches an end), and the
+  // set, with advice, is reported instead.
+  int points = 0, flat = 0, ranged = 0;
+  for (unsigned long seed = 1; seed <= 100; ++seed) {
+    Synthetic s(seed);
+    s.a = 27;
+    s.b = 0;
+    NoisyRootOptions o = options();
+    o.target = 27;
+    const NoisyRootResult r = find_noisy_root(0.0, 1.0, s.evaluator(), o);
+    if (r.status == NoisyRootStatus::out_of_range) continue;
+    ++ranged;
+    if (r.set.is_point()) {
+      ++points;
+      continue;
+    }
+    if (r.set.shape == TargetSetShape::flat) ++flat;
+    EXPECT_TRUE(std::isinf(r.x_se));
+    EXPECT_FALSE(r.set.intervals.empty());
+    EXPECT_FALSE(r.set.advice.empty());
+  }
+  EXPECT_LE(points, 2);
+  EXPECT_GE(flat, ranged * 8 / 10) << flat << " flat of " << ranged;
+}
+
+TEST(NoisyRoot, AKneeWithAFlatTailGivesASetOverTheTail) {
+  // The quick calibration's shape: y = 25 + 7 min(x / 0.3, 1) (a rise, then flat at 32) with
+  // noise sd 2.3, target 31.5: the tail (0.3 .. 1) is within the noise of the target at n = 4..16,
+  // so the answer is mostly a set that reaches the range's end, not the point of one lucky mean.
+  int points = 0, ranged = 0;
+  for (unsigned long seed = 1; seed <= 100; ++seed) {
+    Synthetic s(seed);
+    s.sd = 2.3;
+    NoisyRootOptions o = options();
+    o.target = 31.5;
+    o.paired = false;
+    const NoisyEvaluator knee = [&](const std::vector<double>& xs, std::size_t first,
+                                    std::size_t count) {
+      std::vector<std::vector<double>> out;
+      for (double x : xs) {
+        std::vector<double> v;
+        for (std::size_t q = first; q < first + count; ++q)
+          v.push_back(25 + 7 * std::min(x / 0.3, 1.0) + gsl_ran_gaussian(s.rng.get(), s.sd));
+        out.push_back(v);
+      }
+      return out;
+    };
+    const NoisyRootResult r = find_noisy_root(0.0, 1.0, knee, o);
+    if (r.status == NoisyRootStatus::out_of_range) continue;
+    ++ranged;
+    if (r.set.is_point()) ++points;
+  }
+  // Measured 16 of 81: where the search leaves the tail's start unevaluated and chance
+  // exclusions bracket a tail value, the interpolation between evaluations cannot see the
+  // flatness (the sweep, with its fixed points, does; README "Calibration").
+  EXPECT_LE(points, ranged / 4) << points << " points of " << ranged;
 }
 
 TEST(NoisyRoot, RefusesATargetOutsideTheRange) {
@@ -112,12 +186,13 @@ TEST(NoisyRoot, RefusesATargetOutsideTheRange) {
   EXPECT_EQ(r.evaluations.size(), 2u);  // only the ends were simulated
 }
 
-TEST(NoisyRoot, NoiseLimitedWhenTheNoiseHidesTheSlope) {
+TEST(NoisyRoot, NoiseLimitedWhenTheNoiseHidesTheSlopeAndTheAnswerIsTheWholeRange) {
   // Response 20 + x (20 .. 21 over the range) with replicate noise +-2 alternating, the same at
   // every x: each end's mean is exact but its 95 % half-width is t(3) sd / 2 = 3.18 * 2.31 / 2
   // = 3.67, so the ends' means (1 apart) do not differ significantly, |21 - 20| <= hypot(3.67,
   // 3.67). The target 20.5 lies between them but 0.5 from each, more than the tolerance: the
-  // finder must stop at once, interpolate the secant root 0.5 and evaluate it once more.
+  // finder must stop at once, interpolate the secant root 0.5 and evaluate it once more. The
+  // answer is no point: the slope 1 is not significant and every value is consistent.
   const NoisyEvaluator flat = [](const std::vector<double>& xs, std::size_t first,
                                  std::size_t count) {
     std::vector<std::vector<double>> out;
@@ -139,8 +214,13 @@ TEST(NoisyRoot, NoiseLimitedWhenTheNoiseHidesTheSlope) {
   EXPECT_EQ(r.x, 0.5);
   ASSERT_TRUE(r.at_answer.has_value());
   EXPECT_DOUBLE_EQ(r.at_answer->response.mean, 20.5);
+  EXPECT_EQ(r.set.shape, TargetSetShape::flat);
+  EXPECT_TRUE(std::isinf(r.x_se));
+  ASSERT_EQ(r.set.intervals.size(), 1u);
+  EXPECT_EQ(r.set.intervals[0].lo, 0.0);
+  EXPECT_EQ(r.set.intervals[0].hi, 1.0);
   EXPECT_EQ(r.simulations, 12u);   // four replicates each, never doubled (max_replicates = 4)
-  EXPECT_DOUBLE_EQ(r.slope, 1.0);  // the fitted line through the three exact means
+  EXPECT_NEAR(r.slope, 1.0, 1e-12);  // every replicate's line through the three x has slope 1
   EXPECT_EQ(r.bracket_lo, 0.0);
   EXPECT_EQ(r.bracket_hi, 1.0);
   EXPECT_EQ(r.message.rfind("noise-limited: the bracket [0, 1] is so narrow that its ends' means "
@@ -159,11 +239,11 @@ TEST(NoisyRoot, DoublesReplicatesWhileUndecided) {
     const std::size_t n = e.values.size();
     EXPECT_TRUE(n == 4 || n == 8 || n == 16 || n == 32) << n;
     if (n > 4) {
-      // Doubled only because the smaller sample's interval held the target.
+      // Doubled only because the smaller sample's interval held the target (however near the
+      // mean was: one mean within the tolerance with a wide interval is no answer).
       const SampleStats half = sample_stats(
           std::vector<double>(e.values.begin(), e.values.begin() + static_cast<long>(n / 2)));
       EXPECT_LE(std::abs(half.mean - o.target), half.half_width);
-      EXPECT_GT(std::abs(half.mean - o.target), o.tolerance);
     }
   }
 }

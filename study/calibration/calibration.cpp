@@ -122,6 +122,29 @@ void crossings_along(const CalibrationDef& c, const std::vector<const Calibratio
   }
 }
 
+// The values of parameter i consistent with the target along a line of points (target_set.hpp),
+// paired by seed unless a replicate failed; a point answer is printed to the decimal below its
+// uncertainty's leading digit.
+TargetSet line_target_set(const CalibrationDef& c, const std::vector<const CalibrationPoint*>& line,
+                          std::size_t i) {
+  std::vector<NoisyEvaluation> e;
+  bool paired = true;
+  for (const CalibrationPoint* p : line) {
+    e.push_back({p->values[i], p->replicates, p->response});
+    if (p->failed > 0) paired = false;
+  }
+  if (e.size() < 2) {
+    throw ConfigError(c.path + ": parameter " + c.parameters[i].name +
+                      " needs at least two sweep values");
+  }
+  TargetSet s = target_set(e, {c.target.mean, c.target.se}, paired);
+  if (s.is_point() && std::isfinite(s.u) && s.u > 0) {
+    const int decimals = std::max(0, 2 - static_cast<int>(std::floor(std::log10(s.u))) - 1);
+    s.x = std::strtod(decimals_text(s.x, decimals).c_str(), nullptr);
+  }
+  return s;
+}
+
 }  // namespace
 
 double config_number(const TestConfig& config, const std::string& key) {
@@ -236,6 +259,7 @@ SweepOutcome run_calibration_sweep(const CalibrationDef& c, const CalibrationRun
         if (p.swept == i) line.push_back(&p);
       }
       crossings_along(c, line, i, out.crossings);
+      out.sets.push_back(line_target_set(c, line, i));
     }
   } else {
     const std::size_t last = c.parameters.size() - 1, n = c.parameters[last].sweep.size();
@@ -294,11 +318,6 @@ AutoOutcome run_automatic_calibration(const CalibrationDef& c,
                                  out.out_dir + "/evaluations/" + tag + "/runs.csv");
       }
       stats.push_back(q.replicates);
-      if (!options.quiet) {
-        std::fprintf(stderr, "  %s = %s: %s %.4g +- %.3g (95 %%, n = %zu)\n", p.name.c_str(),
-                     toml_float_text(q.values[0]).c_str(), c.response.c_str(), q.response.mean,
-                     q.response.half_width, q.response.n);
-      }
     }
     return stats;
   };
@@ -311,6 +330,15 @@ AutoOutcome run_automatic_calibration(const CalibrationDef& c,
   o.paired = true;
   o.replicates = c.replicates;
   o.max_replicates = c.max_replicates;
+  if (!options.quiet) {
+    // Every replicate so far: the last line of a value is the mean and n the table shows.
+    o.on_evaluation = [&](const NoisyEvaluation& e, bool settled) {
+      std::fprintf(stderr, "  %s = %s: %s %.4g +- %.3g (95 %%, n = %zu)%s\n", p.name.c_str(),
+                   toml_float_text(e.x).c_str(), c.response.c_str(), e.response.mean,
+                   e.response.half_width, e.response.n,
+                   settled ? "" : "; the target is inside the interval: more replicates");
+    };
+  }
   try {
     out.root = find_noisy_root(p.min, p.max, evaluate, o);
   } catch (const Interrupted&) {

@@ -51,6 +51,9 @@ struct Crossing {
 struct SweepOutcome {
   std::vector<CalibrationPoint> points;
   std::vector<Crossing> crossings;
+  // One parameter at a time (or one parameter): per parameter, the values consistent with the
+  // target (study/stats/target_set.hpp); the answer is a point only where sets[i].is_point().
+  std::vector<TargetSet> sets;
   std::string conclusion;  // in words, for calibration.md and the console
   bool calibrated_written = false;
   bool interrupted = false;

@@ -40,6 +40,7 @@ struct Panel {
   std::string x_label;
   std::vector<Series> series;
   std::vector<std::pair<double, double>> marks;  // (x, standard uncertainty) of answers
+  std::vector<ValueInterval> sets;               // values consistent with the target (no point)
   bool band = true;                              // the target band
 };
 
@@ -141,9 +142,15 @@ void draw_series(std::ostringstream& s, const Series& se, std::size_t j, bool le
   }
 }
 
-// Answers: a vertical line at x with its +- u band.
+// Answers: a vertical line at x with its +- u band; sets of consistent values, hatched green
+// bands clipped to the panel.
 void draw_marks(std::ostringstream& s, const Panel& p, const PanelAxes& a) {
   const double top = kTop, ph = kPanelHeight;
+  for (const ValueInterval& v : p.sets) {
+    const double x0 = std::max(a.X(v.lo), a.x0), x1 = std::min(a.X(v.hi), a.x0 + kPanelWidth);
+    s << "<rect x='" << x0 << "' y='" << top << "' width='" << std::max(x1 - x0, 1.0)
+      << "' height='" << ph << "' fill='#27ae60' fill-opacity='0.18'/>\n";
+  }
   for (const auto& [x, u] : p.marks) {
     s << "<line x1='" << a.X(x) << "' y1='" << top << "' x2='" << a.X(x) << "' y2='" << top + ph
       << "' stroke='#2c3e50' stroke-width='1.5'/>\n<rect x='" << a.X(x - u) << "' y='" << top
@@ -246,47 +253,39 @@ std::string sweep_table(const CalibrationDef& c, const SweepOutcome& o) {
   return md;
 }
 
-// One parameter at a time: each parameter's crossing of the target, or why there is none. With a
-// single parameter and a single crossing, `calibrated` gets the answer.
+// The answer for one parameter in words: the point with its uncertainty and interval, or the
+// set of consistent values with why it is not a point and what to do.
+std::string answer_text(const std::string& name, const TargetSet& t) {
+  if (t.is_point()) {
+    return name + " = " + significant_digits_text(t.x, 4) + " +- " +
+           significant_digits_text(t.u, 2) +
+           " (standard uncertainty; the values consistent with the target at 95 % are " +
+           intervals_text(t.intervals) +
+           ", an interval that carries the uncertainty of the slope as well as of the means)";
+  }
+  return name + ": no single value (" + std::string(to_string(t.shape)) + "): " + t.description +
+         ". " + t.advice;
+}
+
+// One parameter at a time: each parameter's set of consistent values (a point where it is one).
+// With a single parameter and a point, `calibrated` gets the answer.
 std::string one_at_a_time_conclusion(const CalibrationDef& c, const SweepOutcome& o,
                                      bool& write_calibrated, std::vector<double>& calibrated) {
   std::string conclusion;
   for (std::size_t i = 0; i < c.parameters.size(); ++i) {
-    std::vector<const Crossing*> xs;
-    for (const Crossing& x : o.crossings) {
-      if (x.parameter == i) xs.push_back(&x);
+    const TargetSet& t = o.sets[i];
+    conclusion += "- " + answer_text(c.parameters[i].name, t) +
+                  (t.is_point() && c.parameters.size() > 1
+                       ? ", with the other parameters at their base values"
+                       : "") +
+                  ".\n";
+    if (t.is_point() && c.parameters.size() == 1) {
+      write_calibrated = true;
+      calibrated = {t.x};
     }
-    const std::string& name = c.parameters[i].name;
-    double lo = 1e300, hi = -1e300;
-    for (const CalibrationPoint& p : o.points) {
-      if (p.swept == i) {
-        lo = std::min(lo, p.response.mean);
-        hi = std::max(hi, p.response.mean);
-      }
-    }
-    if (xs.empty()) {
-      conclusion += "- " + name + ": the target " + significant_digits_text(c.target.mean, 4) +
-                    " is not reached within the sweep (means from " +
-                    significant_digits_text(lo, 4) + " to " + significant_digits_text(hi, 4) +
-                    "); widen the range.\n";
-    } else if (xs.size() > 1) {
-      conclusion +=
-          "- " + name + ": the mean crosses the target " + std::to_string(xs.size()) + " times (at";
-      for (const Crossing* x : xs) conclusion += " " + significant_digits_text(x->x, 4);
-      conclusion += "): not monotonic within the noise; narrow the range or add replicates.\n";
-    } else {
-      conclusion +=
-          "- " + name + " = " + significant_digits_text(xs[0]->x, 4) + " +- " +
-          significant_digits_text(xs[0]->x_se, 2) +
-          " (standard uncertainty from the two neighbouring means and the target's "
-          "standard error), interpolated linearly at the target" +
-          (c.parameters.size() > 1 ? ", with the other parameters at their base values" : "") +
-          ".\n";
-      if (c.parameters.size() == 1) {
-        write_calibrated = true;
-        calibrated = {xs[0]->x};
-      }
-    }
+  }
+  if (c.parameters.size() == 1 && !write_calibrated) {
+    conclusion += "\ncalibrated.toml is not written: the sweep does not fix a single value.\n";
   }
   if (c.parameters.size() > 1) {
     conclusion +=
@@ -347,9 +346,10 @@ std::vector<Panel> sweep_panels(const CalibrationDef& c, const SweepOutcome& o,
         s.h.push_back(q.response.half_width);
       }
       p.series.push_back(s);
-      for (const Crossing& x : o.crossings) {
-        if (x.parameter == i) p.marks.emplace_back(x.x, x.x_se);
-      }
+      if (o.sets[i].is_point())
+        p.marks.emplace_back(o.sets[i].x, o.sets[i].u);
+      else
+        p.sets = o.sets[i].intervals;
       panels.push_back(p);
     }
     return panels;
@@ -402,7 +402,7 @@ bool write_sweep_report(const CalibrationDef& c, SweepOutcome& o) {
       plot_svg("Calibration " + c.name + ": sweep",
                "mean " + c.response +
                    " (bars: 95 % CI), target mean (dashed) +- sd (band), "
-                   "crossing +- u (grey)",
+                   "crossing +- u (grey), values consistent with the target (green)",
                c.response + unit_of(c.response), sweep_panels(c, o, one_dimensional), c.target));
   if (write_calibrated) {
     char heading[512];
@@ -411,7 +411,7 @@ bool write_sweep_report(const CalibrationDef& c, SweepOutcome& o) {
                   "uncertainty),\n# interpolated at the target %s = %.4g. Use it as a design's "
                   "base.\n",
                   c.path.c_str(), c.parameters[0].name.c_str(),
-                  toml_float_text(calibrated[0]).c_str(), o.crossings[0].x_se, c.response.c_str(),
+                  toml_float_text(calibrated[0]).c_str(), o.sets[0].u, c.response.c_str(),
                   c.target.mean);
     write_file_atomically(dir + "/calibrated.toml", calibrated_toml(c, calibrated, heading));
     md += "\nWrote calibrated.toml (" + c.parameters[0].name + " = " +
@@ -435,6 +435,40 @@ std::string evaluations_csv(const CalibrationParameter& p, const NoisyRootResult
   return csv;
 }
 
+// The automatic calibration's result: the point with its uncertainty, the set of consistent
+// values with the advice, or the refusal.
+std::string auto_result_text(const CalibrationDef& c, const NoisyRootResult& r) {
+  const CalibrationParameter& p = c.parameters[0];
+  if (r.status == NoisyRootStatus::out_of_range) {
+    return "**Refused**: " + r.message + ". No calibrated.toml was written.\n\n";
+  }
+  std::string md = "Search: " + r.message + ".\n\n";
+  if (!r.set.is_point()) {
+    return md + "**No single value** (" + to_string(r.set.shape) + "): " + r.set.description +
+           " " + p.name + ".\n\n" + r.set.advice + ". No calibrated.toml was written.\n\n";
+  }
+  char text[768];
+  std::snprintf(text, sizeof text,
+                "**%s = %s +- %.2g** (standard uncertainty: the values consistent with the target "
+                "at 95 %% are %s, an interval that carries the uncertainty of the slope as well as "
+                "of the means). Slope over the evaluations %.4g +- %.2g (95 %%) per unit %s. ",
+                p.name.c_str(), toml_float_text(r.x).c_str(), r.x_se,
+                intervals_text(r.set.intervals).c_str(), r.set.trend.slope,
+                r.set.trend.half_width, p.name.c_str());
+  md += text;
+  if (r.at_answer) {
+    std::snprintf(text, sizeof text,
+                  "Simulated %s there: %.4g, 95 %% interval +- %.3g (n = %zu), against the "
+                  "target %.4g.\n\n",
+                  c.response.c_str(), r.at_answer->response.mean, r.at_answer->response.half_width,
+                  r.at_answer->response.n, c.target.mean);
+    md += text;
+  } else {
+    md += "The value is where the interpolated means cross the target (not itself evaluated).\n\n";
+  }
+  return md;
+}
+
 bool write_auto_report(const CalibrationDef& c, const AutoOutcome& o) {
   const std::string dir = o.out_dir;
   const NoisyRootResult& r = o.root;
@@ -448,36 +482,26 @@ bool write_auto_report(const CalibrationDef& c, const AutoOutcome& o) {
   md += ") in [" + toml_float_text(p.min) + ", " + toml_float_text(p.max) +
         "]. Base configuration: `" + c.base_path + "`. " + std::to_string(c.replicates) +
         " replicates per value with common seeds (study seed " + std::to_string(c.seed) +
-        ").\n\nMethod: safeguarded false position on replicate means (study/noisy_root.hpp). "
+        ").\n\nMethod: safeguarded false position on replicate means (study/stats/noisy_root.hpp). "
         "Each value starts with " +
         std::to_string(c.replicates) + " replicates, doubled (up to " +
         std::to_string(c.max_replicates) +
         ") while the target lies inside its 95 % interval; converged when a mean is within " +
         significant_digits_text(c.tolerance, 3) +
         " of the target; noise-limited when the bracket's ends no longer differ "
-        "significantly (paired by seed).\n\n| evaluation | " +
+        "significantly (paired by seed). The answer comes from every evaluation together "
+        "(study/stats/target_set.hpp): the values at which the response interpolated between "
+        "neighbouring evaluations is consistent with the target at 95 %; a point only when the "
+        "slope over the evaluations is significant, the response turns nowhere and crosses the "
+        "target once, and that set is one interval inside the range.\n\n| evaluation | " +
         p.name + " | mean | sd | n | 95 % CI |\n|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < r.evaluations.size(); ++i) {
     md += "| " + std::to_string(i + 1) + " | " + toml_float_text(r.evaluations[i].x) + " | " +
           stats_row(r.evaluations[i].response) + " |\n";
   }
   md += "\n## Result\n\n";
-  const bool ok = r.status != NoisyRootStatus::out_of_range;
-  if (ok) {
-    char text[768];
-    std::snprintf(text, sizeof text,
-                  "**%s = %s +- %.2g** (standard uncertainty; %s). Simulated %s there: %.4g, 95 "
-                  "%% interval +- %.3g (n = %zu), against the target %.4g. Final bracket [%s, "
-                  "%s]; slope fitted through the evaluations %.4g per unit %s.\n\n%s.\n\n",
-                  p.name.c_str(), toml_float_text(r.x).c_str(), r.x_se, to_string(r.status),
-                  c.response.c_str(), r.at_answer->response.mean, r.at_answer->response.half_width,
-                  r.at_answer->response.n, c.target.mean, toml_float_text(r.bracket_lo).c_str(),
-                  toml_float_text(r.bracket_hi).c_str(), r.slope, p.name.c_str(),
-                  r.message.c_str());
-    md += text;
-  } else {
-    md += "**Refused**: " + r.message + ". No calibrated.toml was written.\n\n";
-  }
+  const bool ok = r.status != NoisyRootStatus::out_of_range && r.set.is_point();
+  md += auto_result_text(c, r);
   char wall[200];
   std::snprintf(wall, sizeof wall,
                 "Wall time of this invocation: %.1f s (a resumed calibration reuses every finished "
@@ -495,21 +519,25 @@ bool write_auto_report(const CalibrationDef& c, const AutoOutcome& o) {
     s.tags.push_back(std::to_string(i + 1));
   }
   panel.series.push_back(s);
-  if (ok) panel.marks.emplace_back(r.x, r.x_se);
+  if (ok)
+    panel.marks.emplace_back(r.x, r.x_se);
+  else
+    panel.sets = r.set.intervals;
   write_file_atomically(dir + "/calibration.svg",
                         plot_svg("Calibration " + c.name + ": automatic",
                                  "evaluations numbered in order (bars: 95 % CI), target mean "
-                                 "(dashed) +- sd (band), answer +- u (grey)",
+                                 "(dashed) +- sd (band), answer +- u (grey), values consistent "
+                                 "with the target (green)",
                                  c.response + unit_of(c.response), {panel}, c.target));
   if (ok) {
     char heading[512];
     std::snprintf(heading, sizeof heading,
                   "# Calibrated by repose calibrate %s (%s): %s = %s +- %.2g (standard "
-                  "uncertainty);\n# simulated %s there %.4g +- %.3g (95 %%), target %.4g. Use it "
+                  "uncertainty),\n# consistent with the target %s = %.4g at 95 %% over %s. Use it "
                   "as a design's base.\n",
                   c.path.c_str(), to_string(r.status), p.name.c_str(), toml_float_text(r.x).c_str(),
-                  r.x_se, c.response.c_str(), r.at_answer->response.mean,
-                  r.at_answer->response.half_width, c.target.mean);
+                  r.x_se, c.response.c_str(), c.target.mean,
+                  intervals_text(r.set.intervals).c_str());
     write_file_atomically(dir + "/calibrated.toml", calibrated_toml(c, {r.x}, heading));
     md += "\nWrote calibrated.toml.\n";
   }

@@ -300,6 +300,13 @@ int run_sweep(const CalibrationDef& c, const CalibrationRunOptions& o) {
               s.conclusion.c_str());
   std::printf("wrote %s/calibration.md, sweep.csv, sweep.svg%s\n", s.out_dir.c_str(),
               s.calibrated_written ? ", calibrated.toml" : "");
+  // One parameter: the sweep is a calibration, and a set rather than a point is no answer.
+  if (c.parameters.size() == 1 && !s.sets.empty() && !s.sets[0].is_point()) {
+    std::fprintf(stderr, "error: no single value of %s: %s\n%s\nno calibrated.toml was written\n",
+                 c.parameters[0].name.c_str(), s.sets[0].description.c_str(),
+                 s.sets[0].advice.c_str());
+    return kExitRunFailed;
+  }
   return kExitOk;
 }
 
@@ -312,14 +319,27 @@ int run_automatic(const CalibrationDef& c, const CalibrationRunOptions& o) {
                  r.message.c_str(), (a.out_dir + "/calibration.md").c_str());
     return kExitRunFailed;
   }
-  std::printf(
-      "%s = %s +- %.2g (standard uncertainty; %s)\nsimulated %s there %.4g +- %.3g (95 %%, n = "
-      "%zu); target %.4g\n%zu evaluations, %zu simulations, %.1f s\nwrote %s/calibrated.toml, "
-      "calibration.md, evaluations.csv, calibration.svg\n",
-      c.parameters[0].name.c_str(), toml_float_text(r.x).c_str(), r.x_se, to_string(r.status),
-      c.response.c_str(), r.at_answer->response.mean, r.at_answer->response.half_width,
-      r.at_answer->response.n, c.target.mean, r.evaluations.size(), r.simulations, a.wall_time_s,
-      a.out_dir.c_str());
+  if (!r.set.is_point()) {
+    std::fprintf(stderr,
+                 "error: no single value of %s (%s; search %s): %s\n%s\n%zu evaluations, %zu "
+                 "simulations, %.1f s\nno calibrated.toml was written; the evaluations are in %s\n",
+                 c.parameters[0].name.c_str(), to_string(r.set.shape), to_string(r.status),
+                 r.set.description.c_str(), r.set.advice.c_str(), r.evaluations.size(),
+                 r.simulations, a.wall_time_s, (a.out_dir + "/calibration.md").c_str());
+    return kExitRunFailed;
+  }
+  std::printf("%s = %s +- %.2g (standard uncertainty; %s); consistent with the target at 95 %% "
+              "over %s\n",
+              c.parameters[0].name.c_str(), toml_float_text(r.x).c_str(), r.x_se,
+              to_string(r.status), intervals_text(r.set.intervals).c_str());
+  if (r.at_answer) {
+    std::printf("simulated %s there %.4g +- %.3g (95 %%, n = %zu); target %.4g\n",
+                c.response.c_str(), r.at_answer->response.mean, r.at_answer->response.half_width,
+                r.at_answer->response.n, c.target.mean);
+  }
+  std::printf("%zu evaluations, %zu simulations, %.1f s\nwrote %s/calibrated.toml, "
+              "calibration.md, evaluations.csv, calibration.svg\n",
+              r.evaluations.size(), r.simulations, a.wall_time_s, a.out_dir.c_str());
   return kExitOk;
 }
 

@@ -1,7 +1,5 @@
 #include "study/stats/noisy_root.hpp"
 
-#include <gsl/gsl_fit.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -49,30 +47,6 @@ void check_options(double lo, double hi, const NoisyRootOptions& o) {
 
 }  // namespace
 
-static double fitted_slope(const std::vector<NoisyEvaluation>& evaluations) {
-  std::vector<double> x, y, w;
-  for (const NoisyEvaluation& e : evaluations) {
-    x.push_back(e.x);
-    y.push_back(e.response.mean);
-    const double se = std::max(e.response.se, 1e-12 * (1.0 + std::abs(e.response.mean)));
-    w.push_back(1.0 / (se * se));
-  }
-  double c0, c1, cov00, cov01, cov11, chisq;
-  gsl_fit_wlinear(x.data(), 1, w.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11,
-                  &chisq);
-  return c1;
-}
-
-double difference_half_width(const NoisyEvaluation& a, const NoisyEvaluation& b, bool paired) {
-  const std::size_t n = std::min(a.values.size(), b.values.size());
-  if (paired && n >= 2) {
-    std::vector<double> d;
-    for (std::size_t q = 0; q < n; ++q) d.push_back(b.values[q] - a.values[q]);
-    return sample_stats(d).half_width;
-  }
-  return std::hypot(a.response.half_width, b.response.half_width);
-}
-
 namespace {
 
 // One search (the method in noisy_root.hpp): the range, the evaluator, the options and the result
@@ -83,6 +57,13 @@ class NoisyRootSearch {
       : lo_(lo), hi_(hi), evaluate_(evaluate), o_(o) {}
 
   NoisyRootResult run() {
+    search();
+    if (r_.evaluations.size() >= 2) answer_from_every_evaluation();
+    return r_;
+  }
+
+ private:
+  void search() {
     const std::vector<NoisyEvaluation> ends = evaluate({lo_, hi_});
     NoisyEvaluation a = ends[0], b = ends[1];
     r_.bracket_lo = lo_;
@@ -90,18 +71,34 @@ class NoisyRootSearch {
     r_.slope = (b.response.mean - a.response.mean) / (b.x - a.x);
     if (miss(a) * miss(b) > 0) {
       r_.message = out_of_range_message(a, b);
-      return r_;
+      return;
     }
     for (const NoisyEvaluation* e : {&a, &b}) {
       if (std::abs(miss(*e)) <= o_.tolerance) {
         converge(*e, "converged at an end of the range: " + describe(*e));
-        return r_;
+        return;
       }
     }
-    return narrow_bracket(a, b);
+    narrow_bracket(a, b);
   }
 
- private:
+  // The set of values consistent with the target from every evaluation (target_set.hpp); the
+  // candidate is the answer only when that set is a point.
+  void answer_from_every_evaluation() {
+    const bool has_candidate = r_.at_answer.has_value();
+    r_.set = target_set(r_.evaluations, {o_.target, o_.target_se}, o_.paired,
+                        has_candidate ? &r_.x : nullptr);
+    r_.slope = r_.set.trend.slope;
+    if (r_.status == NoisyRootStatus::out_of_range) return;
+    if (r_.set.is_point()) {
+      if (r_.set.x != r_.x) r_.at_answer.reset();  // the crossing, not an evaluated value
+      r_.x = r_.set.x;
+      r_.x_se = r_.set.u;
+    } else {
+      r_.x_se = INFINITY;
+    }
+  }
+
   double miss(const NoisyEvaluation& e) const { return e.response.mean - o_.target; }
 
   // Evaluates xs with the initial replicates (one batch), then doubles them where the side of the
@@ -126,8 +123,9 @@ class NoisyRootSearch {
       e.response = sample_stats(e.values);
       const double distance = std::abs(miss(e));
       const std::size_t n = e.values.size();
-      if (distance <= o_.tolerance || distance > e.response.half_width || n >= o_.max_replicates)
-        return;
+      const bool settled = distance > e.response.half_width || n >= o_.max_replicates;
+      if (o_.on_evaluation) o_.on_evaluation(e, settled);
+      if (settled) return;
       const std::size_t more = std::min(n, o_.max_replicates - n);
       const std::vector<double> added = evaluate_({e.x}, n, more).at(0);
       e.values.insert(e.values.end(), added.begin(), added.end());
@@ -136,7 +134,7 @@ class NoisyRootSearch {
 
   // Each step evaluates the safeguarded secant root and keeps the end on the other side of the
   // target, until converged, noise-limited or out of evaluations.
-  NoisyRootResult narrow_bracket(NoisyEvaluation a, NoisyEvaluation b) {
+  void narrow_bracket(NoisyEvaluation a, NoisyEvaluation b) {
     for (;;) {
       const double w = b.x - a.x;
       const double slope = (b.response.mean - a.response.mean) / w;
@@ -146,7 +144,8 @@ class NoisyRootSearch {
       const bool noise_limited =
           std::abs(b.response.mean - a.response.mean) <= difference_half_width(a, b, o_.paired);
       if (noise_limited || r_.evaluations.size() + 1 >= o_.max_evaluations) {
-        return interpolate_final_bracket(a, b, noise_limited);
+        interpolate_final_bracket(a, b, noise_limited);
+        return;
       }
       double c = a.x + (o_.target - a.response.mean) / slope;
       c = to_resolution(std::clamp(c, a.x + 0.15 * w, b.x - 0.15 * w));
@@ -156,7 +155,7 @@ class NoisyRootSearch {
                         significant_digits_text(c, 6) + " is within " +
                         significant_digits_text(o_.tolerance, 3) + " of the target " +
                         significant_digits_text(o_.target, 4));
-        return r_;
+        return;
       }
       if (miss(e) * miss(a) > 0)
         a = e;
@@ -166,7 +165,7 @@ class NoisyRootSearch {
   }
 
   // The secant root of the final bracket, evaluated once more.
-  NoisyRootResult interpolate_final_bracket(const NoisyEvaluation& a, const NoisyEvaluation& b,
+  void interpolate_final_bracket(const NoisyEvaluation& a, const NoisyEvaluation& b,
                                             bool noise_limited) {
     const double w = b.x - a.x;
     const double wa = (o_.target - a.response.mean) / (b.response.mean - a.response.mean);
@@ -181,7 +180,6 @@ class NoisyRootSearch {
                                 : "what the evaluation budget left") +
                  "; interpolated to " + significant_digits_text(x, 6) +
                  ", where the evaluation gives " + describe(e);
-    return r_;
   }
 
   void converge(const NoisyEvaluation& e, std::string message) {
@@ -190,15 +188,10 @@ class NoisyRootSearch {
     r_.message = std::move(message);
   }
 
-  // The answer at an evaluated x: its standard uncertainty from the miss m - T, the noise of m
-  // and of the target, over the fitted slope.
+  // The candidate at an evaluated x (answer_from_every_evaluation decides whether it is one).
   void set_answer(const NoisyEvaluation& e) {
     r_.x = e.x;
     r_.at_answer = e;
-    r_.slope = fitted_slope(r_.evaluations);
-    const double m = miss(e);
-    r_.x_se = std::sqrt(m * m + e.response.se * e.response.se + o_.target_se * o_.target_se) /
-              std::abs(r_.slope);
   }
 
   // Printed with the decimals of the resolution and read back: the shortest text of the result is
