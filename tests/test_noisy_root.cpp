@@ -84,7 +84,6 @@ TEST(NoisyRoot, ConvergesWithinItsStatedUncertaintyOverManySeeds) {
   std::sort(uncertainties.begin(), uncertainties.end());
   EXPECT_GE(within, points * 95 / 100) << "coverage of +-2u: " << within << " of " << points;
   EXPECT_LT(uncertainties[uncertainties.size() / 2], 0.1);
-
 }
 
 TEST(NoisyRoot, CommonSeedsAreUsedForTheDifference) {
@@ -112,7 +111,6 @@ TEST(NoisyRoot, CommonSeedsAreUsedForTheDifference) {
     EXPECT_LE(std::abs(r.x - root), 2 * r.x_se) << seed << ": " << r.x << " +- " << r.x_se;
   }
   EXPECT_GE(points, ranged * 8 / 10) << points << " points of " << ranged;
-
 }
 
 TEST(NoisyRoot, FlatResponseGivesASetNeverAPoint) {
@@ -219,7 +217,7 @@ TEST(NoisyRoot, NoiseLimitedWhenTheNoiseHidesTheSlopeAndTheAnswerIsTheWholeRange
   ASSERT_EQ(r.set.intervals.size(), 1u);
   EXPECT_EQ(r.set.intervals[0].lo, 0.0);
   EXPECT_EQ(r.set.intervals[0].hi, 1.0);
-  EXPECT_EQ(r.simulations, 12u);   // four replicates each, never doubled (max_replicates = 4)
+  EXPECT_EQ(r.simulations, 12u);     // four replicates each, never doubled (max_replicates = 4)
   EXPECT_NEAR(r.slope, 1.0, 1e-12);  // every replicate's line through the three x has slope 1
   EXPECT_EQ(r.bracket_lo, 0.0);
   EXPECT_EQ(r.bracket_hi, 1.0);

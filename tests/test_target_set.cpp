@@ -26,8 +26,7 @@ TEST(TargetSet, MonotoneLineGivesTheBandBetweenTheBarsAndAPointWithTheSlopesUnce
   // Means 20 at x = 0 and 30 at 1, se 1 each (bars +- k); target 25 (exact). Consistent where
   // |10 w - 5| <= k: the target between the lines joining the bars' tops (20 + k .. 30 + k) and
   // bottoms, w = 0.5 +- k / 10.
-  const TargetSet s =
-      target_set({evaluation(0, 20, 1), evaluation(1, 30, 1)}, {25.0, 0.0}, false);
+  const TargetSet s = target_set({evaluation(0, 20, 1), evaluation(1, 30, 1)}, {25.0, 0.0}, false);
   const double delta = k3 / 10;
   ASSERT_EQ(s.shape, TargetSetShape::point) << s.description << " / " << s.advice;
   ASSERT_EQ(s.intervals.size(), 1u);
@@ -48,8 +47,7 @@ TEST(TargetSet, MonotoneLineGivesTheBandBetweenTheBarsAndAPointWithTheSlopesUnce
 
 TEST(TargetSet, TheTargetsOwnUncertaintyWidensTheSet) {
   // As above with se_T = 1: the bars become k sqrt(1 + 1) = 1.414 k, w = 0.5 +- 1.414 k / 10.
-  const TargetSet s =
-      target_set({evaluation(0, 20, 1), evaluation(1, 30, 1)}, {25.0, 1.0}, false);
+  const TargetSet s = target_set({evaluation(0, 20, 1), evaluation(1, 30, 1)}, {25.0, 1.0}, false);
   const double delta = std::sqrt(2.0) * k3 / 10;
   ASSERT_EQ(s.intervals.size(), 1u);
   EXPECT_NEAR(s.intervals[0].lo, 0.5 - delta, 1e-12);
@@ -58,8 +56,7 @@ TEST(TargetSet, TheTargetsOwnUncertaintyWidensTheSet) {
 
 TEST(TargetSet, FlatResponseGivesTheWholeRangeAndNoPoint) {
   // Means 20 and 21 with se 1: the secant's slope 1 +- 4.5; every w satisfies |w - 0.5| <= k.
-  const TargetSet s =
-      target_set({evaluation(0, 20, 1), evaluation(1, 21, 1)}, {20.5, 0.0}, false);
+  const TargetSet s = target_set({evaluation(0, 20, 1), evaluation(1, 21, 1)}, {20.5, 0.0}, false);
   EXPECT_EQ(s.shape, TargetSetShape::flat);
   EXPECT_FALSE(s.is_point());
   EXPECT_FALSE(s.trend.significant);
@@ -78,9 +75,9 @@ TEST(TargetSet, HumpGivesTwoIntervalsAndIsNotMonotonic) {
   // 20, 30, 20 at 0, 0.5, 1 with se 0.1; target 25. On each segment |10 w - 5| <= k sigma:
   // w = 0.5 +- k sigma / 10, halved in x.
   const double sigma = 0.1;
-  const TargetSet s = target_set(
-      {evaluation(0, 20, sigma), evaluation(0.5, 30, sigma), evaluation(1, 20, sigma)},
-      {25.0, 0.0}, false);
+  const TargetSet s =
+      target_set({evaluation(0, 20, sigma), evaluation(0.5, 30, sigma), evaluation(1, 20, sigma)},
+                 {25.0, 0.0}, false);
   const double delta = 0.5 * k3 * sigma / 10;
   EXPECT_EQ(s.shape, TargetSetShape::not_monotonic);
   ASSERT_EQ(s.intervals.size(), 2u);
@@ -100,8 +97,8 @@ TEST(TargetSet, ARiseThenAFlatTailGivesTwoPiecesNotAPoint) {
   // and again over the tail, which reaches the range's end. Between 0.3 and 0.55 the miss
   // 5 - 2 w meets the bar 0.5 k + 0.5 k w at w = (5 - 0.5 k) / (2 + 0.5 k). The fall 30 -> 28
   // is within the noise (no reversal), and the straight line over the four means misses them by
-  // far more than their noise (chi^2 / 2 = 54): its slope 12.6's interval, scaled by that, includes
-  // +- 3.18 x 9.1 includes zero, so the set is the two pieces.
+  // far more than their noise (chi^2 / 2 = 54): its slope 12.6, with the standard error scaled
+  // by that (9.1), has the interval +- 3.18 x 9.1, which includes zero: the set is the pieces.
   const TargetSet s = target_set({evaluation(0, 20, 0.5), evaluation(0.3, 30, 0.5),
                                   evaluation(0.55, 28, 1), evaluation(0.8, 27.5, 1)},
                                  {25.0, 0.0}, false);
@@ -181,8 +178,7 @@ TEST(TargetSet, AgreesWithABruteForceScanOnRandomEvaluations) {
 TEST(TargetSet, ASetReachingTheRangesEndIsOpen) {
   // 20 -> 30 with se 1; target 20.5 lies within k se of the lower end: the set starts at x = 0
   // and may go on below it.
-  const TargetSet s =
-      target_set({evaluation(0, 20, 1), evaluation(1, 30, 1)}, {20.5, 0.0}, false);
+  const TargetSet s = target_set({evaluation(0, 20, 1), evaluation(1, 30, 1)}, {20.5, 0.0}, false);
   EXPECT_EQ(s.shape, TargetSetShape::open);
   ASSERT_EQ(s.intervals.size(), 1u);
   EXPECT_TRUE(s.intervals[0].open_lo);

@@ -444,8 +444,8 @@ std::string auto_result_text(const CalibrationDef& c, const NoisyRootResult& r) 
   }
   std::string md = "Search: " + r.message + ".\n\n";
   if (!r.set.is_point()) {
-    return md + "**No single value** (" + to_string(r.set.shape) + "): " + r.set.description +
-           " " + p.name + ".\n\n" + r.set.advice + ". No calibrated.toml was written.\n\n";
+    return md + "**No single value** (" + to_string(r.set.shape) + "): " + r.set.description + " " +
+           p.name + ".\n\n" + r.set.advice + ". No calibrated.toml was written.\n\n";
   }
   char text[768];
   std::snprintf(text, sizeof text,
@@ -453,8 +453,8 @@ std::string auto_result_text(const CalibrationDef& c, const NoisyRootResult& r) 
                 "at 95 %% are %s, an interval that carries the uncertainty of the slope as well as "
                 "of the means). Slope over the evaluations %.4g +- %.2g (95 %%) per unit %s. ",
                 p.name.c_str(), toml_float_text(r.x).c_str(), r.x_se,
-                intervals_text(r.set.intervals).c_str(), r.set.trend.slope,
-                r.set.trend.half_width, p.name.c_str());
+                intervals_text(r.set.intervals).c_str(), r.set.trend.slope, r.set.trend.half_width,
+                p.name.c_str());
   md += text;
   if (r.at_answer) {
     std::snprintf(text, sizeof text,

@@ -328,18 +328,20 @@ int run_automatic(const CalibrationDef& c, const CalibrationRunOptions& o) {
                  r.simulations, a.wall_time_s, (a.out_dir + "/calibration.md").c_str());
     return kExitRunFailed;
   }
-  std::printf("%s = %s +- %.2g (standard uncertainty; %s); consistent with the target at 95 %% "
-              "over %s\n",
-              c.parameters[0].name.c_str(), toml_float_text(r.x).c_str(), r.x_se,
-              to_string(r.status), intervals_text(r.set.intervals).c_str());
+  std::printf(
+      "%s = %s +- %.2g (standard uncertainty; %s); consistent with the target at 95 %% "
+      "over %s\n",
+      c.parameters[0].name.c_str(), toml_float_text(r.x).c_str(), r.x_se, to_string(r.status),
+      intervals_text(r.set.intervals).c_str());
   if (r.at_answer) {
     std::printf("simulated %s there %.4g +- %.3g (95 %%, n = %zu); target %.4g\n",
                 c.response.c_str(), r.at_answer->response.mean, r.at_answer->response.half_width,
                 r.at_answer->response.n, c.target.mean);
   }
-  std::printf("%zu evaluations, %zu simulations, %.1f s\nwrote %s/calibrated.toml, "
-              "calibration.md, evaluations.csv, calibration.svg\n",
-              r.evaluations.size(), r.simulations, a.wall_time_s, a.out_dir.c_str());
+  std::printf(
+      "%zu evaluations, %zu simulations, %.1f s\nwrote %s/calibrated.toml, "
+      "calibration.md, evaluations.csv, calibration.svg\n",
+      r.evaluations.size(), r.simulations, a.wall_time_s, a.out_dir.c_str());
   return kExitOk;
 }
 

@@ -166,7 +166,7 @@ class NoisyRootSearch {
 
   // The secant root of the final bracket, evaluated once more.
   void interpolate_final_bracket(const NoisyEvaluation& a, const NoisyEvaluation& b,
-                                            bool noise_limited) {
+                                 bool noise_limited) {
     const double w = b.x - a.x;
     const double wa = (o_.target - a.response.mean) / (b.response.mean - a.response.mean);
     const double x = to_resolution(a.x + wa * w);

@@ -39,7 +39,9 @@ double difference_half_width(const NoisyEvaluation& a, const NoisyEvaluation& b,
 
 namespace {
 
-double t95(std::size_t n) { return t_critical_two_sided(0.05, static_cast<double>(n - 1)); }
+double t95(std::size_t n) {
+  return t_critical_two_sided(0.05, static_cast<double>(n - 1));
+}
 
 // Sorted by x; of repeated x the evaluation with the most replicates.
 std::vector<NoisyEvaluation> prepared(std::vector<NoisyEvaluation> e) {
@@ -135,8 +137,8 @@ TrendTest weighted_trend(const std::vector<NoisyEvaluation>& e) {
     n_min = std::min(n_min, v.values.size());
   }
   double c0, c1, cov00, cov01, cov11, chisq;
-  gsl_fit_wlinear(x.data(), 1, w.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01,
-                  &cov11, &chisq);
+  gsl_fit_wlinear(x.data(), 1, w.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11,
+                  &chisq);
   const double dof = static_cast<double>(e.size()) - 2;
   const double se = std::sqrt(cov11 * (dof > 0 ? std::max(1.0, chisq / dof) : 1.0));
   return {c1, se, t95(n_min) * se, static_cast<double>(n_min - 1), false};
@@ -224,8 +226,8 @@ void classify(TargetSet& s, const std::vector<NoisyEvaluation>& e) {
   }
   if (!s.reversals.empty()) {
     s.shape = TargetSetShape::not_monotonic;
-    s.advice = "the response is not monotonic over [" + lo + ", " + hi +
-               "] (it turns significantly at";
+    s.advice =
+        "the response is not monotonic over [" + lo + ", " + hi + "] (it turns significantly at";
     for (double x : s.reversals) s.advice += " " + significant_digits_text(x, 3);
     s.advice += "): narrow the range to one side of the turn, " + replicates;
     return;
@@ -240,14 +242,15 @@ void classify(TargetSet& s, const std::vector<NoisyEvaluation>& e) {
     return;
   }
   // Monotone: every value between two consistent ones is consistent too.
-  s.intervals = {{s.pieces.front().lo, s.pieces.back().hi, s.pieces.front().open_lo,
-                  s.pieces.back().open_hi}};
+  s.intervals = {
+      {s.pieces.front().lo, s.pieces.back().hi, s.pieces.front().open_lo, s.pieces.back().open_hi}};
   const ValueInterval& v = s.intervals[0];
   if (v.open_lo || v.open_hi) {
     s.shape = TargetSetShape::open;
-    s.advice = "the consistent values reach the end of the range, where they may go on: widen "
-               "the range past " +
-               (v.open_lo ? lo : hi) + ", " + replicates;
+    s.advice =
+        "the consistent values reach the end of the range, where they may go on: widen "
+        "the range past " +
+        (v.open_lo ? lo : hi) + ", " + replicates;
   } else if (!local_trend(s, e).significant) {
     s.shape = TargetSetShape::flat;
     s.advice = "the response does not change significantly about the consistent values " +
@@ -257,8 +260,9 @@ void classify(TargetSet& s, const std::vector<NoisyEvaluation>& e) {
                replicates;
   } else if (s.crossings.empty()) {
     s.shape = TargetSetShape::not_monotonic;
-    s.advice = "the means come within the noise of the target without crossing it: add "
-               "replicates or evaluate more values";
+    s.advice =
+        "the means come within the noise of the target without crossing it: add "
+        "replicates or evaluate more values";
   } else {
     s.shape = TargetSetShape::point;
   }
