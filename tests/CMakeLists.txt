@@ -38,6 +38,16 @@ target_link_libraries(scenario_tests PRIVATE repose_study GTest::gtest_main repo
 target_compile_definitions(scenario_tests PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT 300)
 
+# The shipped quick calibration, automatic and sweep, agree (about 100 simulations: 2 to 8 minutes
+# on two cores): labelled "slow" as well (ctest -LE slow leaves it out).
+add_executable(calibration_agreement_tests test_calibration_agreement.cpp)
+target_link_libraries(calibration_agreement_tests PRIVATE repose_study GTest::gtest_main
+                      repose_warnings)
+target_compile_definitions(calibration_agreement_tests PRIVATE
+                           REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(calibration_agreement_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS "scenario;slow" TIMEOUT 1200)
+
 # The layers of the source: engine/ never includes study/, study's sub-folders depend one way
 # (tests/layering.cmake names each include that breaks it).
 add_test(NAME study.layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}

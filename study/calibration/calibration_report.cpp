@@ -253,6 +253,12 @@ std::string sweep_table(const CalibrationDef& c, const SweepOutcome& o) {
   return md;
 }
 
+// Text that starts a sentence: its first letter capitalised.
+std::string sentence(std::string text) {
+  if (!text.empty() && text[0] >= 'a' && text[0] <= 'z') text[0] = static_cast<char>(text[0] - 32);
+  return text;
+}
+
 // The answer for one parameter in words: the point with its uncertainty and interval, or the
 // set of consistent values with why it is not a point and what to do.
 std::string answer_text(const std::string& name, const TargetSet& t) {
@@ -264,7 +270,7 @@ std::string answer_text(const std::string& name, const TargetSet& t) {
            ", an interval that carries the uncertainty of the slope as well as of the means)";
   }
   return name + ": no single value (" + std::string(to_string(t.shape)) + "): " + t.description +
-         ". " + t.advice;
+         ". " + sentence(t.advice);
 }
 
 // One parameter at a time: each parameter's set of consistent values (a point where it is one).
@@ -445,7 +451,7 @@ std::string auto_result_text(const CalibrationDef& c, const NoisyRootResult& r) 
   std::string md = "Search: " + r.message + ".\n\n";
   if (!r.set.is_point()) {
     return md + "**No single value** (" + to_string(r.set.shape) + "): " + r.set.description + " " +
-           p.name + ".\n\n" + r.set.advice + ". No calibrated.toml was written.\n\n";
+           p.name + ".\n\n" + sentence(r.set.advice) + ". No calibrated.toml was written.\n\n";
   }
   char text[768];
   std::snprintf(text, sizeof text,
