@@ -3,11 +3,13 @@
 // its evaluations support (a point, or the set of consistent values), resumes, and agrees with a
 // sweep of the same file.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "study/calibration/calibration.hpp"
 
@@ -15,6 +17,12 @@ namespace repose::study {
 namespace {
 
 const std::string kData = std::string(REPOSE_SOURCE_DIR) + "/tests/data/";
+
+// Other checkouts on the machine run these tests in the same temporary directory: a directory
+// of this process's own.
+std::string process_tag() {
+  return "_" + std::to_string(getpid());
+}
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
@@ -25,7 +33,7 @@ std::string slurp(const std::string& path) {
 
 TEST(Calibration, AutomaticRollingResistanceReachesTheTargetAndAgreesWithASweep) {
   const CalibrationDef c = load_calibration(kData + "calibration_auto.toml");
-  const std::string dir = testing::TempDir() + "/calibration_scenario";
+  const std::string dir = testing::TempDir() + "/calibration_scenario" + process_tag();
   std::filesystem::remove_all(dir);
   CalibrationRunOptions o;
   o.out_dir = dir + "/auto";
@@ -93,7 +101,7 @@ TEST(Calibration, UnreachableTargetIsRefusedAfterTheEnds) {
   c.target.mean = 60.0;  // no rolling resistance piles this scaled powder at 60 degrees
   c.replicates = 2;
   CalibrationRunOptions o;
-  o.out_dir = testing::TempDir() + "/calibration_unreachable";
+  o.out_dir = testing::TempDir() + "/calibration_unreachable" + process_tag();
   std::filesystem::remove_all(o.out_dir);
   o.jobs = 2;
   o.quiet = true;

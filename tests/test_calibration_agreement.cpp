@@ -1,16 +1,24 @@
 // The shipped quick calibration end to end, both methods (several minutes on two cores: its
 // own executable, labelled "slow").
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "study/calibration/calibration.hpp"
 
 namespace repose::study {
 namespace {
+
+// Other checkouts on the machine run these tests in the same temporary directory: a directory
+// of this process's own.
+std::string process_tag() {
+  return "_" + std::to_string(getpid());
+}
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
@@ -27,7 +35,7 @@ std::string slurp(const std::string& path) {
 TEST(CalibrationAgreement, QuickCalibrationAutomaticAndSweepAgreeWithinTheirUncertainties) {
   const CalibrationDef c =
       load_calibration(std::string(REPOSE_SOURCE_DIR) + "/designs/quick_calibration.toml");
-  const std::string dir = testing::TempDir() + "/calibration_quick_agreement";
+  const std::string dir = testing::TempDir() + "/calibration_quick_agreement" + process_tag();
   std::filesystem::remove_all(dir);
   CalibrationRunOptions o;
   o.out_dir = dir + "/auto";
