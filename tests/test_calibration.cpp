@@ -1,12 +1,15 @@
 // Calibration end to end on a fast scaled DEM scenario (tests/data/calibration_auto.toml, about
-// 390 disks): the automatic calibration of the rolling resistance reaches the target, and what it
-// simulated agrees with a sweep of the same file.
+// 390 disks): the automatic calibration of the rolling resistance over 0.05 .. 0.3 reports what
+// its evaluations support (a point, or the set of consistent values), resumes, and agrees with a
+// sweep of the same file.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "study/calibration/calibration.hpp"
 
@@ -14,6 +17,12 @@ namespace repose::study {
 namespace {
 
 const std::string kData = std::string(REPOSE_SOURCE_DIR) + "/tests/data/";
+
+// Other checkouts on the machine run these tests in the same temporary directory: a directory
+// of this process's own.
+std::string process_tag() {
+  return "_" + std::to_string(getpid());
+}
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
@@ -24,7 +33,7 @@ std::string slurp(const std::string& path) {
 
 TEST(Calibration, AutomaticRollingResistanceReachesTheTargetAndAgreesWithASweep) {
   const CalibrationDef c = load_calibration(kData + "calibration_auto.toml");
-  const std::string dir = testing::TempDir() + "/calibration_scenario";
+  const std::string dir = testing::TempDir() + "/calibration_scenario" + process_tag();
   std::filesystem::remove_all(dir);
   CalibrationRunOptions o;
   o.out_dir = dir + "/auto";
@@ -33,16 +42,29 @@ TEST(Calibration, AutomaticRollingResistanceReachesTheTargetAndAgreesWithASweep)
   const AutoOutcome a = run_automatic_calibration(c, o);
   const NoisyRootResult& r = a.root;
   ASSERT_NE(r.status, NoisyRootStatus::out_of_range) << r.message;
-  ASSERT_TRUE(r.at_answer.has_value());
-  // Ends within 1 degree of the target.
-  EXPECT_LE(std::abs(r.at_answer->response.mean - c.target.mean), 1.0) << r.message;
-  EXPECT_GT(r.x, 0.05);
-  EXPECT_LT(r.x, 0.8);
-  EXPECT_GT(r.x_se, 0.0);
-  EXPECT_TRUE(a.calibrated_written);
-  // calibrated.toml loads and holds the answer.
-  const TestConfig calibrated = load_test_config(o.out_dir + "/calibrated.toml");
-  EXPECT_DOUBLE_EQ(calibrated.material.contact.rolling_resistance, r.x);
+  // A point has a finite uncertainty and writes calibrated.toml, which loads and holds it; a set
+  // (measured here: [0.199, 0.3 or above], the AOR at 0.3 still within the noise of 27) writes
+  // none and says so.
+  EXPECT_EQ(a.calibrated_written, r.set.is_point());
+  if (r.set.is_point()) {
+    EXPECT_GT(r.x, 0.05);
+    EXPECT_LT(r.x, 0.3);
+    EXPECT_GT(r.x_se, 0.0);
+    EXPECT_TRUE(std::isfinite(r.x_se));
+    const TestConfig calibrated = load_test_config(o.out_dir + "/calibrated.toml");
+    EXPECT_DOUBLE_EQ(calibrated.material.contact.rolling_resistance, r.x);
+  } else {
+    EXPECT_TRUE(std::isinf(r.x_se));
+    EXPECT_FALSE(std::filesystem::exists(o.out_dir + "/calibrated.toml"));
+    EXPECT_NE(slurp(o.out_dir + "/calibration.md").find("No single value"), std::string::npos);
+    // Open at the top: the evaluation at 0.3 is consistent with the target.
+    for (const NoisyEvaluation& e : r.evaluations) {
+      if (e.x == 0.3 && r.set.shape == TargetSetShape::open) {
+        EXPECT_LE(std::abs(e.response.mean - c.target.mean),
+                  e.response.half_width / e.response.se * std::hypot(e.response.se, c.target.se));
+      }
+    }
+  }
   EXPECT_NE(
       slurp(o.out_dir + "/calibration.md").find("Simulations: " + std::to_string(r.simulations)),
       std::string::npos);
@@ -59,20 +81,19 @@ TEST(Calibration, AutomaticRollingResistanceReachesTheTargetAndAgreesWithASweep)
   const SweepOutcome s = run_calibration_sweep(c, so);
   ASSERT_EQ(s.points.size(), 3u);
   ASSERT_EQ(r.evaluations[0].x, 0.05);
-  ASSERT_EQ(r.evaluations[1].x, 0.8);
+  ASSERT_EQ(r.evaluations[1].x, 0.3);
   for (std::size_t q = 0; q < c.replicates; ++q) {
     EXPECT_EQ(s.points[0].replicates[q], r.evaluations[0].values[q]);
     EXPECT_EQ(s.points[2].replicates[q], r.evaluations[1].values[q]);
   }
-  // The sweep's interpolated crossing and the automatic answer agree within their combined
-  // uncertainty (2 standard uncertainties).
-  ASSERT_EQ(s.crossings.size(), 1u) << s.conclusion;
-  const double combined = std::hypot(s.crossings[0].x_se, r.x_se);
-  EXPECT_LE(std::abs(s.crossings[0].x - r.x), 2 * combined)
-      << "sweep " << s.crossings[0].x << " +- " << s.crossings[0].x_se << ", automatic " << r.x
-      << " +- " << r.x_se;
+  // The sweep's answer and the automatic one agree within their uncertainties (two points
+  // within 2 combined standard uncertainties, or the sweep's set holds the automatic interval).
+  ASSERT_EQ(s.sets.size(), 1u);
+  EXPECT_TRUE(answers_agree(s.sets[0], r.set))
+      << "sweep " << to_string(s.sets[0].shape) << " " << s.sets[0].description << "; automatic "
+      << r.x << " +- " << r.x_se;
   EXPECT_TRUE(std::filesystem::exists(so.out_dir + "/sweep.svg"));
-  EXPECT_TRUE(std::filesystem::exists(so.out_dir + "/calibrated.toml"));
+  EXPECT_EQ(std::filesystem::exists(so.out_dir + "/calibrated.toml"), s.sets[0].is_point());
 }
 
 TEST(Calibration, UnreachableTargetIsRefusedAfterTheEnds) {
@@ -80,7 +101,7 @@ TEST(Calibration, UnreachableTargetIsRefusedAfterTheEnds) {
   c.target.mean = 60.0;  // no rolling resistance piles this scaled powder at 60 degrees
   c.replicates = 2;
   CalibrationRunOptions o;
-  o.out_dir = testing::TempDir() + "/calibration_unreachable";
+  o.out_dir = testing::TempDir() + "/calibration_unreachable" + process_tag();
   std::filesystem::remove_all(o.out_dir);
   o.jobs = 2;
   o.quiet = true;
