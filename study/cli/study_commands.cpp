@@ -167,7 +167,10 @@ void print_plausibility_warnings(const StudyDesign& design) {
       auto it = std::find_if(warnings.begin(), warnings.end(),
                              [&w](const auto& entry) { return entry.first == w; });
       if (it == warnings.end()) it = warnings.insert(warnings.end(), {w, ""});
-      it->second += (it->second.empty() ? "" : ", ") + std::to_string(r + 1);
+      // Appended piece by piece: GCC 12 warns -Wstringop-overflow at the LTO link on
+      // const char* + std::string (a known false positive).
+      if (!it->second.empty()) it->second += ", ";
+      it->second += std::to_string(r + 1);
     }
   }
   for (const auto& [w, runs] : warnings) {
