@@ -1,5 +1,5 @@
 // Calibration end to end on a fast scaled DEM scenario (tests/data/calibration_auto.toml, about
-// 390 disks): the automatic calibration of the rolling resistance over 0.05 .. 0.3 reports what
+// 390 disks): the automatic calibration of the rolling resistance over 0.05 .. 0.5 reports what
 // its evaluations support (a point, or the set of consistent values), resumes, and agrees with a
 // sweep of the same file.
 #include <gtest/gtest.h>
@@ -43,12 +43,13 @@ TEST(Calibration, AutomaticRollingResistanceReachesTheTargetAndAgreesWithASweep)
   const NoisyRootResult& r = a.root;
   ASSERT_NE(r.status, NoisyRootStatus::out_of_range) << r.message;
   // A point has a finite uncertainty and writes calibrated.toml, which loads and holds it; a set
-  // (measured here: [0.199, 0.3 or above], the AOR at 0.3 still within the noise of 27) writes
+  // (measured here: [0.294, 0.5 or above], the AOR at 0.5 still within the noise of 27) writes
   // none and says so.
+  const double top = c.parameters.at(0).max;
   EXPECT_EQ(a.calibrated_written, r.set.is_point());
   if (r.set.is_point()) {
     EXPECT_GT(r.x, 0.05);
-    EXPECT_LT(r.x, 0.3);
+    EXPECT_LT(r.x, top);
     EXPECT_GT(r.x_se, 0.0);
     EXPECT_TRUE(std::isfinite(r.x_se));
     const TestConfig calibrated = load_test_config(o.out_dir + "/calibrated.toml");
@@ -57,9 +58,9 @@ TEST(Calibration, AutomaticRollingResistanceReachesTheTargetAndAgreesWithASweep)
     EXPECT_TRUE(std::isinf(r.x_se));
     EXPECT_FALSE(std::filesystem::exists(o.out_dir + "/calibrated.toml"));
     EXPECT_NE(slurp(o.out_dir + "/calibration.md").find("No single value"), std::string::npos);
-    // Open at the top: the evaluation at 0.3 is consistent with the target.
+    // Open at the top: the evaluation at the top is consistent with the target.
     for (const NoisyEvaluation& e : r.evaluations) {
-      if (e.x == 0.3 && r.set.shape == TargetSetShape::open) {
+      if (e.x == top && r.set.shape == TargetSetShape::open) {
         EXPECT_LE(std::abs(e.response.mean - c.target.mean),
                   e.response.half_width / e.response.se * std::hypot(e.response.se, c.target.se));
       }
@@ -81,7 +82,7 @@ TEST(Calibration, AutomaticRollingResistanceReachesTheTargetAndAgreesWithASweep)
   const SweepOutcome s = run_calibration_sweep(c, so);
   ASSERT_EQ(s.points.size(), 3u);
   ASSERT_EQ(r.evaluations[0].x, 0.05);
-  ASSERT_EQ(r.evaluations[1].x, 0.3);
+  ASSERT_EQ(r.evaluations[1].x, top);
   for (std::size_t q = 0; q < c.replicates; ++q) {
     EXPECT_EQ(s.points[0].replicates[q], r.evaluations[0].values[q]);
     EXPECT_EQ(s.points[2].replicates[q], r.evaluations[1].values[q]);
