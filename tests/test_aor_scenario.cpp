@@ -8,6 +8,8 @@
 
 #include "study/aor/aor_checkpoint.hpp"
 #include "study/aor/aor_test.hpp"
+#include "study/aor/packing.hpp"
+#include "study/aor/psd.hpp"
 #include "study/common/build_fingerprint.hpp"
 
 namespace repose::test {
@@ -45,6 +47,32 @@ TEST(AorScenario, FrictionlessDisksMakeALowHeap) {
   ASSERT_TRUE(r.heap.ok) << r.heap.problem;
   EXPECT_LT(r.heap.aor_mean_deg, 12.0) << study::to_string(r.heap.shape) << " heap";
   EXPECT_LT(r.particles_retained, r.particles_generated) << "powder must have left the plate";
+}
+
+// test.fill = "porosity": the count follows from the porosity, the fill is generated at it and
+// not trimmed, and the settled porosity is reported (settling closes the gaps: lower). The dense
+// fill reports its porosity too, near drop and roll's 0.2.
+TEST(AorScenario, ThePorosityFillGeneratesItsCountAtThePorosityAndReportsTheSettledOne) {
+  const study::TestConfig c =
+      scaled({{"test.fill", "\"porosity\""}, {"test.porosity", "0.35"}, {"solver.seed", "2"}});
+  const study::AorResult r = study::run_aor_test(c);
+  // The count: radii from the seed's sampler until their area is (1 - n) D h.
+  study::PsdSampler sampler(c.psd, 2);
+  const std::vector<double> radii =
+      study::radii_for_area(0.65 * c.test.cylinder_diameter_m * c.test.fill_height(),
+                            [&sampler] { return 0.5 * sampler.next_diameter_m(); });
+  EXPECT_EQ(r.particles_generated, radii.size());
+  // Within the last disk's area (0.6 mm of 8 x 14 mm^2: 2.5e-3).
+  EXPECT_NEAR(r.porosity_generated, 0.35, 3e-3);
+  EXPECT_GT(r.porosity_settled, 0.1);
+  EXPECT_LT(r.porosity_settled, r.porosity_generated);
+  ASSERT_TRUE(r.heap.ok) << r.heap.problem;
+
+  const study::AorResult dense = study::run_aor_test(scaled({{"solver.seed", "2"}}));
+  EXPECT_GT(dense.porosity_generated, 0.1);
+  EXPECT_LT(dense.porosity_generated, 0.3);
+  EXPECT_GT(dense.porosity_settled, 0.1);
+  EXPECT_LT(dense.porosity_settled, 0.3);
 }
 
 TEST(AorScenario, RollingResistanceRaisesTheAngleAndBothFlanksAgree) {

@@ -42,6 +42,10 @@ TEST(TestConfig, ShippedDesignLoadsWithThePapersValues) {
   EXPECT_DOUBLE_EQ(c.test.cylinder_diameter_m, 2e-3);
   EXPECT_DOUBLE_EQ(c.test.lift_speed_m_s, 6e-3);
   EXPECT_EQ(c.material.mass_model, engine::MassModel::disk);
+  EXPECT_EQ(c.test.fill, study::FillMethod::porosity);  // Table 5: porosity 0.30
+  EXPECT_DOUBLE_EQ(c.test.porosity, 0.30);
+  EXPECT_EQ(study::load_test_config(REPOSE_SOURCE_DIR "/designs/quick.toml").test.fill,
+            study::FillMethod::dense);
   EXPECT_NO_THROW(study::load_test_config(REPOSE_SOURCE_DIR "/designs/quick.toml"));
 }
 
@@ -84,6 +88,20 @@ TEST(TestConfig, BadValuesAreRefusedWithTheirLine) {
   EXPECT_NE(negative_friction.find(":2: material.wall_friction must not be negative"),
             std::string::npos)
       << negative_friction;
+}
+
+TEST(TestConfig, APorosityOutsideTheOpenRangeIsRefusedWithItsLine) {
+  for (const char* value : {"0.1", "0.9", "0.05", "1.2"}) {
+    const std::string e = error_of(write_config(
+        "porosity.toml", std::string("[test]\nfill = \"porosity\"\nporosity = ") + value + "\n"));
+    EXPECT_NE(e.find("porosity.toml:3: test.porosity = "), std::string::npos) << e;
+    EXPECT_NE(e.find("must be in (0.1, 0.9)"), std::string::npos) << e;
+  }
+  const std::string fill = error_of(write_config("fill.toml", "[test]\nfill = \"loose\"\n"));
+  EXPECT_NE(fill.find(":2: test.fill must be one of dense, porosity"), std::string::npos) << fill;
+  EXPECT_EQ(study::default_test_config({{"test.fill", "porosity"}, {"test.porosity", "0.4"}})
+                .test.porosity,
+            0.4);
 }
 
 TEST(TestConfig, OverridesApplyAndAreNamedInErrors) {

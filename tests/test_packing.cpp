@@ -81,5 +81,68 @@ TEST(Packing, FarFromTheOriginEveryDiskIsPlacedWithoutOverlap) {
   EXPECT_EQ(overlaps, 0u);
 }
 
+// The porosity fill: the count from (1 - n) D h / mean disk area, all of them placed without
+// overlap in the region, at the target porosity.
+TEST(Packing, LooseDepositionPlacesThePorositysCountAtThatPorosity) {
+  study::PsdDef psd;  // 20-100 um
+  study::PsdSampler sampler(psd, 7);
+  const double x_min = -1e-3, x_max = 1e-3, top = 3e-3, n = 0.30;
+  const double region = (x_max - x_min) * top;
+  const std::vector<double> radii = study::radii_for_area(
+      (1 - n) * region, [&sampler] { return 0.5 * sampler.next_diameter_m(); });
+  double area = 0;
+  for (double r : radii) area += std::numbers::pi * r * r;
+  // The count is (1 - n) x region / mean disk area of the sample, to the last disk.
+  const double mean_area = area / static_cast<double>(radii.size());
+  EXPECT_NEAR(static_cast<double>(radii.size()), (1 - n) * region / mean_area, 1.0);
+  const std::vector<study::DepositedDisk> d = study::loose_deposition(
+      radii, x_min, x_max, 0.0, top, [&sampler] { return sampler.uniform01(); });
+  ASSERT_EQ(d.size(), radii.size());
+  std::vector<engine::Vec> position;
+  std::vector<double> radius;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const double r = d[i].radius_m;
+    EXPECT_DOUBLE_EQ(r, radii[i]);  // their own sizes, in order
+    ASSERT_GE(d[i].position.x() - r, x_min - 1e-12);
+    ASSERT_LE(d[i].position.x() + r, x_max + 1e-12);
+    ASSERT_GE(d[i].position.y() - r, -1e-12);
+    ASSERT_LE(d[i].position.y() + r, top);
+    for (std::size_t j = i + 1; j < d.size(); ++j) {
+      const double gap = (d[j].position - d[i].position).norm() - r - d[j].radius_m;
+      ASSERT_GT(gap, -1e-12) << "disks " << i << " and " << j << " overlap";
+    }
+    position.push_back(d[i].position);
+    radius.push_back(r);
+  }
+  // As generated, to within the last disk's area (100 um of 6 mm^2: 1.3e-3).
+  EXPECT_NEAR(study::porosity_below(position, radius, x_min, x_max, 0.0, top), n, 1.5e-3);
+  // Spread over the region, not packed at the bottom: the lower half is near the target too (its
+  // disks lie as densely as the whole, the top layer's roughness aside).
+  EXPECT_NEAR(study::porosity_below(position, radius, x_min, x_max, 0.0, 0.5 * top), n, 0.04);
+}
+
+TEST(Packing, APorosityBelowWhatDropAndRollReachesIsRefused) {
+  study::PsdDef psd;
+  study::PsdSampler sampler(psd, 7);
+  const double x_min = -1e-3, x_max = 1e-3, top = 3e-3;
+  // Drop and roll packs these disks to a porosity of about 0.2: 0.1 cannot be placed.
+  const std::vector<double> radii = study::radii_for_area(
+      0.9 * (x_max - x_min) * top, [&sampler] { return 0.5 * sampler.next_diameter_m(); });
+  EXPECT_THROW(study::loose_deposition(radii, x_min, x_max, 0.0, top,
+                                       [&sampler] { return sampler.uniform01(); }),
+               study::PorosityTooLow);
+}
+
+TEST(Packing, PorosityBelowCountsTheSegmentOfADiskCrossingTheTop) {
+  const double r = 1e-4;
+  // A disk centred on the top line: half its area is inside; one at r/2 below: the segment
+  // r^2 (acos(-1/2) + (1/2) sqrt(3)/2) = r^2 (2 pi/3 + sqrt(3)/4).
+  const double box = 1e-3 * 1e-3;
+  EXPECT_NEAR(study::porosity_below({engine::Vec(0, 1e-3)}, {r}, -5e-4, 5e-4, 0.0, 1e-3),
+              1 - 0.5 * std::numbers::pi * r * r / box, 1e-12);
+  EXPECT_NEAR(study::porosity_below({engine::Vec(0, 1e-3 - 0.5 * r)}, {r}, -5e-4, 5e-4, 0.0, 1e-3),
+              1 - r * r * (2 * std::numbers::pi / 3 + std::sqrt(3.0) / 4) / box, 1e-12);
+}
+
 }  // namespace
 }  // namespace repose::test

@@ -112,6 +112,7 @@ std::string checkpoint_bytes(const AorCheckpoint& c) {
   line("sampled_d50_m", exact_hex_text(c.sampled.d50_m));
   line("sampled_d90_m", exact_hex_text(c.sampled.d90_m));
   line("particles_generated", std::to_string(c.particles_generated));
+  line("porosity_settled", exact_hex_text(c.porosity_settled));
   line("wall_time_s", exact_hex_text(c.wall_time_s));
   line("world_state_bytes", std::to_string(c.world_state.size()));
   out += c.world_state;
@@ -151,6 +152,7 @@ AorCheckpoint parse_checkpoint(std::string_view bytes) {
   c.sampled.d50_m = r.real("sampled_d50_m");
   c.sampled.d90_m = r.real("sampled_d90_m");
   c.particles_generated = static_cast<std::size_t>(r.whole("particles_generated"));
+  c.porosity_settled = r.real("porosity_settled");
   c.wall_time_s = r.real("wall_time_s");
   const unsigned long long size = r.whole("world_state_bytes");
   if (r.rest().size() != size) {

@@ -37,6 +37,7 @@ struct AorCheckpoint {
   double wall_mass_end_of_lift_kg = 0;
   PsdSummary sampled;
   std::size_t particles_generated = 0;
+  double porosity_settled = 0;
   double wall_time_s = 0;   // wall time the run had taken when the checkpoint was taken
   std::string world_state;  // engine::World::save_state
 

@@ -52,6 +52,8 @@ std::vector<std::pair<std::string, std::string>> result_fields(const AorResult& 
           {"fixed_base_angle_deg", ten_digits(h.fixed_base_angle_deg)},
           {"particles_generated", std::to_string(r.particles_generated)},
           {"particles_retained", std::to_string(r.particles_retained)},
+          {"porosity_generated", ten_digits(r.porosity_generated)},
+          {"porosity_settled", ten_digits(r.porosity_settled)},
           {"wall_mass_end_of_lift_kg", ten_digits(r.wall_mass_end_of_lift_kg)},
           {"wall_mass_kg", ten_digits(r.wall_mass_kg)},
           {"wall_particles", std::to_string(r.wall_particles)},

@@ -68,6 +68,55 @@ std::vector<DepositedDisk> fill_cylinder(const TestConfig& config, unsigned long
   throw ConfigError(config.where("test.fill_height") + " could not be reached by deposition");
 }
 
+// Deposits the disks of porosity test.porosity into the cylinder up to `fill` (m): radii drawn
+// until their area is (1 - n) D fill, spread over the cylinder by loose_deposition.
+std::vector<DepositedDisk> fill_at_porosity(const TestConfig& config, unsigned long seed,
+                                            double fill) {
+  PsdSampler sampler(config.psd, seed);
+  const double width = config.test.cylinder_diameter_m, n = config.test.porosity;
+  const std::vector<double> radii = radii_for_area(
+      (1 - n) * width * fill, [&sampler] { return 0.5 * sampler.next_diameter_m(); });
+  try {
+    return loose_deposition(radii, -0.5 * width, 0.5 * width, 0.0, fill,
+                            [&sampler] { return sampler.uniform01(); });
+  } catch (const PorosityTooLow& e) {
+    throw ConfigError(config.where("test.porosity") + " = " + std::to_string(n) +
+                      " is too dense to place: " + e.what() + " (" + std::to_string(fill * 1e3) +
+                      " mm; drop and roll packs these disks to a porosity of about 0.2); use a "
+                      "larger test.porosity, or test.fill = \"dense\" for the densest fill");
+  }
+}
+
+// The porosity of the deposit in the cylinder up to the fill height.
+double generated_porosity(const std::vector<DepositedDisk>& deposit, const TestConfig& config,
+                          double fill) {
+  std::vector<engine::Vec> position;
+  std::vector<double> radius;
+  for (const DepositedDisk& d : deposit) {
+    position.push_back(d.position);
+    radius.push_back(d.radius_m);
+  }
+  const double half_d = 0.5 * config.test.cylinder_diameter_m;
+  return porosity_below(position, radius, -half_d, half_d, 0.0, fill);
+}
+
+// The porosity of the settled bed up to its surface: the mean, over columns d_max wide across the
+// cylinder, of the highest disk top in each column (by the disks' centres).
+double settled_porosity(const engine::World& world, const TestConfig& config, double d_max) {
+  const engine::Particles& p = world.particles();
+  const double half_d = 0.5 * config.test.cylinder_diameter_m;
+  const double columns = std::max(1.0, std::floor(2 * half_d / d_max));
+  std::vector<double> top(static_cast<std::size_t>(columns), 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double c = std::floor((p.position[i].x() + half_d) / (2 * half_d) * columns);
+    const auto k = static_cast<std::size_t>(std::clamp(c, 0.0, columns - 1.0));
+    top[k] = std::max(top[k], p.position[i].y() + p.radius[i]);
+  }
+  double surface = 0;
+  for (double t : top) surface += t / columns;
+  return porosity_below(p.position, p.radius, -half_d, half_d, 0.0, surface);
+}
+
 engine::WorldDef world_definition(const TestConfig& config,
                                   const std::vector<DepositedDisk>& deposit, double d_max,
                                   double wall_height_m) {
@@ -215,6 +264,7 @@ class PhaseRunner {
     c.wall_mass_end_of_lift_kg = result_.wall_mass_end_of_lift_kg;
     c.sampled = result_.sampled;
     c.particles_generated = result_.particles_generated;
+    c.porosity_settled = result_.porosity_settled;
     c.wall_time_s = wall_before_s_ + seconds_since(wall_start_);
     c.world_state = world_.save_state();
     return c;
@@ -329,6 +379,7 @@ void resume_from(const AorCheckpoint& resume, engine::World& world, AorResult& r
   result.wall_mass_end_of_lift_kg = resume.wall_mass_end_of_lift_kg;
   result.sampled = resume.sampled;
   result.particles_generated = resume.particles_generated;
+  result.porosity_settled = resume.porosity_settled;
 }
 
 // The run's header: mass model, Bond numbers, time step against its limits, the deposit.
@@ -364,6 +415,10 @@ void log_fill(std::ostream& log, const TestConfig& config, double fill, const Ao
       << result.sampled.d50_m * 1e6 << "/" << result.sampled.d90_m * 1e6 << " um (target "
       << result.target.d10_m * 1e6 << "/" << result.target.d50_m * 1e6 << "/"
       << result.target.d90_m * 1e6 << ")\n";
+  log << (config.test.fill == FillMethod::dense ? "dense fill" : "porosity fill (target ")
+      << (config.test.fill == FillMethod::dense ? "" : std::to_string(config.test.porosity) + ")")
+      << ": porosity " << result.porosity_generated << " as generated (up to the fill height), "
+      << result.porosity_settled << " settled (up to the bed's surface)\n";
 }
 
 // Blow-up limits: solver.blowup_speed, or 10 x the free-fall speed from the walls' top (at least
@@ -390,6 +445,8 @@ double powder_top_m(const engine::Particles& p) {
   return top;
 }
 
+void record_fill(const engine::World& world, AorResult& result);
+
 // Trims the settled fill to its height, and records the size distribution of what remains.
 void trim_to_fill_height(engine::World& world, double fill, AorResult& result) {
   const engine::Particles& p = world.particles();
@@ -400,6 +457,11 @@ void trim_to_fill_height(engine::World& world, double fill, AorResult& result) {
   }
   world.remove_particles(
       [&p, fill](std::size_t i) { return p.position[i].y() + p.radius[i] > fill; });
+  record_fill(world, result);
+}
+
+// Records the size distribution and count of the settled fill.
+void record_fill(const engine::World& world, AorResult& result) {
   std::vector<double> diameters;
   for (double r : world.particles().radius) diameters.push_back(2 * r);
   result.sampled = summarize(diameters);
@@ -498,8 +560,11 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
 
   // Fill: the deposit, and the world of the plate, the cylinder and the deposit.
   const double fill = config.test.fill_height();
+  const bool dense = config.test.fill == FillMethod::dense;
   const std::vector<DepositedDisk> deposit =
-      fill_cylinder(config, result.seed, kDepositOverfill * fill);
+      dense ? fill_cylinder(config, result.seed, kDepositOverfill * fill)
+            : fill_at_porosity(config, result.seed, fill);
+  result.porosity_generated = generated_porosity(deposit, config, fill);
   double d_max = 0;
   for (const DepositedDisk& d : deposit) d_max = std::max(d_max, 2 * d.radius_m);
   result.target = target_summary(config.psd);
@@ -538,7 +603,12 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
       result.settled =
           runner.run(AorPhase::settle, config.solver.settle_time_limit_s, at_rest, unknown);
       result.settle_time_s = world.time_s();
-      trim_to_fill_height(world, fill, result);
+      if (dense) {
+        trim_to_fill_height(world, fill, result);
+      } else {
+        record_fill(world, result);  // the count is the porosity's: nothing is trimmed
+      }
+      result.porosity_settled = settled_porosity(world, config, d_max);
     }
     if (options.log) log_fill(*options.log, config, fill, result);
     if (first != AorPhase::rest) lift_cylinder(runner, world, config, d_max, result);

@@ -2,12 +2,15 @@
 //
 // Geometry (2D, an axial section): a plate of width L on y = 0 centred on x = 0, the cylinder's two
 // walls at x = +-D/2 from the plate up to H. The procedure:
-//   fill   - disks sampled from the PSD are deposited into the cylinder by drop and roll (no
-//            overlaps, no simulated pour: see packing.hpp) up to 1.1 times the fill height (the
-//            walls reach that high while it settles);
+//   fill   - test.fill = "dense": disks sampled from the PSD are deposited into the cylinder by
+//            drop and roll (no overlaps, no simulated pour: see packing.hpp) up to 1.1 times the
+//            fill height (the walls reach that high while it settles); test.fill = "porosity":
+//            radii are drawn until their area is (1 - test.porosity) D x fill height, and those
+//            disks are spread loosely over the cylinder up to the fill height (loose_deposition);
+//            they are not trimmed after the settle, the count being the porosity's;
 //   settle - the deposit settles under gravity until the fastest particle is slower than
-//            solver.rest_speed, or solver.settle_time_limit; then particles reaching above the
-//            fill height are removed;
+//            solver.rest_speed, or solver.settle_time_limit; then (dense fill) particles reaching
+//            above the fill height are removed;
 //   lift   - the walls rise at V until their lower ends are a d_max above the highest particle
 //            of the heap or in flight (place_particles in aor_measure.hpp: what clings to the
 //            walls does not hold them back), or solver.lift_time_limit (default 2 H / V);
@@ -89,6 +92,10 @@ struct AorResult {
   std::vector<BondNumber> bond_numbers;
   std::size_t particles_generated = 0;
   std::size_t particles_retained = 0;
+  // 2D porosity of the fill (1 - disk area / region area): as generated, in the cylinder up to the
+  // fill height; after the settle (and the dense fill's trim), up to the settled bed's surface
+  // (the mean, over columns a d_max wide, of the highest disk top in each).
+  double porosity_generated = 0, porosity_settled = 0;
   std::int64_t steps = 0;
   double simulated_time_s = 0;
   double wall_time_s = 0;

@@ -208,4 +208,61 @@ std::vector<DepositedDisk> drop_and_roll_deposition(const std::vector<double>& r
   return deposit.take();
 }
 
+std::vector<double> radii_for_area(double area_m2, const std::function<double()>& next_radius) {
+  std::vector<double> radii;
+  for (double area = 0; area < area_m2;) {
+    radii.push_back(next_radius());
+    area += kPi * radii.back() * radii.back();
+  }
+  return radii;
+}
+
+std::vector<DepositedDisk> loose_deposition(const std::vector<double>& radii, double x_min,
+                                            double x_max, double floor_y, double top_y,
+                                            const std::function<double()>& uniform01) {
+  std::vector<double> drop_at(radii.size());
+  for (double& u : drop_at) u = uniform01();
+  // The disks dropped and rolled at f times their radii, all of them placed, or none.
+  auto deposit_enlarged = [&](double f) -> std::optional<std::vector<DepositedDisk>> {
+    std::vector<double> enlarged(radii.size());
+    for (std::size_t i = 0; i < radii.size(); ++i) enlarged[i] = f * radii[i];
+    std::size_t next = 0;
+    std::vector<DepositedDisk> d = drop_and_roll_deposition(enlarged, x_min, x_max, floor_y, top_y,
+                                                            [&] { return drop_at[next++]; });
+    if (d.size() != radii.size()) return std::nullopt;
+    for (std::size_t i = 0; i < d.size(); ++i) d[i].radius_m = radii[i];
+    return d;
+  };
+  std::optional<std::vector<DepositedDisk>> best = deposit_enlarged(1.0);
+  if (!best) {
+    throw PorosityTooLow("dropped and rolled at their own size, " + std::to_string(radii.size()) +
+                         " disks do not fit below the top");
+  }
+  // Enlarged so much that their area exceeds the region's, they cannot fit.
+  double area = 0;
+  for (double r : radii) area += kPi * r * r;
+  double lo = 1.0, hi = std::sqrt((x_max - x_min) * (top_y - floor_y) / area);
+  while (hi - lo > 1e-4 * lo) {
+    const double f = 0.5 * (lo + hi);
+    if (std::optional<std::vector<DepositedDisk>> d = deposit_enlarged(f)) {
+      best = std::move(d);
+      lo = f;
+    } else {
+      hi = f;
+    }
+  }
+  return std::move(*best);
+}
+
+double porosity_below(const std::vector<engine::Vec>& position, const std::vector<double>& radius,
+                      double x_min, double x_max, double floor_y, double top_y) {
+  double solid = 0;
+  for (std::size_t i = 0; i < position.size(); ++i) {
+    const double r = radius[i], h = std::clamp(top_y - position[i].y(), -r, r);
+    // The disk's area below the line at height h above its centre (a circular segment).
+    solid += r * r * std::acos(-h / r) + h * std::sqrt(r * r - h * h);
+  }
+  return 1 - solid / ((x_max - x_min) * (top_y - floor_y));
+}
+
 }  // namespace repose::study

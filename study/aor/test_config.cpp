@@ -83,6 +83,13 @@ KeySpec modulus_form(KeySpec spec) {
   return spec;
 }
 
+// A key of the porosity fill, written only when test.fill = "porosity", so that the text of a
+// dense-fill configuration, and its fingerprints, are what they were before the key existed.
+KeySpec porosity_fill_key(KeySpec spec) {
+  spec.written = [](const TestConfig& c) { return c.test.fill == FillMethod::porosity; };
+  return spec;
+}
+
 template <class Enum>
 KeySpec choice(std::string key, std::string doc, std::vector<std::pair<std::string, Enum>> options,
                std::function<Enum&(TestConfig&)> field,
@@ -222,6 +229,14 @@ const std::vector<KeySpec>& key_table() {
              [](TestConfig& c) -> double& { return c.test.lift_speed_m_s; }),
       number("test.fill_height", "m", "height the cylinder is filled to (0: H)",
              [](TestConfig& c) -> double& { return c.test.fill_height_m; }),
+      porosity_fill_key(choice<FillMethod>(
+          "test.fill",
+          "\"dense\" (drop and roll, trimmed) or \"porosity\" (test.porosity, not trimmed)",
+          {{"dense", FillMethod::dense}, {"porosity", FillMethod::porosity}},
+          [](TestConfig& c) -> FillMethod& { return c.test.fill; })),
+      porosity_fill_key(number("test.porosity", "-",
+                               "2D porosity of the generated fill, fill = \"porosity\" (Table 5)",
+                               [](TestConfig& c) -> double& { return c.test.porosity; })),
       // [solver]
       number("solver.time_step", "s", "0: time_step_safety x stability limit sqrt(m/k)",
              [](TestConfig& c) -> double& { return c.solver.time_step_s; }),
@@ -460,6 +475,11 @@ void validate(const TestConfig& c) {
     fail("test.fill_height", "= " + quantity(c.test.fill_height_m, "m") +
                                  " must not exceed the cylinder height (" +
                                  quantity(c.test.cylinder_height_m, "m") + ")");
+  }
+  if (!(c.test.porosity > 0.1 && c.test.porosity < 0.9)) {
+    fail("test.porosity",
+         "= " + quantity(c.test.porosity, "-") +
+             " must be in (0.1, 0.9) (a 2D porosity: 1 - disk area / region area)");
   }
   check_sizes(c, fail);
   check_stiffness_form(c, fail);

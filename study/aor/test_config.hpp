@@ -25,12 +25,19 @@ struct MaterialConfig {
   engine::MotionDampingDef damping;
 };
 
+// How the cylinder is filled: "dense", drop and roll to 1.1 times the fill height, settled and
+// trimmed to it; "porosity", the count of disks that gives test.porosity in the fill region, placed
+// loosely over it (loose_deposition in packing.hpp), settled, not trimmed.
+enum class FillMethod { dense, porosity };
+
 struct TestGeometry {
   double cylinder_diameter_m = 2.0e-3;  // D
   double cylinder_height_m = 6.0e-3;    // H
   double plate_width_m = 4.0e-3;        // L
   double lift_speed_m_s = 6.0e-3;       // V
   double fill_height_m = 0;             // 0: fill the cylinder to H
+  FillMethod fill = FillMethod::dense;
+  double porosity = 0.30;  // 2D porosity of the generated fill (Table 5), fill = porosity
   double fill_height() const { return fill_height_m > 0 ? fill_height_m : cylinder_height_m; }
 };
 
