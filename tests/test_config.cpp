@@ -123,8 +123,10 @@ TEST(TestConfig, DocumentedDefaultsListEveryKeyAndLoadBack) {
   const std::string text = study::documented_defaults();
   for (const std::string& key : study::known_keys()) {
     const std::string name = key.substr(key.find('.') + 1);
-    // The direct stiffness keys, the alternative to the modulus form, are listed commented out.
-    const bool alternative = name == "normal_stiffness" || name == "shear_stiffness";
+    // The direct stiffness keys, the alternative to the modulus form, and the porosity fill's keys
+    // (written only when test.fill = "porosity") are listed commented out.
+    const bool alternative = name == "normal_stiffness" || name == "shear_stiffness" ||
+                             name == "fill" || name == "porosity";
     EXPECT_NE(text.find("\n" + std::string(alternative ? "# " : "") + name + " = "),
               std::string::npos)
         << key;
