@@ -395,7 +395,7 @@ std::string dry_run_table(const StudyDesign& d) {
   char line[160];
   std::snprintf(line, sizeof line,
                 "estimated total: %.0f s of one core for %zu jobs (estimates scale the quick "
-                "test's phases; see README, Cost)\n",
+                "test's phases; see docs/performance.md)\n",
                 total, d.array.runs() * d.replicates);
   out << line;
   return out.str();
