@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scaled_aor_config.hpp"
 #include "study/aor/aor_checkpoint.hpp"
 #include "study/aor/aor_test.hpp"
 #include "study/aor/packing.hpp"
@@ -14,26 +15,6 @@
 
 namespace repose::test {
 namespace {
-
-study::TestConfig scaled(std::vector<std::pair<std::string, std::string>> keys) {
-  study::TestConfig c;
-  const std::vector<std::pair<std::string, std::string>> base = {
-      {"material.effective_modulus", "1e5"},
-      {"psd.min", "0.3e-3"},
-      {"psd.max", "0.6e-3"},
-      {"test.cylinder_diameter", "8e-3"},
-      {"test.cylinder_height", "14e-3"},
-      {"test.plate_width", "16e-3"},
-      {"test.lift_speed", "0.05"},
-      {"solver.rest_speed", "2e-3"},
-      {"solver.settle_time_limit", "0.1"},
-      {"solver.rest_time_limit", "0.6"},
-      {"solver.check_interval", "2e-3"}};
-  for (const auto& [k, v] : base) study::apply_key(c, k, v, "test");
-  for (const auto& [k, v] : keys) study::apply_key(c, k, v, "test");
-  study::validate(c);
-  return c;
-}
 
 TEST(AorScenario, FrictionlessDisksMakeALowHeap) {
   const study::AorResult r = study::run_aor_test(scaled({{"material.friction", "0"},
