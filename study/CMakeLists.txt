@@ -9,6 +9,8 @@ add_library(repose_study
   stats/measurements.cpp
   stats/noisy_root.cpp
   stats/target_set.cpp
+  stats/response_surface.cpp
+  stats/joint_solution.cpp
   # aor/: the angle-of-repose test (configuration, size distributions, packing, the procedure,
   # the measurement, outputs, checkpoints, the blow-up guard)
   aor/test_config.cpp

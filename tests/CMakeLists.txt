@@ -29,6 +29,7 @@ add_executable(study_tests
   test_measurements.cpp
   test_noisy_root.cpp
   test_target_set.cpp
+  test_joint_solution.cpp
   test_orthogonal_array.cpp
   test_packing.cpp
   test_psd.cpp)
