@@ -34,13 +34,16 @@ add_library(repose_study
   runner/study_jobs.cpp
   runner/checkpointed_run.cpp
   runner/study_analysis.cpp
+  runner/test_kind.cpp
   # analysis/: range analysis, ANOVA and their report
   analysis/analysis.cpp
   analysis/analysis_report.cpp
   # calibration/: calibration files, the calibration and its report
   calibration/calibration.cpp
   calibration/calibration_file.cpp
-  calibration/calibration_report.cpp)
+  calibration/calibration_report.cpp
+  calibration/joint_calibration.cpp
+  calibration/joint_report.cpp)
 target_include_directories(repose_study PUBLIC ${PROJECT_SOURCE_DIR})
 
 # The build fingerprint (study/build_fingerprint.hpp): checkpoints continue only in a build of the

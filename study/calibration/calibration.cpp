@@ -196,6 +196,7 @@ StudyDesign points_design(const CalibrationDef& c, const std::vector<Calibration
   d.replicates = replicates > 0 ? replicates : c.replicates;
   d.first_replicate = first_replicate;
   d.seed = c.seed;
+  d.test = c.test;
   d.response = c.response;
   d.common_seeds = true;
   FactorDef f;

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <set>
 
-#include "study/aor/aor_output.hpp"
 #include "study/common/toml_file.hpp"
 #include "study/stats/f_distribution.hpp"
 
@@ -42,9 +41,10 @@ std::vector<double> numbers(const toml::node& node, const std::string& where,
 void check_sections(const toml::table& root, const std::string& path) {
   for (const auto& [key, node] : root) {
     const std::string k(key.str());
-    if (k != "calibration" && k != "parameter") {
+    if (k != "calibration" && k != "parameter" && k != "target") {
       throw ConfigError(line_of(path, node) + ": unknown section '" + k +
-                        "' (a calibration file has [calibration] and [[parameter]] blocks)");
+                        "' (a calibration file has [calibration], [[target]] and [[parameter]] "
+                        "blocks)");
     }
   }
 }
@@ -59,13 +59,20 @@ struct TargetKeys {
   bool have_base = false;
 };
 
-std::string result_column(const toml::node& node, const std::string& path, const std::string& key) {
-  std::string response = required_string(node, path, key);
-  const std::vector<std::string> columns = result_columns();
+// A result column of the test; checked where the test is known (after its block is read).
+void check_result_column(const std::string& response, TestKind test, const toml::node& node,
+                         const std::string& path, const std::string& key) {
+  const std::vector<std::string> columns = test_result_columns(test);
   if (std::find(columns.begin(), columns.end(), response) == columns.end()) {
     throw ConfigError(line_of(path, node) + ": " + key + " '" + response +
-                      "' is not a column of result.csv (for example aor_mean_deg)");
+                      "' is not a column of the " + to_string(test) +
+                      " test's result.csv (for example " + default_response(test) + ")");
   }
+}
+
+std::string result_column(const toml::node& node, const std::string& path, const std::string& key) {
+  std::string response = required_string(node, path, key);
+  check_result_column(response, TestKind::aor, node, path, key);
   return response;
 }
 
@@ -112,43 +119,127 @@ void read_calibration_key(const std::string& k, const toml::node& node, Calibrat
   if (k == "tolerance") c.tolerance = non_negative(node, path, key);
   if (k == "max_evaluations") c.max_evaluations = count(node, path, key, 3);
   if (k == "sweep_mode") c.sweep_mode = sweep_mode(node, path, key);
+  if (k == "grid") c.grid = count(node, path, key, 2);
 }
 
-// The target: the statistics of the measurements, or the mean given with its sd and n (the 95 %
-// half-width of the mean from Student's t).
-void set_target(CalibrationDef& c, const TargetKeys& t) {
-  const std::string& path = c.path;
-  if (t.mean && !c.measurements.empty()) {
-    throw ConfigError(line_of(path, *t.target_node) +
-                      ": give either calibration.target (with target_sd, target_n) or "
-                      "calibration.target_measurements, not both");
+// A target's statistics: of the measurements, or the mean given with its sd and n (the 95 %
+// half-width of the mean from Student's t). prefix names the keys in messages ("calibration." or
+// "target."), at is where the block starts.
+SampleStats target_stats(const TargetKeys& t, const std::vector<double>& measurements,
+                         const std::string& path, const std::string& prefix,
+                         const std::string& at) {
+  const std::string list = prefix == "target." ? "measurements" : "target_measurements";
+  if (t.mean && !measurements.empty()) {
+    throw ConfigError(line_of(path, *t.target_node) + ": give either " + prefix +
+                      "target (with target_sd, target_n) or " + prefix + list + ", not both");
   }
-  if (!t.mean && c.measurements.empty()) {
-    throw ConfigError(path +
-                      ": [calibration] needs target_measurements = [...] (the measured "
-                      "angles) or target = <mean>");
+  if (!t.mean && measurements.empty()) {
+    throw ConfigError(at + ": " + (prefix == "target." ? "[[target]]" : "[calibration]") +
+                      " needs " + list + " = [...] (the measured values) or target = <mean>");
   }
-  if (!c.measurements.empty()) {
+  if (!measurements.empty()) {
     if (t.sd || t.n) {
-      throw ConfigError(path +
-                        ": calibration.target_sd and target_n go with calibration.target; "
-                        "with target_measurements they are computed");
+      throw ConfigError(at + ": " + prefix + "target_sd and target_n go with " + prefix +
+                        "target; with " + list + " they are computed");
     }
-    c.target = sample_stats(c.measurements);
+    return sample_stats(measurements);
+  }
+  SampleStats target;
+  target.mean = *t.mean;
+  target.n = t.n.value_or(1);
+  target.sd = t.sd.value_or(0.0);
+  target.se = target.sd / std::sqrt(static_cast<double>(target.n));
+  target.half_width =
+      target.n > 1 ? t_critical_two_sided(0.05, static_cast<double>(target.n - 1)) * target.se
+                   : 0.0;
+  return target;
+}
+
+// [[target]]: name, test, response, measurements or target (with target_sd, target_n), tolerance.
+CalibrationTarget read_target(const toml::node& tnode, const std::string& path) {
+  const toml::table* table = tnode.as_table();
+  if (!table) throw ConfigError(line_of(path, tnode) + ": each target must be a table");
+  CalibrationTarget target;
+  TargetKeys t;
+  const toml::node* response_node = nullptr;
+  for_keys(*table, path, "target.",
+           {"name", "test", "response", "measurements", "target", "target_sd", "target_n",
+            "tolerance"},
+           [&](const std::string& k, const toml::node& node) {
+             const std::string key = "target." + k;
+             if (k == "name") target.name = required_string(node, path, key);
+             if (k == "test") {
+               const std::string name = required_string(node, path, key);
+               const std::optional<TestKind> test = test_named(name);
+               if (!test) {
+                 throw ConfigError(line_of(path, node) + ": " + key + " '" + name +
+                                   "' is not a test (" + test_names() + ")");
+               }
+               target.test = *test;
+             }
+             if (k == "response") {
+               target.response = required_string(node, path, key);
+               response_node = &node;
+             }
+             if (k == "measurements") {
+               target.measurements = numbers(node, path, key);
+               t.target_node = &node;
+             }
+             if (k == "target") {
+               t.mean = number(node, path, key);
+               t.target_node = &node;
+             }
+             if (k == "target_sd") t.sd = non_negative(node, path, key);
+             if (k == "target_n") t.n = count(node, path, key, 1);
+             if (k == "tolerance") target.tolerance = non_negative(node, path, key);
+           });
+  if (response_node) {
+    check_result_column(target.response, target.test, *response_node, path, "target.response");
+  } else {
+    target.response = default_response(target.test);
+  }
+  if (target.name.empty()) target.name = target.response;
+  target.target = target_stats(t, target.measurements, path, "target.", line_of(path, tnode));
+  return target;
+}
+
+// The [[target]] blocks, when the file has them; the first one is also the calibration's target.
+void read_targets(const toml::table& root, CalibrationDef& c, const TargetKeys& t,
+                  bool response_given) {
+  const toml::node* blocks = root.get("target");
+  if (!blocks) {
+    c.target = target_stats(t, c.measurements, c.path, "calibration.", c.path);
     return;
   }
-  c.target.mean = *t.mean;
-  c.target.n = t.n.value_or(1);
-  c.target.sd = t.sd.value_or(0.0);
-  c.target.se = c.target.sd / std::sqrt(static_cast<double>(c.target.n));
-  c.target.half_width =
-      c.target.n > 1 ? t_critical_two_sided(0.05, static_cast<double>(c.target.n - 1)) * c.target.se
-                     : 0.0;
+  const toml::array* a = blocks->as_array();
+  if (!a || a->empty()) {
+    throw ConfigError(line_of(c.path, *blocks) + ": target must be [[target]] blocks");
+  }
+  if (t.target_node || t.sd || t.n || response_given) {
+    throw ConfigError((t.target_node ? line_of(c.path, *t.target_node) : c.path) +
+                      ": the targets are in [[target]] blocks: leave calibration.target, "
+                      "target_sd, target_n, target_measurements and response out");
+  }
+  std::set<std::string> names;
+  for (const toml::node& node : *a) {
+    c.targets.push_back(read_target(node, c.path));
+    if (!names.insert(c.targets.back().name).second) {
+      throw ConfigError(line_of(c.path, node) + ": target name '" + c.targets.back().name +
+                        "' is used twice (give each [[target]] a name)");
+    }
+  }
+  const CalibrationTarget& first = c.targets.front();
+  c.test = first.test;
+  c.response = first.response;
+  c.measurements = first.measurements;
+  c.target = first.target;
+  if (c.targets.size() == 1 && first.tolerance > 0) c.tolerance = first.tolerance;
 }
 
 // [calibration]: name, base configuration (loaded), target, response, replicates, seed,
 // tolerance, evaluations, sweep mode.
 void read_calibration_table(const toml::table& root, CalibrationDef& c) {
+  bool response_given = false;
   const std::string& path = c.path;
   const toml::table* cal = root["calibration"].as_table();
   if (!cal) throw ConfigError(path + ": the file has no [calibration] table");
@@ -156,8 +247,12 @@ void read_calibration_table(const toml::table& root, CalibrationDef& c) {
   for_keys(
       *cal, path, "calibration.",
       {"name", "base", "target", "target_sd", "target_n", "target_measurements", "response",
-       "replicates", "max_replicates", "seed", "tolerance", "max_evaluations", "sweep_mode"},
-      [&](const std::string& k, const toml::node& node) { read_calibration_key(k, node, c, t); });
+       "replicates", "max_replicates", "seed", "tolerance", "max_evaluations", "sweep_mode",
+       "grid"},
+      [&](const std::string& k, const toml::node& node) {
+        if (k == "response") response_given = true;
+        read_calibration_key(k, node, c, t);
+      });
   if (c.name.empty()) c.name = std::filesystem::path(path).stem().string();
   if (c.max_replicates == 0) c.max_replicates = 4 * c.replicates;
   if (c.max_replicates < c.replicates) {
@@ -166,7 +261,7 @@ void read_calibration_table(const toml::table& root, CalibrationDef& c) {
   }
   if (!t.have_base)
     throw ConfigError(path + ": [calibration] needs base = \"<test configuration>.toml\"");
-  set_target(c, t);
+  read_targets(root, c, t, response_given);
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   c.base_path = (dir / c.base_path).lexically_normal().string();
   c.base = load_test_config(c.base_path);
@@ -309,6 +404,15 @@ CalibrationDef load_calibration(const std::string& path) {
   std::set<std::string> used_keys, names;
   for (const toml::node& pnode : *parameters) {
     c.parameters.push_back(read_parameter(pnode, c, used_keys, names));
+  }
+  if (c.joint() && c.targets.size() != c.parameters.size()) {
+    throw ConfigError(path + ": " + std::to_string(c.targets.size()) + " targets and " +
+                      std::to_string(c.parameters.size()) +
+                      " parameters: a joint calibration needs as many [[target]] blocks as "
+                      "[[parameter]] blocks");
+  }
+  if (c.joint() && c.parameters.size() > 3) {
+    throw ConfigError(path + ": a joint calibration solves for at most three parameters");
   }
   return c;
 }

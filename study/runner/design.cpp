@@ -69,14 +69,24 @@ std::size_t study_count(const toml::node& node, const std::string& path, const s
   return static_cast<std::size_t>(*v);
 }
 
-std::string study_response(const toml::node& node, const std::string& path) {
-  std::string response = required_string(node, path, "study.response");
-  const std::vector<std::string> columns = result_columns();
-  if (std::find(columns.begin(), columns.end(), response) == columns.end()) {
-    throw ConfigError(line_of(path, node) + ": study.response '" + response +
-                      "' is not a column of result.csv (for example aor_mean_deg)");
+// study.response must be a result column of the design's test.
+void check_response(const StudyDesign& d, const toml::node* node) {
+  const std::vector<std::string> columns = test_result_columns(d.test);
+  if (std::find(columns.begin(), columns.end(), d.response) == columns.end()) {
+    throw ConfigError((node ? line_of(d.path, *node) : d.path) + ": study.response '" +
+                      d.response + "' is not a column of the " + to_string(d.test) +
+                      " test's result.csv (for example " + default_response(d.test) + ")");
   }
-  return response;
+}
+
+TestKind study_test(const toml::node& node, const std::string& path) {
+  const std::string name = required_string(node, path, "study.test");
+  const std::optional<TestKind> test = test_named(name);
+  if (!test) {
+    throw ConfigError(line_of(path, node) + ": study.test '" + name + "' is not a test (" +
+                      test_names() + ")");
+  }
+  return *test;
 }
 
 Objective study_objective(const toml::node& node, const std::string& path) {
@@ -93,8 +103,9 @@ void read_study_table(const toml::table& root, StudyDesign& d) {
   const toml::table* study = root["study"].as_table();
   if (!study) throw ConfigError(path + ": the design has no [study] table");
   bool have_base = false;
+  const toml::node* response = nullptr;
   for_keys(*study, path, "study.",
-           {"name", "base", "array", "replicates", "seed", "response", "objective"},
+           {"name", "base", "array", "replicates", "seed", "test", "response", "objective"},
            [&](const std::string& k, const toml::node& node) {
              if (k == "name") d.name = required_string(node, path, "study.name");
              if (k == "base") {
@@ -104,10 +115,16 @@ void read_study_table(const toml::table& root, StudyDesign& d) {
              if (k == "array") d.array_spec = required_string(node, path, "study.array");
              if (k == "replicates") d.replicates = study_count(node, path, k, 1);
              if (k == "seed") d.seed = static_cast<unsigned long>(study_count(node, path, k, 0));
-             if (k == "response") d.response = study_response(node, path);
+             if (k == "test") d.test = study_test(node, path);
+             if (k == "response") {
+               d.response = required_string(node, path, "study.response");
+               response = &node;
+             }
              if (k == "objective") d.objective = study_objective(node, path);
            });
   if (d.name.empty()) throw ConfigError(path + ": [study] needs a name");
+  if (!response) d.response = default_response(d.test);
+  check_response(d, response);
   if (!have_base) throw ConfigError(path + ": [study] needs base = \"<test configuration>.toml\"");
   if (d.array_spec.empty()) d.array_spec = "auto";
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();

@@ -13,6 +13,7 @@
 #include "study/analysis/objective.hpp"
 #include "study/aor/test_config.hpp"
 #include "study/doe/orthogonal_array.hpp"
+#include "study/runner/test_kind.hpp"
 
 namespace repose::study {
 
@@ -36,7 +37,8 @@ struct StudyDesign {
   std::string array_choice;  // with array = "auto": which array it chose and why, in a sentence
   std::size_t replicates = 1;
   unsigned long seed = 1;
-  std::string response = "aor_mean_deg";
+  TestKind test = TestKind::aor;  // [study] test: what every job runs
+  std::string response = "aor_mean_deg";  // a result column of the test (default its main one)
   Objective objective = Objective::smaller;
   std::vector<FactorDef> factors;
 

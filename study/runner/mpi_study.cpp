@@ -76,8 +76,10 @@ Start broadcast_start(Start start) {
 // set by this process's signal or by a worker's, and then sent to every worker.
 class Ranks final : public RemoteWorkers {
  public:
-  Ranks(int size, unsigned slots, const std::atomic<bool>* interrupt, double checkpoint_every_s)
+  Ranks(int size, unsigned slots, const std::atomic<bool>* interrupt, double checkpoint_every_s,
+        TestKind test)
       : size_(size),
+        test_(test),
         slots_(slots),
         interrupt_(interrupt),
         checkpoint_every_s_(checkpoint_every_s),
@@ -163,8 +165,8 @@ class Ranks final : public RemoteWorkers {
     outcome.cancelled = cancelled != 0;
     outcome.restarted = restarted != 0;
     if (!outcome.cancelled) {
-      outcome.row = parse_runs_row(text.substr(eol + 1),
-                                   "MPI: the result from rank " + std::to_string(st.MPI_SOURCE));
+      outcome.row = parse_runs_row(
+          text.substr(eol + 1), "MPI: the result from rank " + std::to_string(st.MPI_SOURCE), test_);
     }
     queue.finish(index, outcome, st.MPI_SOURCE);
   }
@@ -180,6 +182,7 @@ class Ranks final : public RemoteWorkers {
   }
 
   int size_;
+  TestKind test_;  // the design's: the result columns of the rows the ranks send
   unsigned slots_;
   const std::atomic<bool>* interrupt_;
   double checkpoint_every_s_;
@@ -382,7 +385,7 @@ StudyRunSummary run_study(const Session& session, const StudyDesign& design,
   }
   unsigned others = 0;
   for (std::size_t r = 1; r < all.size(); ++r) others += all[r];
-  Ranks ranks(session.size(), others, options.interrupt, options.checkpoint_every_s);
+  Ranks ranks(session.size(), others, options.interrupt, options.checkpoint_every_s, design.test);
   options.jobs = threads;
   if (session.size() > 1) {
     options.remote = &ranks;

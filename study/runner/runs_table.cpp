@@ -76,21 +76,30 @@ std::optional<std::size_t> RunsTable::result_column(const std::string& name) con
   return static_cast<std::size_t>(it - result_columns.begin());
 }
 
-std::vector<std::string> recorded_result_columns() {
+std::vector<std::string> recorded_result_columns(TestKind test) {
   std::vector<std::string> columns;
-  for (const std::string& c : result_columns()) {
+  for (const std::string& c : test_result_columns(test)) {
     if (c != "wall_time_s") columns.push_back(c);  // scheduling-dependent: kept in timing.csv
   }
   return columns;
 }
 
-std::string runs_csv_header(const std::vector<std::string>& factors) {
+namespace {
+
+std::string header_of(const std::vector<std::string>& factors,
+                      const std::vector<std::string>& results) {
   std::vector<std::string> header = {"run", "replicate", "seed"};
   header.insert(header.end(), factors.begin(), factors.end());
   header.emplace_back("status");
-  for (const std::string& c : recorded_result_columns()) header.push_back(c);
+  header.insert(header.end(), results.begin(), results.end());
   header.emplace_back("failure");
   return csv_record(header);
+}
+
+}  // namespace
+
+std::string runs_csv_header(const std::vector<std::string>& factors, TestKind test) {
+  return header_of(factors, recorded_result_columns(test));
 }
 
 std::string runs_csv_row(const RunsRow& row) {
@@ -104,7 +113,7 @@ std::string runs_csv_row(const RunsRow& row) {
 }
 
 std::string runs_csv_text(const RunsTable& table) {
-  std::string text = runs_csv_header(table.factors) + "\n";
+  std::string text = header_of(table.factors, table.result_columns) + "\n";
   for (const RunsRow& row : table.rows) text += runs_csv_row(row);
   return text;
 }
@@ -142,9 +151,9 @@ RunsTable read_runs_csv(const std::string& path) {
   return table_from(read_csv_file(path), path);
 }
 
-RunsRow parse_runs_row(const std::string& text, const std::string& where_from) {
+RunsRow parse_runs_row(const std::string& text, const std::string& where_from, TestKind test) {
   const std::vector<CsvRecord> records = parse_csv(text, where_from);
-  const std::size_t results = recorded_result_columns().size();
+  const std::size_t results = recorded_result_columns(test).size();
   const std::size_t fixed = kLeadingColumns + 1 + results + 1;
   if (records.size() != 1 || records[0].fields.size() < fixed) {
     throw ConfigError(where_from + ": not one runs.csv row");

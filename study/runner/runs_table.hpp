@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "study/runner/test_kind.hpp"
+
 namespace repose::study {
 
 enum class RunStatus { ok, failed };
@@ -31,7 +33,7 @@ struct RunsRow {
 
 struct RunsTable {
   std::vector<std::string> factors;         // factor names, in the design's order
-  std::vector<std::string> result_columns;  // recorded_result_columns() when written by this build
+  std::vector<std::string> result_columns;  // recorded_result_columns(test) when written by this build
   std::vector<RunsRow> rows;
   std::vector<std::size_t> lines;  // the line each row starts on in the file read (else empty)
 
@@ -39,14 +41,15 @@ struct RunsTable {
   std::optional<std::size_t> result_column(const std::string& name) const;
 };
 
-// The result columns a job records: result.csv's less wall_time_s.
-std::vector<std::string> recorded_result_columns();
+// The result columns a job of the test records: its result.csv's less wall_time_s.
+std::vector<std::string> recorded_result_columns(TestKind test = TestKind::aor);
 
 // The header line, without its line end.
-std::string runs_csv_header(const std::vector<std::string>& factors);
+std::string runs_csv_header(const std::vector<std::string>& factors,
+                            TestKind test = TestKind::aor);
 // One row as written, ending in "\n"; the row's results are in recorded_result_columns() order.
 std::string runs_csv_row(const RunsRow& row);
-// A whole table: header, then the rows in the table's order.
+// A whole table: header (the table's factors and result columns), then the rows in its order.
 std::string runs_csv_text(const RunsTable& table);
 
 // Reads a table; every error throws ConfigError naming file, line and column: malformed quoting
@@ -57,7 +60,8 @@ RunsTable parse_runs_csv(const std::string& text, const std::string& path);
 // parse_runs_csv of a file; a missing file throws ConfigError "PATH: cannot open it".
 RunsTable read_runs_csv(const std::string& path);
 // One row without its header (runs_csv_row's text, e.g. from an MPI rank), of this build's
-// result columns.
-RunsRow parse_runs_row(const std::string& text, const std::string& where);
+// result columns of the test.
+RunsRow parse_runs_row(const std::string& text, const std::string& where,
+                       TestKind test = TestKind::aor);
 
 }  // namespace repose::study

@@ -29,6 +29,7 @@ std::string read_text_file(const fs::path& path) {
 
 std::string study_fingerprint(const StudyDesign& d) {
   std::string text = "study " + d.name + "\narray " + d.array.name + "\n";
+  if (d.test != TestKind::aor) text += std::string("test ") + to_string(d.test) + "\n";
   for (std::size_t r = 0; r < d.array.runs(); ++r) {
     for (std::size_t q = 0; q < d.replicates; ++q) {
       text += "job " + job_name(r, q) + "\n" + to_toml(d.run_config(r, q), "");

@@ -109,6 +109,7 @@ void StudyJobs::record_files(const Job& job, const JobOutcome& outcome) const {
   write_file_atomically(base + ".time", text);
   RunsTable one;
   for (const FactorDef& f : design_.factors) one.factors.push_back(f.name);
+  one.result_columns = recorded_result_columns(design_.test);
   one.rows.push_back(outcome.row);
   write_file_atomically(base + ".csv", runs_csv_text(one));  // marks it finished
   std::error_code ignored;

@@ -12,6 +12,7 @@
 
 #include "study/aor/aor_output.hpp"
 #include "study/aor/aor_test.hpp"
+#include "study/shear/shear_test.hpp"
 #include "study/common/atomic_file.hpp"
 #include "study/common/progress_line.hpp"
 #include "study/runner/checkpointed_run.hpp"
@@ -62,7 +63,7 @@ RunsRow job_row(const StudyDesign& d, std::size_t run, std::size_t replicate,
   for (std::size_t f = 0; f < d.factors.size(); ++f)
     row.levels.push_back(d.factors[f].levels[levels[f]].label);
   row.status = failure.empty() ? RunStatus::ok : RunStatus::failed;
-  for (const std::string& c : recorded_result_columns()) {
+  for (const std::string& c : recorded_result_columns(d.test)) {
     std::string value;
     if (failure.empty()) {
       for (const auto& [name, v] : fields) {
@@ -110,7 +111,7 @@ void assemble_results(const StudyDesign& d, const StudyDirectory& dir,
                       const std::vector<bool>& mine, StudyRunSummary& summary) {
   RunsTable runs;
   runs.factors = factor_names(d);
-  runs.result_columns = recorded_result_columns();
+  runs.result_columns = recorded_result_columns(d.test);
   std::string timing = "run,replicate,wall_time_s\n";
   for (std::size_t r = 0; r < d.array.runs(); ++r) {
     for (std::size_t q = 0; q < d.replicates; ++q) {
@@ -142,7 +143,7 @@ std::vector<std::string> factor_names(const StudyDesign& d) {
 }
 
 std::string runs_csv_header(const StudyDesign& d) {
-  return runs_csv_header(factor_names(d));
+  return runs_csv_header(factor_names(d), d.test);
 }
 
 std::vector<std::size_t> shard_assignment(const StudyDesign& d, std::size_t shards) {
@@ -206,10 +207,42 @@ std::string job_progress(const AorProgress& p) {
   return text;
 }
 
+namespace {
+
+// A shear job: no checkpoints (a stopped one starts again), its phase as the test reports it.
+JobOutcome run_shear_job(const StudyDesign& d, std::size_t run, std::size_t replicate,
+                         const std::function<bool()>& cancelled,
+                         const std::function<void(const std::string&)>& on_phase,
+                         const std::function<int()>& threads) {
+  const TestConfig config = d.run_config(run, replicate);
+  ShearOptions shear;
+  shear.cancelled = cancelled;
+  shear.threads = threads;
+  if (on_phase) shear.progress = on_phase;
+  const auto job_start = Clock::now();
+  JobOutcome outcome;
+  std::string failure;
+  std::vector<std::pair<std::string, std::string>> fields;
+  try {
+    fields = shear_result_fields(run_shear_test(config, shear), config);
+  } catch (const RunCancelled&) {
+    outcome.cancelled = true;
+    return outcome;
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  outcome.wall_time_s = std::chrono::duration<double>(Clock::now() - job_start).count();
+  outcome.row = job_row(d, run, replicate, config, failure, fields);
+  return outcome;
+}
+
+}  // namespace
+
 JobOutcome run_job(const StudyDesign& d, std::size_t run, std::size_t replicate,
                    const std::function<bool()>& cancelled,
                    const std::function<void(const std::string&)>& on_phase,
                    const std::function<int()>& threads, const JobCheckpoints& checkpoints) {
+  if (d.test == TestKind::shear) return run_shear_job(d, run, replicate, cancelled, on_phase, threads);
   const TestConfig config = d.run_config(run, replicate);
   AorOptions aor;
   aor.cancelled = cancelled;
@@ -385,12 +418,22 @@ std::string dry_run_table(const StudyDesign& d) {
       for (const auto& [key, value] : level.set)
         values += (values.empty() ? "" : ", ") + key + " = " + value;
     }
+    if (d.test != TestKind::aor) {
+      out << " | " << values << " | - | - | -\n";
+      continue;
+    }
     const AorCostEstimate e = estimate_cost(d.run_config(r, 0));
     char cost[128];
     std::snprintf(cost, sizeof cost, " | %.0f | %.2g | %.0f s", e.particles, e.steps,
                   e.wall_time_s);
     out << " | " << values << cost << "\n";
     total += e.wall_time_s * static_cast<double>(d.replicates);
+  }
+  if (d.test != TestKind::aor) {
+    out << "no cost estimate for the " << to_string(d.test) << " test: time one run of it (repose "
+        << to_string(d.test) << " CONFIG.toml) and multiply by the " << d.array.runs() * d.replicates
+        << " jobs\n";
+    return out.str();
   }
   char line[160];
   std::snprintf(line, sizeof line,

@@ -121,7 +121,7 @@ std::vector<std::vector<double>> roots_of(const System& s) {
 }
 
 void consistent_set(const System& s, JointSolution& out) {
-  const double limit = gsl_cdf_chisq_Pinv(0.95, static_cast<double>(s.t.size()));
+  const double limit = joint_chi2_limit(s.t.size());
   const std::size_t points = power(kSetGrid, s.d());
   for (std::size_t n = 0; n < points; ++n) {
     const std::vector<double> x = grid_point(s, n, kSetGrid, false);
@@ -169,6 +169,16 @@ void point_uncertainty(const System& s, const std::vector<double>& x, JointSolut
 }
 
 }  // namespace
+
+double joint_chi2(const std::vector<ResponseSurface>& surfaces,
+                  const std::vector<JointTarget>& targets, const std::vector<double>& x) {
+  const System s{surfaces, targets, x, x};
+  return s.misses(x).squaredNorm();
+}
+
+double joint_chi2_limit(std::size_t targets) {
+  return gsl_cdf_chisq_Pinv(0.95, static_cast<double>(targets));
+}
 
 const char* to_string(JointKind kind) {
   switch (kind) {

@@ -51,6 +51,11 @@ struct JointSolution {
   std::string reason;                      // in words, why it is (or is not) a point
 };
 
+// chi^2(x) of the consistent set (above), and its 95 % limit chi^2_{0.95}(K).
+double joint_chi2(const std::vector<ResponseSurface>& surfaces,
+                  const std::vector<JointTarget>& targets, const std::vector<double>& x);
+double joint_chi2_limit(std::size_t targets);
+
 // Throws std::invalid_argument unless there is one surface per target and as many targets as
 // parameters.
 JointSolution solve_joint(const std::vector<ResponseSurface>& surfaces,
