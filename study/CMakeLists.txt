@@ -20,6 +20,13 @@ add_library(repose_study
   aor/aor_output.cpp
   aor/aor_checkpoint.cpp
   aor/blowup_guard.cpp
+  # shear/: the virtual direct shear test (settings, box, servo, procedure, Mohr-Coulomb fit,
+  # outputs)
+  shear/shear_settings.cpp
+  shear/shear_box.cpp
+  shear/shear_test.cpp
+  shear/mohr_coulomb.cpp
+  shear/shear_output.cpp
   # doe/: orthogonal arrays and the assignment of factors to their columns
   doe/orthogonal_array.cpp
   doe/column_assignment.cpp

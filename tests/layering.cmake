@@ -3,10 +3,11 @@
 #   common      -> (nothing else of study)
 #   stats       -> common
 #   aor         -> stats, common
+#   shear       -> aor, stats, common
 #   doe         -> common
-#   runner      -> analysis, aor, doe, stats, common
+#   runner      -> analysis, shear, aor, doe, stats, common
 #   analysis    -> doe, stats, common
-#   calibration -> runner, aor, stats, doe, common
+#   calibration -> runner, shear, aor, stats, doe, common
 #   cli         -> anything
 # Every folder may include its own files, and every study folder the engine. Reads each
 # #include "study/..." and #include "engine/..." under engine/ and study/, and fails naming every
@@ -15,12 +16,13 @@ cmake_minimum_required(VERSION 3.20)
 set(allowed_common "common")
 set(allowed_stats "stats;common")
 set(allowed_aor "aor;stats;common")
+set(allowed_shear "shear;aor;stats;common")
 set(allowed_doe "doe;common")
-set(allowed_runner "runner;analysis;aor;doe;stats;common")
+set(allowed_runner "runner;analysis;shear;aor;doe;stats;common")
 set(allowed_analysis "analysis;doe;stats;common")
-set(allowed_calibration "calibration;runner;aor;stats;doe;common")
-set(allowed_cli "cli;calibration;analysis;runner;aor;doe;stats;common")
-set(folders common stats aor doe runner analysis calibration cli)
+set(allowed_calibration "calibration;runner;shear;aor;stats;doe;common")
+set(allowed_cli "cli;calibration;analysis;runner;shear;aor;doe;stats;common")
+set(folders common stats aor shear doe runner analysis calibration cli)
 
 # Known exceptions, "file -> include", each to be removed with the include it names (none today;
 # the test refuses an exception whose include is gone).

@@ -2,6 +2,7 @@
 #include "study/aor/test_config.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <sstream>
 
@@ -88,6 +89,48 @@ KeySpec modulus_form(KeySpec spec) {
 KeySpec porosity_fill_key(KeySpec spec) {
   spec.written = [](const TestConfig& c) { return c.test.fill == FillMethod::porosity; };
   return spec;
+}
+
+// Whether a configuration is of a shear test: any [shear] key given or changed. Only then are the
+// [shear] keys written, so that an AOR configuration's text, and its fingerprints, are what they
+// were before the shear test existed.
+bool uses_shear(const TestConfig& c) {
+  if (!(c.shear == ShearConfig{})) return true;
+  return std::any_of(c.origin.begin(), c.origin.end(),
+                     [](const auto& o) { return o.first.rfind("shear.", 0) == 0; });
+}
+
+KeySpec shear_key(KeySpec spec) {
+  spec.written = uses_shear;
+  return spec;
+}
+
+KeySpec shear_number(std::string key, std::string unit, std::string doc,
+                     std::function<double&(TestConfig&)> field) {
+  return shear_key(number(std::move(key), std::move(unit), std::move(doc), std::move(field)));
+}
+
+// shear.normal_stresses: an array of numbers (Pa).
+KeySpec normal_stresses_key() {
+  return shear_key(
+      {"shear.normal_stresses", "Pa", "normal stresses of the test, one shear each (Figure 6)",
+       [](TestConfig& c, const toml::node& n) {
+         const toml::array* values = n.as_array();
+         if (!values) throw std::invalid_argument("must be an array of numbers, e.g. [1e5, 2e5]");
+         c.shear.normal_stresses_pa.clear();
+         for (const toml::node& v : *values) {
+           const double x = as_number(v);
+           if (!std::isfinite(x)) throw std::invalid_argument("must hold finite numbers");
+           c.shear.normal_stresses_pa.push_back(x);
+         }
+       },
+       [](const TestConfig& c) {
+         std::string out = "[";
+         for (std::size_t i = 0; i < c.shear.normal_stresses_pa.size(); ++i) {
+           out += (i ? ", " : "") + six_digit_toml_float(c.shear.normal_stresses_pa[i]);
+         }
+         return out + "]";
+       }});
 }
 
 template <class Enum>
@@ -275,6 +318,30 @@ const std::vector<KeySpec>& key_table() {
              [](TestConfig& c) -> double& { return c.measure.fit_low; }),
       number("measure.fit_high", "-", "flank fit up to this fraction of the heap height",
              [](TestConfig& c) -> double& { return c.measure.fit_high; }),
+      // [shear]: the virtual direct shear test (docs/shear.md), written only when used.
+      shear_number("shear.box_width", "m", "W, inner width of the box (0: 30 psd.max)",
+                   [](TestConfig& c) -> double& { return c.shear.box_width_m; }),
+      shear_number("shear.box_height", "m",
+                   "H, height of the sample, both halves (shear plane at H/2; 0: 12 psd.max)",
+                   [](TestConfig& c) -> double& { return c.shear.box_height_m; }),
+      shear_number("shear.shear_speed", "m/s",
+                   "speed of the lower half (0: inertial number 5e-4 at the lowest stress)",
+                   [](TestConfig& c) -> double& { return c.shear.shear_speed_m_s; }),
+      shear_number("shear.shear_displacement", "m", "how far the lower half moves (0: 0.15 W)",
+                   [](TestConfig& c) -> double& { return c.shear.shear_displacement_m; }),
+      normal_stresses_key(),
+      shear_number("shear.servo_gain", "m/s/Pa",
+                   "lid speed per stress error (0: automatic, docs/shear.md)",
+                   [](TestConfig& c) -> double& { return c.shear.servo_gain_m_s_per_pa; }),
+      shear_number("shear.servo_max_speed", "m/s", "lid speed limit (0: 10 x shear_speed)",
+                   [](TestConfig& c) -> double& { return c.shear.servo_max_speed_m_s; }),
+      shear_number("shear.consolidation_time_limit", "s", "longest consolidation under the lid",
+                   [](TestConfig& c) -> double& { return c.shear.consolidation_time_limit_s; }),
+      shear_number("shear.sample_count", "-", "samples of each shear curve (an integer >= 10)",
+                   [](TestConfig& c) -> double& { return c.shear.sample_count; }),
+      shear_number("shear.residual_fraction", "-",
+                   "residual stress: mean over this last fraction of the displacement",
+                   [](TestConfig& c) -> double& { return c.shear.residual_fraction; }),
   };
   return table;
 }
@@ -354,8 +421,9 @@ void read_table(TestConfig& config, const toml::table& root, const std::string& 
     const std::string at = path + ":" + std::to_string(section_node.source().begin.line);
     const toml::table* section_table = section_node.as_table();
     if (!section_table) {
-      throw ConfigError(at + ": " + unknown_key_message(section) +
-                        "; keys belong to [material], [psd], [test], [solver] or [measure]");
+      throw ConfigError(
+          at + ": " + unknown_key_message(section) +
+          "; keys belong to [material], [psd], [test], [solver], [measure] or [shear]");
     }
     for (const auto& [key, node] : *section_table) {
       const std::string full = section + "." + std::string(key.str());
@@ -446,6 +514,62 @@ void check_sizes(const TestConfig& c,
   }
 }
 
+// The [shear] keys: lengths and speeds non-negative (0: derived), the box a few d_max across and
+// high, the displacement within the lips, at least two distinct positive normal stresses.
+void check_shear(const TestConfig& c,
+                 const std::function<void(const std::string&, const std::string&)>& fail) {
+  const ShearConfig& s = c.shear;
+  const auto non_negative = [&](const std::string& key, double v, const char* unit) {
+    if (v < 0) fail(key, "must not be negative, got " + quantity(v, unit));
+  };
+  non_negative("shear.box_width", s.box_width_m, "m");
+  non_negative("shear.box_height", s.box_height_m, "m");
+  non_negative("shear.shear_speed", s.shear_speed_m_s, "m/s");
+  non_negative("shear.shear_displacement", s.shear_displacement_m, "m");
+  non_negative("shear.servo_gain", s.servo_gain_m_s_per_pa, "m/s/Pa");
+  non_negative("shear.servo_max_speed", s.servo_max_speed_m_s, "m/s");
+  const double d_max = c.psd.max_m;
+  const double width = s.resolved_box_width_m(d_max), height = s.resolved_box_height_m(d_max);
+  if (width < 5 * d_max) {
+    fail("shear.box_width", "= " + quantity(width, "m") + " must be at least 5 psd.max (" +
+                                quantity(5 * d_max, "m") + ")" + metres_hint(width));
+  }
+  if (height < 4 * d_max) {
+    fail("shear.box_height", "= " + quantity(height, "m") + " must be at least 4 psd.max (" +
+                                 quantity(4 * d_max, "m") + ", two diameters a half)" +
+                                 metres_hint(height));
+  }
+  if (s.resolved_shear_displacement_m(d_max) > 0.5 * width) {
+    fail("shear.shear_displacement", "= " + quantity(s.resolved_shear_displacement_m(d_max), "m") +
+                                         " must not exceed half the box width (" +
+                                         quantity(0.5 * width, "m") + ")");
+  }
+  if (s.normal_stresses_pa.size() < 2) {
+    fail("shear.normal_stresses", "must hold at least two stresses (a line is fitted to them)");
+  }
+  for (double sigma : s.normal_stresses_pa) {
+    if (!(sigma > 0))
+      fail("shear.normal_stresses", "must be positive, got " + quantity(sigma, "Pa"));
+  }
+  if (std::adjacent_find(s.normal_stresses_pa.begin(), s.normal_stresses_pa.end(),
+                         [](double a, double b) { return !(b > a); }) !=
+      s.normal_stresses_pa.end()) {
+    fail("shear.normal_stresses", "must be increasing (each stress once)");
+  }
+  if (!(s.consolidation_time_limit_s > 0)) {
+    fail("shear.consolidation_time_limit",
+         "must be positive, got " + quantity(s.consolidation_time_limit_s, "s"));
+  }
+  if (!(s.sample_count >= 10 && s.sample_count <= 1e6 &&
+        std::floor(s.sample_count) == s.sample_count)) {
+    fail("shear.sample_count",
+         "must be an integer from 10 to 1e6, got " + quantity(s.sample_count, "-"));
+  }
+  if (!(s.residual_fraction > 0 && s.residual_fraction < 1)) {
+    fail("shear.residual_fraction", "must be in (0, 1), got " + quantity(s.residual_fraction, "-"));
+  }
+}
+
 }  // namespace
 
 void validate(const TestConfig& c) {
@@ -529,6 +653,7 @@ void validate(const TestConfig& c) {
     fail("material.local_damping", "must be in [0, 1)");
   }
   non_negative("material.global_damping", c.material.damping.global_rate_per_s, "1/s");
+  check_shear(c, fail);
 }
 
 namespace {

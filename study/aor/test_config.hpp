@@ -61,6 +61,33 @@ struct MeasureConfig {
   double fit_high = 0.85;
 };
 
+// The virtual direct shear test (study/shear/shear_test.hpp): a box of width W and height H (both
+// halves together, the shear plane at H / 2), the lid's servo and the shear. Zero lengths and
+// speeds are derived (resolved_* below).
+struct ShearConfig {
+  double box_width_m = 0;           // W; 0: 30 d_max
+  double box_height_m = 0;          // H, both halves; 0: 12 d_max
+  double shear_speed_m_s = 0;       // 0: the speed of I = 5e-4 at the lowest normal stress
+  double shear_displacement_m = 0;  // 0: 0.15 W
+  std::vector<double> normal_stresses_pa = {100e3, 200e3, 300e3, 400e3};  // Figure 6
+  double servo_gain_m_s_per_pa = 0;  // 0: automatic (lid_servo.hpp)
+  double servo_max_speed_m_s = 0;    // 0: 10 x the shear speed
+  double consolidation_time_limit_s = 0.05;
+  double sample_count = 200;       // curve samples over the shear
+  double residual_fraction = 0.2;  // the residual stress: mean over this last part of the shear
+  bool operator==(const ShearConfig&) const = default;
+
+  double resolved_box_width_m(double d_max_m) const {
+    return box_width_m > 0 ? box_width_m : 30 * d_max_m;
+  }
+  double resolved_box_height_m(double d_max_m) const {
+    return box_height_m > 0 ? box_height_m : 12 * d_max_m;
+  }
+  double resolved_shear_displacement_m(double d_max_m) const {
+    return shear_displacement_m > 0 ? shear_displacement_m : 0.15 * resolved_box_width_m(d_max_m);
+  }
+};
+
 struct TestConfig {
   std::string source = "(defaults)";  // the file it came from
   MaterialConfig material;
@@ -68,6 +95,7 @@ struct TestConfig {
   TestGeometry test;
   SolverConfig solver;
   MeasureConfig measure;
+  ShearConfig shear;
   // Where each key that was set came from ("file:line" or "--set"), for error messages.
   std::map<std::string, std::string> origin;
 
