@@ -73,7 +73,7 @@ TEST(CalibrationFile, MalformedFilesAreRefused) {
       {"[calibration]\nbase = \"base.toml\"\n" + kParameter, "needs target_measurements"},
       {kHead + "tolerance = -1.0\n" + kParameter, "calibration.tolerance must be >= 0"},
       {kHead + "sweep_mode = \"spiral\"\n" + kParameter, "must be \"grid\" or \"one_at_a_time\""},
-      {kHead + "response = \"aor\"\n" + kParameter, "not a column of result.csv"},
+      {kHead + "response = \"aor\"\n" + kParameter, "not a column of the aor test's result.csv"},
       {kHead + "max_replicates = 2\nreplicates = 4\n" + kParameter,
        "at least calibration.replicates"},
       {kHead, "no [[parameter]] blocks"},
@@ -90,6 +90,65 @@ TEST(CalibrationFile, MalformedFilesAreRefused) {
        "cannot be calibrated"},
       {kHead + "[[parameter]]\nmin = 0.1\nmax = 0.8\n", "needs key"},
       {kHead + "[[parameter]]\nkey = \"material.friction\"\nmax = 0.8\n", "needs min and max"},
+  };
+  for (const auto& [text, expected] : cases) {
+    const std::string message = refusal(text);
+    EXPECT_NE(message.find(expected), std::string::npos)
+        << "expected '" << expected << "' in: " << message << "\nfor:\n"
+        << text;
+    EXPECT_NE(message.find("calibration.toml"), std::string::npos) << message;
+  }
+}
+
+const std::string kTwoParameters =
+    kParameter + "[[parameter]]\nkey = \"material.friction\"\nmin = 0.2\nmax = 0.7\n";
+const std::string kAorTarget =
+    "[[target]]\nname = \"aor\"\ntest = \"aor\"\nmeasurements = [30.0, 31.0, 32.0]\n";
+const std::string kShearTarget =
+    "[[target]]\ntest = \"shear\"\ntarget = 0.5\ntarget_sd = 0.05\ntarget_n = 4\n";
+
+TEST(CalibrationFile, TargetBlocksMakeAJointCalibration) {
+  const std::string path = testing::TempDir() + "/joint.toml";
+  std::ofstream(testing::TempDir() + "/base.toml") << "[psd]\nmin = 0.4e-3\nmax = 0.6e-3\n";
+  std::ofstream(path) << "[calibration]\nbase = \"base.toml\"\ngrid = 4\n" + kAorTarget +
+                             kShearTarget + kTwoParameters;
+  const CalibrationDef c = load_calibration(path);
+  EXPECT_TRUE(c.joint());
+  ASSERT_EQ(c.targets.size(), 2u);
+  EXPECT_EQ(c.grid, 4u);
+  EXPECT_EQ(c.targets[0].test, TestKind::aor);
+  EXPECT_EQ(c.targets[0].response, "aor_mean_deg");  // the test's main response
+  EXPECT_DOUBLE_EQ(c.targets[0].target.mean, 31.0);
+  EXPECT_DOUBLE_EQ(c.targets[0].target.sd, 1.0);
+  EXPECT_EQ(c.targets[1].test, TestKind::shear);
+  EXPECT_EQ(c.targets[1].response, "internal_friction");
+  EXPECT_EQ(c.targets[1].name, "internal_friction");
+  EXPECT_DOUBLE_EQ(c.targets[1].target.se, 0.025);  // 0.05 / sqrt(4)
+  // A single [[target]] of the shear test is an ordinary calibration of that test.
+  std::ofstream(path) << "[calibration]\nbase = \"base.toml\"\n" + kShearTarget + kParameter;
+  const CalibrationDef one = load_calibration(path);
+  EXPECT_FALSE(one.joint());
+  EXPECT_EQ(one.test, TestKind::shear);
+  EXPECT_EQ(one.response, "internal_friction");
+  EXPECT_EQ(points_design(one, sweep_points(one), "t").test, TestKind::shear);
+}
+
+TEST(CalibrationFile, MalformedTargetsAreRefused) {
+  const std::string head = "[calibration]\nbase = \"base.toml\"\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {head + kAorTarget + kShearTarget + kParameter,
+       "2 targets and 1 parameters: a joint calibration needs as many"},
+      {head + "[[target]]\ntest = \"slump\"\ntarget = 1.0\n" + kParameter,
+       "target.test 'slump' is not a test (aor or shear)"},
+      {head + "[[target]]\ntest = \"shear\"\nresponse = \"aor_mean_deg\"\ntarget = 1.0\n" +
+           kParameter,
+       "target.response 'aor_mean_deg' is not a column of the shear test's result.csv"},
+      {head + "[[target]]\ntest = \"aor\"\n" + kParameter, "[[target]] needs measurements"},
+      {head + "[[target]]\ntarget = 1.0\nmeasurements = [1.0, 2.0]\n" + kParameter, "not both"},
+      {head + "[[target]]\ntarget = 1.0\ncolour = 2\n" + kParameter, "unknown key 'target.colour'"},
+      {kHead + kAorTarget + kParameter, "the targets are in [[target]] blocks"},
+      {head + kAorTarget + kAorTarget + kTwoParameters, "target name 'aor' is used twice"},
+      {head + "grid = 1\n" + kAorTarget + kParameter, "calibration.grid must be an integer >= 2"},
   };
   for (const auto& [text, expected] : cases) {
     const std::string message = refusal(text);

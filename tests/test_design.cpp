@@ -6,6 +6,8 @@
 #include <fstream>
 
 #include "study/runner/design.hpp"
+#include "study/runner/study_directory.hpp"
+#include "study/runner/study_runner.hpp"
 
 namespace repose::test {
 namespace {
@@ -129,7 +131,12 @@ TEST_F(MalformedDesign, EachIsRefusedWithAClearMessage) {
        "[study]\nname = \"t\"\nbase = \"nowhere.toml\"\n" + std::string(kFactorA), "nowhere.toml"},
       {"no_base.toml", "[study]\nname = \"t\"\n" + std::string(kFactorA), "needs base"},
       {"bad_response.toml", std::string(kStudy) + "response = \"angle\"\n" + kFactorA,
-       "study.response 'angle' is not a column of result.csv"},
+       "study.response 'angle' is not a column of the aor test's result.csv"},
+      {"bad_test.toml", std::string(kStudy) + "test = \"slump\"\n" + kFactorA,
+       "study.test 'slump' is not a test (aor or shear)"},
+      {"shear_response.toml",
+       std::string(kStudy) + "test = \"shear\"\nresponse = \"aor_mean_deg\"\n" + kFactorA,
+       "study.response 'aor_mean_deg' is not a column of the shear test's result.csv"},
       {"bad_objective.toml", std::string(kStudy) + "objective = \"lowest\"\n" + kFactorA,
        "study.objective must be smaller, larger or nominal"},
       {"no_factors.toml", kStudy, "the design has no [[factor]] blocks"},
@@ -173,6 +180,24 @@ TEST_F(MalformedDesign, AutoPicksTheSmallestArrayThatHoldsTheFactors) {
   const study::StudyDesign two =
       study::load_design(write("two.toml", std::string(kStudy) + kFactorA));
   EXPECT_EQ(two.array.name, "L4(2^3)");
+}
+
+// [study] test names what every job runs; its result columns are the study's responses.
+TEST_F(MalformedDesign, TheTestDecidesTheResponsesAndTheRunsColumns) {
+  const study::StudyDesign aor =
+      study::load_design(write("aor.toml", std::string(kStudy) + kFactorA));
+  EXPECT_EQ(aor.test, study::TestKind::aor);
+  EXPECT_EQ(aor.response, "aor_mean_deg");
+  const study::StudyDesign shear = study::load_design(
+      write("shear.toml", std::string(kStudy) + "test = \"shear\"\n" + kFactorA));
+  EXPECT_EQ(shear.test, study::TestKind::shear);
+  EXPECT_EQ(shear.response, "internal_friction");  // the shear test's main response
+  const std::string header = study::runs_csv_header(shear);
+  EXPECT_NE(header.find(",status,internal_friction,"), std::string::npos) << header;
+  EXPECT_EQ(header.find("aor_mean_deg"), std::string::npos) << header;
+  // The fingerprint tells the two apart (a study directory of one is refused to the other),
+  // and an AOR study's is what it was before tests had names (no "test" line).
+  EXPECT_NE(study::study_fingerprint(aor), study::study_fingerprint(shear));
 }
 
 }  // namespace

@@ -162,37 +162,37 @@ CalibrationTarget read_target(const toml::node& tnode, const std::string& path) 
   CalibrationTarget target;
   TargetKeys t;
   const toml::node* response_node = nullptr;
-  for_keys(*table, path, "target.",
-           {"name", "test", "response", "measurements", "target", "target_sd", "target_n",
-            "tolerance"},
-           [&](const std::string& k, const toml::node& node) {
-             const std::string key = "target." + k;
-             if (k == "name") target.name = required_string(node, path, key);
-             if (k == "test") {
-               const std::string name = required_string(node, path, key);
-               const std::optional<TestKind> test = test_named(name);
-               if (!test) {
-                 throw ConfigError(line_of(path, node) + ": " + key + " '" + name +
-                                   "' is not a test (" + test_names() + ")");
-               }
-               target.test = *test;
-             }
-             if (k == "response") {
-               target.response = required_string(node, path, key);
-               response_node = &node;
-             }
-             if (k == "measurements") {
-               target.measurements = numbers(node, path, key);
-               t.target_node = &node;
-             }
-             if (k == "target") {
-               t.mean = number(node, path, key);
-               t.target_node = &node;
-             }
-             if (k == "target_sd") t.sd = non_negative(node, path, key);
-             if (k == "target_n") t.n = count(node, path, key, 1);
-             if (k == "tolerance") target.tolerance = non_negative(node, path, key);
-           });
+  for_keys(
+      *table, path, "target.",
+      {"name", "test", "response", "measurements", "target", "target_sd", "target_n", "tolerance"},
+      [&](const std::string& k, const toml::node& node) {
+        const std::string key = "target." + k;
+        if (k == "name") target.name = required_string(node, path, key);
+        if (k == "test") {
+          const std::string name = required_string(node, path, key);
+          const std::optional<TestKind> test = test_named(name);
+          if (!test) {
+            throw ConfigError(line_of(path, node) + ": " + key + " '" + name + "' is not a test (" +
+                              test_names() + ")");
+          }
+          target.test = *test;
+        }
+        if (k == "response") {
+          target.response = required_string(node, path, key);
+          response_node = &node;
+        }
+        if (k == "measurements") {
+          target.measurements = numbers(node, path, key);
+          t.target_node = &node;
+        }
+        if (k == "target") {
+          t.mean = number(node, path, key);
+          t.target_node = &node;
+        }
+        if (k == "target_sd") t.sd = non_negative(node, path, key);
+        if (k == "target_n") t.n = count(node, path, key, 1);
+        if (k == "tolerance") target.tolerance = non_negative(node, path, key);
+      });
   if (response_node) {
     check_result_column(target.response, target.test, *response_node, path, "target.response");
   } else {
@@ -244,15 +244,14 @@ void read_calibration_table(const toml::table& root, CalibrationDef& c) {
   const toml::table* cal = root["calibration"].as_table();
   if (!cal) throw ConfigError(path + ": the file has no [calibration] table");
   TargetKeys t;
-  for_keys(
-      *cal, path, "calibration.",
-      {"name", "base", "target", "target_sd", "target_n", "target_measurements", "response",
-       "replicates", "max_replicates", "seed", "tolerance", "max_evaluations", "sweep_mode",
-       "grid"},
-      [&](const std::string& k, const toml::node& node) {
-        if (k == "response") response_given = true;
-        read_calibration_key(k, node, c, t);
-      });
+  for_keys(*cal, path, "calibration.",
+           {"name", "base", "target", "target_sd", "target_n", "target_measurements", "response",
+            "replicates", "max_replicates", "seed", "tolerance", "max_evaluations", "sweep_mode",
+            "grid"},
+           [&](const std::string& k, const toml::node& node) {
+             if (k == "response") response_given = true;
+             read_calibration_key(k, node, c, t);
+           });
   if (c.name.empty()) c.name = std::filesystem::path(path).stem().string();
   if (c.max_replicates == 0) c.max_replicates = 4 * c.replicates;
   if (c.max_replicates < c.replicates) {

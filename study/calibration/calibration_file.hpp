@@ -23,10 +23,10 @@
 //
 //   [[target]]
 //   test = "aor"                              # or "shear" (study/runner/test_kind.hpp)
-//   response = "aor_mean_deg"                 # a column of that test's result.csv (default: its main one)
-//   measurements = [36.1, 35.3, ...]          # or target = 35.49 (with target_sd, target_n)
-//   tolerance = 0.25                          # optional: met within this, or within the noise
-//   name = "angle of repose"                  # optional label (default: the response)
+//   response = "aor_mean_deg"                 # a column of that test's result.csv (default: its
+//   main one) measurements = [36.1, 35.3, ...]          # or target = 35.49 (with target_sd,
+//   target_n) tolerance = 0.25                          # optional: met within this, or within the
+//   noise name = "angle of repose"                  # optional label (default: the response)
 //
 //   [calibration]
 //   grid = 3                                  # joint: values per parameter of the first design

@@ -29,8 +29,8 @@ std::vector<std::vector<double>> grid_points(const CalibrationDef& c) {
     for (const std::vector<double>& head : points) {
       for (std::size_t j = 0; j < c.grid; ++j) {
         std::vector<double> x = head;
-        x.push_back(p.min + (p.max - p.min) * static_cast<double>(j) /
-                                static_cast<double>(c.grid - 1));
+        x.push_back(p.min +
+                    (p.max - p.min) * static_cast<double>(j) / static_cast<double>(c.grid - 1));
         next.push_back(x);
       }
     }
@@ -102,9 +102,8 @@ bool evaluate_test(const CalibrationDef& c, TestKind test,
     }
     for (JointEvaluation& at : e) {
       if (at.replicates.size() < 2) {
-        throw std::runtime_error("joint calibration: only " +
-                                 std::to_string(at.replicates.size()) + " of " +
-                                 std::to_string(d.replicates) + " replicates of " + name +
+        throw std::runtime_error("joint calibration: only " + std::to_string(at.replicates.size()) +
+                                 " of " + std::to_string(d.replicates) + " replicates of " + name +
                                  " succeeded at a point; see " + path);
       }
       at.response = sample_stats(at.replicates);
@@ -181,9 +180,12 @@ std::vector<bool> targets_met(const CalibrationDef& c, const JointOutcome& out, 
 
 const char* to_string(JointStatus status) {
   switch (status) {
-    case JointStatus::converged: return "converged";
-    case JointStatus::not_verified: return "not verified";
-    case JointStatus::not_determined: return "not determined";
+    case JointStatus::converged:
+      return "converged";
+    case JointStatus::not_verified:
+      return "not verified";
+    case JointStatus::not_determined:
+      return "not determined";
   }
   return "?";
 }
@@ -241,8 +243,8 @@ std::string joint_calibration_plan(const CalibrationDef& c) {
   std::string text = "joint calibration of " + std::to_string(c.parameters.size()) +
                      " parameters against " + std::to_string(c.targets.size()) + " targets:\n";
   for (const CalibrationTarget& t : c.targets) {
-    text += "  " + t.name + ": " + t.response + " of the " + to_string(t.test) + " test = " +
-            significant_digits_text(t.target.mean, 4) + " (se " +
+    text += "  " + t.name + ": " + t.response + " of the " + to_string(t.test) +
+            " test = " + significant_digits_text(t.target.mean, 4) + " (se " +
             significant_digits_text(t.target.se, 3) + ")\n";
   }
   const std::size_t tests = tests_of(c).size();

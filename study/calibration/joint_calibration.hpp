@@ -50,13 +50,13 @@ enum class JointStatus { converged, not_verified, not_determined };
 const char* to_string(JointStatus status);  // "converged", "not verified", "not determined"
 
 struct JointStep {
-  JointSolution solution;            // of the fit after this step's evaluations
+  JointSolution solution;             // of the fit after this step's evaluations
   std::vector<std::string> surfaces;  // each fit in words (ResponseSurface::describe)
 };
 
 struct JointOutcome {
   JointStatus status = JointStatus::not_determined;
-  JointSolution solution;  // the final one
+  JointSolution solution;                 // the final one
   std::vector<ResponseSurface> surfaces;  // the final fits, one per target
   std::vector<JointStep> steps;
   std::vector<JointEvaluation> evaluations;

@@ -17,7 +17,9 @@ namespace repose::study {
 
 namespace {
 
-std::string num(double v, int digits = 4) { return significant_digits_text(v, digits); }
+std::string num(double v, int digits = 4) {
+  return significant_digits_text(v, digits);
+}
 
 // A sentence: a capital first letter and a full stop.
 std::string sentence_of(std::string text) {
@@ -60,7 +62,8 @@ std::string solution_set_csv(const CalibrationDef& c, const JointOutcome& o) {
 
 std::vector<JointTarget> joint_targets(const CalibrationDef& c) {
   std::vector<JointTarget> t;
-  for (const CalibrationTarget& target : c.targets) t.push_back({target.target.mean, target.target.se});
+  for (const CalibrationTarget& target : c.targets)
+    t.push_back({target.target.mean, target.target.se});
   return t;
 }
 
@@ -93,7 +96,8 @@ std::string zero_line(const Plane& p, const std::function<double(double, double)
         const double g0 = v[ci[e] * (n + 1) + cj[e]], g1 = v[ci[f] * (n + 1) + cj[f]];
         if ((g0 < 0) == (g1 < 0)) continue;
         const double w = g0 / (g0 - g1);
-        cross.emplace_back(a(ci[e]) + w * (a(ci[f]) - a(ci[e])), b(cj[e]) + w * (b(cj[f]) - b(cj[e])));
+        cross.emplace_back(a(ci[e]) + w * (a(ci[f]) - a(ci[e])),
+                           b(cj[e]) + w * (b(cj[f]) - b(cj[e])));
       }
       for (std::size_t k = 0; k + 1 < cross.size(); k += 2) {
         std::snprintf(pt, sizeof pt, "M%.1f %.1fL%.1f %.1f", p.X(cross[k].first),
@@ -136,12 +140,12 @@ void draw_axes(std::ostringstream& s, const CalibrationDef& c, const Plane& p) {
 void draw_targets(std::ostringstream& s, const CalibrationDef& c, const JointOutcome& o,
                   const Plane& p) {
   const std::vector<JointTarget> targets = joint_targets(c);
-  s << zero_line(p,
-                 [&](double a, double b) {
-                   return joint_chi2(o.surfaces, targets, {a, b}) -
-                          joint_chi2_limit(targets.size());
-                 },
-                 "stroke=\"#999\" stroke-width=\"3\" stroke-opacity=\"0.6\"");
+  s << zero_line(
+      p,
+      [&](double a, double b) {
+        return joint_chi2(o.surfaces, targets, {a, b}) - joint_chi2_limit(targets.size());
+      },
+      "stroke=\"#999\" stroke-width=\"3\" stroke-opacity=\"0.6\"");
   char t[320];
   for (std::size_t k = 0; k < c.targets.size() && k < 3; ++k) {
     const ResponseSurface& f = o.surfaces[k];
@@ -153,11 +157,25 @@ void draw_targets(std::ostringstream& s, const CalibrationDef& c, const JointOut
       };
     };
     std::snprintf(t, sizeof t, "stroke=\"%s\" stroke-width=\"2\"", kColors[k]);
-    s << zero_line(p, [&](double a, double b) { return f.value({a, b}) - T; }, t);
-    std::snprintf(t, sizeof t, "stroke=\"%s\" stroke-dasharray=\"5 4\"", kColors[k]);
+    s << zero_line(
+        p,
+        [&](double a, double b) {
+          return f.value({a, b}) - T;
+        },
+        t);
+    std::snprintf(t, sizeof t, "stroke=\"%s\" stroke-width=\"0.8\" stroke-opacity=\"0.7\"",
+                  kColors[k]);
     s << zero_line(p, band(1), t) << zero_line(p, band(-1), t);
+  }
+}
+
+// The legend, right of the plane.
+void draw_legend(std::ostringstream& s, const CalibrationDef& c, const Plane& p) {
+  char t[320];
+  for (std::size_t k = 0; k < c.targets.size() && k < 3; ++k) {
+    const double T = c.targets[k].target.mean;
     std::snprintf(t, sizeof t,
-                  "<text x=\"%.0f\" y=\"%.0f\" font-size=\"12\" fill=\"%s\">%s = %s (dashed: "
+                  "<text x=\"%.0f\" y=\"%.0f\" font-size=\"12\" fill=\"%s\">%s = %s (thin: its "
                   "95 %% band)</text>\n",
                   p.x0 + p.w + 14, p.y0 + 14 + 18.0 * static_cast<double>(k), kColors[k],
                   c.targets[k].response.c_str(), num(T).c_str());
@@ -165,8 +183,14 @@ void draw_targets(std::ostringstream& s, const CalibrationDef& c, const JointOut
   }
   std::snprintf(t, sizeof t,
                 "<text x=\"%.0f\" y=\"%.0f\" font-size=\"12\" fill=\"#777\">grey: consistent "
-                "with all targets at 95 %%</text>\n",
-                p.x0 + p.w + 14, p.y0 + 14 + 18.0 * static_cast<double>(c.targets.size()));
+                "with all targets at 95 %%</text>\n"
+                "<text x=\"%.0f\" y=\"%.0f\" font-size=\"12\">dots: the first grid; "
+                "squares: later steps;</text>\n"
+                "<text x=\"%.0f\" y=\"%.0f\" font-size=\"12\">cross: the solution, with "
+                "its 95 %% ellipse</text>\n",
+                p.x0 + p.w + 14, p.y0 + 14 + 18.0 * static_cast<double>(c.targets.size()),
+                p.x0 + p.w + 14, p.y0 + 32 + 18.0 * static_cast<double>(c.targets.size()),
+                p.x0 + p.w + 14, p.y0 + 50 + 18.0 * static_cast<double>(c.targets.size()));
   s << t;
 }
 
@@ -209,15 +233,14 @@ void draw_points(std::ostringstream& s, const JointOutcome& o, const Plane& p) {
   s << t;
 }
 
-
 // The answer in words: the point with its standard uncertainties and correlation, or the set.
 std::string answer_text(const CalibrationDef& c, const JointOutcome& o) {
   const JointSolution& j = o.solution;
   std::string text;
   if (o.status == JointStatus::converged || o.status == JointStatus::not_verified) {
     for (std::size_t i = 0; i < c.parameters.size(); ++i) {
-      text += (i ? "; " : "") + c.parameters[i].name + " = " + num(j.x[i]) + " +- " +
-              num(j.x_se[i], 2);
+      text +=
+          (i ? "; " : "") + c.parameters[i].name + " = " + num(j.x[i]) + " +- " + num(j.x_se[i], 2);
     }
     text += " (standard uncertainties";
     if (c.parameters.size() == 2) {
@@ -240,14 +263,16 @@ std::string answer_text(const CalibrationDef& c, const JointOutcome& o) {
       text += (i ? "," : "") + std::string(" ") + c.parameters[i].name + " " + num(j.set_lo[i], 3) +
               " to " + num(j.set_hi[i], 3);
     }
-    text += ". More replicates narrow the set; a target that responds differently to the "
-            "parameters (another test) separates them.";
+    text +=
+        ". More replicates narrow the set; a target that responds differently to the "
+        "parameters (another test) separates them.";
   }
   return text + " No calibrated.toml was written.\n";
 }
 
 std::string targets_table(const CalibrationDef& c) {
-  std::string t = "| target | test | response | value | sd | n | se |\n|---|---|---|---|---|---|---|\n";
+  std::string t =
+      "| target | test | response | value | sd | n | se |\n|---|---|---|---|---|---|---|\n";
   for (const CalibrationTarget& x : c.targets) {
     t += "| " + x.name + " | " + to_string(x.test) + " | `" + x.response + "` | " +
          num(x.target.mean) + " | " + num(x.target.sd, 3) + " | " + std::to_string(x.target.n) +
@@ -257,7 +282,8 @@ std::string targets_table(const CalibrationDef& c) {
 }
 
 std::string steps_table(const CalibrationDef& c, const JointOutcome& o) {
-  std::string t = "| step | solution of the fit | independence | kind | fits |\n|---|---|---|---|---|\n";
+  std::string t =
+      "| step | solution of the fit | independence | kind | fits |\n|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < o.steps.size(); ++k) {
     const JointSolution& j = o.steps[k].solution;
     std::string at = "-";
@@ -302,11 +328,19 @@ std::string joint_svg(const CalibrationDef& c, const JointOutcome& o) {
   s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"860\" height=\"460\" "
        "font-family=\"sans-serif\">\n<rect width=\"860\" height=\"460\" fill=\"white\"/>\n"
        "<text x=\"80\" y=\"28\" font-size=\"15\">Joint calibration "
-    << c.name << ": the fitted responses at their targets (" << to_string(o.status)
-    << ")</text>\n";
+    << c.name << ": the fitted responses at their targets (" << to_string(o.status) << ")</text>\n";
+  char clip[200];
+  std::snprintf(clip, sizeof clip,
+                "<clipPath id=\"plane\"><rect x=\"%.0f\" y=\"%.0f\" width=\"%.0f\" "
+                "height=\"%.0f\"/></clipPath>\n",
+                p.x0, p.y0, p.w, p.h);
+  s << clip;
   draw_axes(s, c, p);
+  s << "<g clip-path=\"url(#plane)\">\n";
   draw_targets(s, c, o, p);
   draw_points(s, o, p);
+  s << "</g>\n";
+  draw_legend(s, c, p);
   s << "</svg>\n";
   return s.str();
 }
@@ -318,14 +352,14 @@ void write_joint_report(const CalibrationDef& c, JointOutcome& o) {
   if (c.parameters.size() == 2) write_file_atomically(dir + "joint.svg", joint_svg(c, o));
   o.conclusion = answer_text(c, o);
   char cost[200];
-  std::snprintf(cost, sizeof cost, "Simulations: %zu (%zu replicates per point and test), %.0f s.\n",
-                o.simulations, c.replicates, o.wall_time_s);
+  std::snprintf(cost, sizeof cost,
+                "Simulations: %zu (%zu replicates per point and test), %.0f s.\n", o.simulations,
+                c.replicates, o.wall_time_s);
   std::string md = "# Joint calibration " + c.name + "\n\nBase configuration: `" + c.base_path +
                    "`.\n\n" + targets_table(c) + "\n";
   for (const CalibrationParameter& p : c.parameters)
     md += "- parameter " + p.name + " in [" + num(p.min) + ", " + num(p.max) + "]\n";
-  md += "\n## Answer (" + std::string(to_string(o.status)) + ")\n\n" + o.conclusion + "\n" +
-        cost +
+  md += "\n## Answer (" + std::string(to_string(o.status)) + ")\n\n" + o.conclusion + "\n" + cost +
         "\nMethod: a " + std::to_string(c.grid) +
         "-value grid per parameter, each target's response fitted as a quadratic by weighted "
         "least squares, the fitted responses solved for the targets, the solution evaluated and "
@@ -338,11 +372,11 @@ void write_joint_report(const CalibrationDef& c, JointOutcome& o) {
   write_file_atomically(dir + "calibration.md", md);
   o.calibrated_written = o.status == JointStatus::converged;
   if (o.calibrated_written) {
-    write_file_atomically(dir + "calibrated.toml",
-                          calibrated_toml(c, o.solution.x,
-                                          "# Calibrated by repose calibrate " + c.path +
-                                              " (joint: " + std::to_string(c.targets.size()) +
-                                              " targets)"));
+    write_file_atomically(
+        dir + "calibrated.toml",
+        calibrated_toml(c, o.solution.x,
+                        "# Calibrated by repose calibrate " + c.path +
+                            " (joint: " + std::to_string(c.targets.size()) + " targets)"));
   }
 }
 

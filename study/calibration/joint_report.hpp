@@ -10,7 +10,7 @@ namespace repose::study {
 void write_joint_report(const CalibrationDef& c, JointOutcome& outcome);
 
 // joint.svg of two parameters: each target's fitted response at its target value (solid) and
-// its 95 % band (dashed), the consistent set's outline (grey), the evaluated points (step 0
+// its 95 % band (thin), the consistent set's outline (grey), the evaluated points (step 0
 // circles, later steps squares numbered by step), and the solution with its 95 % ellipse.
 std::string joint_svg(const CalibrationDef& c, const JointOutcome& outcome);
 

@@ -8,6 +8,7 @@
 
 #include "study/aor/plausibility.hpp"
 #include "study/calibration/calibration.hpp"
+#include "study/calibration/joint_calibration.hpp"
 #include "study/cli/commands.hpp"
 #include "study/common/atomic_file.hpp"
 #include "study/common/number_text.hpp"
@@ -391,8 +392,44 @@ int run_automatic(const CalibrationDef& c, const CalibrationRunOptions& o) {
   return kExitOk;
 }
 
+int run_joint(const CalibrationDef& c, const CalibrationRunOptions& o) {
+  const JointOutcome j = run_joint_calibration(c, o);
+  if (j.interrupted) return calibration_interrupted();
+  std::printf("%s: %s after %zu steps, %zu simulations, %.1f s\n%s", c.name.c_str(),
+              to_string(j.status), j.steps.size(), j.simulations, j.wall_time_s,
+              j.conclusion.c_str());
+  std::printf("wrote %s/calibration.md, evaluations.csv, solution_set.csv%s%s\n", j.out_dir.c_str(),
+              c.parameters.size() == 2 ? ", joint.svg" : "",
+              j.calibrated_written ? ", calibrated.toml" : "");
+  if (!j.calibrated_written) {
+    std::fprintf(stderr, "error: no calibrated point (%s); no calibrated.toml was written\n",
+                 to_string(j.status));
+    return kExitRunFailed;
+  }
+  return kExitOk;
+}
+
 int run_calibrate(const CalibrateRequest& r) {
   const CalibrationDef c = load_calibration(r.path);
+  if (c.joint() && r.sweep) {
+    throw ConfigError(r.path + ": " + std::to_string(c.targets.size()) +
+                      " targets: a joint calibration runs its own design; --sweep is for one "
+                      "target");
+  }
+  if (c.joint()) {
+    if (r.dry_run) {
+      std::cout << joint_calibration_plan(c);
+      return kExitOk;
+    }
+    catch_interrupts();
+    CalibrationRunOptions o;
+    o.out_dir = r.out_dir;
+    o.jobs = r.jobs;
+    o.quiet = r.quiet;
+    o.interrupt = &g_interrupt;
+    if (!r.quiet) std::cerr << joint_calibration_plan(c);
+    return run_joint(c, o);
+  }
   if (r.dry_run) {
     std::cout << calibration_plan(c, r.sweep);
     return kExitOk;
@@ -416,7 +453,8 @@ std::vector<Command> add_study_commands(CLI::App& app) {
 Command add_calibrate_command(CLI::App& app) {
   CLI::App* calibrate = app.add_subcommand(
       "calibrate",
-      "Calibrate contact parameters against a measured AOR: automatic (one parameter) or --sweep");
+      "Calibrate contact parameters against measured responses: automatic (one parameter), "
+      "--sweep, or joint (several [[target]] blocks, as many as parameters)");
   auto r = std::make_shared<CalibrateRequest>();
   calibrate
       ->add_option("file", r->path,

@@ -73,8 +73,8 @@ std::size_t study_count(const toml::node& node, const std::string& path, const s
 void check_response(const StudyDesign& d, const toml::node* node) {
   const std::vector<std::string> columns = test_result_columns(d.test);
   if (std::find(columns.begin(), columns.end(), d.response) == columns.end()) {
-    throw ConfigError((node ? line_of(d.path, *node) : d.path) + ": study.response '" +
-                      d.response + "' is not a column of the " + to_string(d.test) +
+    throw ConfigError((node ? line_of(d.path, *node) : d.path) + ": study.response '" + d.response +
+                      "' is not a column of the " + to_string(d.test) +
                       " test's result.csv (for example " + default_response(d.test) + ")");
   }
 }

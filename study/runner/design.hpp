@@ -37,7 +37,7 @@ struct StudyDesign {
   std::string array_choice;  // with array = "auto": which array it chose and why, in a sentence
   std::size_t replicates = 1;
   unsigned long seed = 1;
-  TestKind test = TestKind::aor;  // [study] test: what every job runs
+  TestKind test = TestKind::aor;          // [study] test: what every job runs
   std::string response = "aor_mean_deg";  // a result column of the test (default its main one)
   Objective objective = Objective::smaller;
   std::vector<FactorDef> factors;

@@ -165,8 +165,9 @@ class Ranks final : public RemoteWorkers {
     outcome.cancelled = cancelled != 0;
     outcome.restarted = restarted != 0;
     if (!outcome.cancelled) {
-      outcome.row = parse_runs_row(
-          text.substr(eol + 1), "MPI: the result from rank " + std::to_string(st.MPI_SOURCE), test_);
+      outcome.row =
+          parse_runs_row(text.substr(eol + 1),
+                         "MPI: the result from rank " + std::to_string(st.MPI_SOURCE), test_);
     }
     queue.finish(index, outcome, st.MPI_SOURCE);
   }

@@ -32,8 +32,9 @@ struct RunsRow {
 };
 
 struct RunsTable {
-  std::vector<std::string> factors;         // factor names, in the design's order
-  std::vector<std::string> result_columns;  // recorded_result_columns(test) when written by this build
+  std::vector<std::string> factors;  // factor names, in the design's order
+  std::vector<std::string>
+      result_columns;  // recorded_result_columns(test) when written by this build
   std::vector<RunsRow> rows;
   std::vector<std::size_t> lines;  // the line each row starts on in the file read (else empty)
 
@@ -45,8 +46,7 @@ struct RunsTable {
 std::vector<std::string> recorded_result_columns(TestKind test = TestKind::aor);
 
 // The header line, without its line end.
-std::string runs_csv_header(const std::vector<std::string>& factors,
-                            TestKind test = TestKind::aor);
+std::string runs_csv_header(const std::vector<std::string>& factors, TestKind test = TestKind::aor);
 // One row as written, ending in "\n"; the row's results are in recorded_result_columns() order.
 std::string runs_csv_row(const RunsRow& row);
 // A whole table: header (the table's factors and result columns), then the rows in its order.

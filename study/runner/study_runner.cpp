@@ -12,12 +12,12 @@
 
 #include "study/aor/aor_output.hpp"
 #include "study/aor/aor_test.hpp"
-#include "study/shear/shear_test.hpp"
 #include "study/common/atomic_file.hpp"
 #include "study/common/progress_line.hpp"
 #include "study/runner/checkpointed_run.hpp"
 #include "study/runner/study_directory.hpp"
 #include "study/runner/study_jobs.hpp"
+#include "study/shear/shear_test.hpp"
 
 namespace repose::study {
 
@@ -242,7 +242,8 @@ JobOutcome run_job(const StudyDesign& d, std::size_t run, std::size_t replicate,
                    const std::function<bool()>& cancelled,
                    const std::function<void(const std::string&)>& on_phase,
                    const std::function<int()>& threads, const JobCheckpoints& checkpoints) {
-  if (d.test == TestKind::shear) return run_shear_job(d, run, replicate, cancelled, on_phase, threads);
+  if (d.test == TestKind::shear)
+    return run_shear_job(d, run, replicate, cancelled, on_phase, threads);
   const TestConfig config = d.run_config(run, replicate);
   AorOptions aor;
   aor.cancelled = cancelled;
@@ -431,8 +432,8 @@ std::string dry_run_table(const StudyDesign& d) {
   }
   if (d.test != TestKind::aor) {
     out << "no cost estimate for the " << to_string(d.test) << " test: time one run of it (repose "
-        << to_string(d.test) << " CONFIG.toml) and multiply by the " << d.array.runs() * d.replicates
-        << " jobs\n";
+        << to_string(d.test) << " CONFIG.toml) and multiply by the "
+        << d.array.runs() * d.replicates << " jobs\n";
     return out.str();
   }
   char line[160];

@@ -7,8 +7,10 @@ namespace repose::study {
 
 const char* to_string(TestKind test) {
   switch (test) {
-    case TestKind::aor: return "aor";
-    case TestKind::shear: return "shear";
+    case TestKind::aor:
+      return "aor";
+    case TestKind::shear:
+      return "shear";
   }
   return "?";
 }
@@ -20,7 +22,9 @@ std::optional<TestKind> test_named(const std::string& name) {
   return std::nullopt;
 }
 
-std::string test_names() { return "aor or shear"; }
+std::string test_names() {
+  return "aor or shear";
+}
 
 std::vector<std::string> test_result_columns(TestKind test) {
   return test == TestKind::shear ? shear_result_columns() : result_columns();
