@@ -52,6 +52,16 @@ target_compile_definitions(calibration_agreement_tests PRIVATE
 gtest_discover_tests(calibration_agreement_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS "scenario;slow" TIMEOUT 1200)
 
+# The joint calibration recovers known parameters on the quick configuration (about 100
+# simulations of two tests: 2 to 5 minutes on two cores): "slow" as well.
+add_executable(joint_calibration_tests test_joint_calibration.cpp)
+target_link_libraries(joint_calibration_tests PRIVATE repose_study GTest::gtest_main
+                      repose_warnings)
+target_compile_definitions(joint_calibration_tests PRIVATE
+                           REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(joint_calibration_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS "scenario;slow" TIMEOUT 1200)
+
 # The layers of the source: engine/ never includes study/, study's sub-folders depend one way
 # (tests/layering.cmake names each include that breaks it).
 add_test(NAME study.layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
