@@ -73,7 +73,8 @@ find_package(Threads REQUIRED)
 target_link_libraries(repose_study PUBLIC repose_engine GSL::gsl tomlplusplus::tomlplusplus
                       Threads::Threads PRIVATE repose_warnings)
 
-add_executable(repose cli/main.cpp cli/aor_command.cpp cli/study_commands.cpp cli/data_commands.cpp)
+add_executable(repose cli/main.cpp cli/aor_command.cpp cli/shear_command.cpp cli/study_commands.cpp
+               cli/data_commands.cpp)
 target_link_libraries(repose PRIVATE repose_study CLI11::CLI11 repose_warnings)
 
 # -DREPOSE_MPI=ON: mpirun -n N repose run DESIGN spreads a study's jobs over the ranks.

@@ -31,7 +31,8 @@ add_executable(study_tests
   test_target_set.cpp
   test_orthogonal_array.cpp
   test_packing.cpp
-  test_psd.cpp)
+  test_psd.cpp
+  test_shear.cpp)
 target_link_libraries(study_tests PRIVATE repose_study GTest::gtest_main repose_warnings)
 target_compile_definitions(study_tests PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(study_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS study)
@@ -40,6 +41,11 @@ add_executable(scenario_tests test_aor_cohesive.cpp test_aor_scenario.cpp test_c
 target_link_libraries(scenario_tests PRIVATE repose_study GTest::gtest_main repose_warnings)
 target_compile_definitions(scenario_tests PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT 300)
+
+# The virtual shear test end to end on a small box (a second or two a run, about 15 s in all).
+add_executable(shear_tests test_shear_scenario.cpp)
+target_link_libraries(shear_tests PRIVATE repose_study GTest::gtest_main repose_warnings)
+gtest_discover_tests(shear_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "scenario;shear" TIMEOUT 300)
 
 # The shipped quick calibration, automatic and sweep, agree (about 100 simulations: 2 to 8 minutes
 # on two cores): labelled "slow" as well (ctest -LE slow leaves it out).
@@ -75,6 +81,9 @@ add_test(NAME cli.analyze_table8
 add_test(NAME cli.labels_with_commas_quotes_and_failed
          COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_labels.cmake)
+add_test(NAME cli.shear_quick
+         COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_shear.cmake)
 add_test(NAME cli.measure_and_calibrate
          COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_measure_calibrate.cmake)
@@ -93,7 +102,7 @@ add_test(NAME cli.disk_errors
 add_test(NAME cli.flat_heap_and_failed_run
          COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_flat_and_failed.cmake)
-set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run cli.bad_design_exits_2
+set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run cli.shear_quick cli.bad_design_exits_2
                      cli.analyze_table8 cli.labels_with_commas_quotes_and_failed
                      cli.measure_and_calibrate cli.inputs_directories_and_plausibility
                      cli.kill_and_resume cli.aor_interrupt_and_resume

@@ -11,6 +11,7 @@
 #include "study/aor/plausibility.hpp"
 #include "study/aor/progress.hpp"
 #include "study/cli/commands.hpp"
+#include "study/cli/test_command.hpp"
 #include "study/common/atomic_file.hpp"
 #include "study/runner/aor_directory.hpp"
 #include "study/runner/checkpointed_run.hpp"
@@ -31,20 +32,6 @@ struct AorRequest {
   unsigned threads = 0;
   double checkpoint_every_s = kDefaultCheckpointEvery_s;
   bool quiet = false, defaults = false, force = false;
-};
-
-// The run's header (mass model, Bond numbers, PSD, time step) goes to stderr as soon as the world
-// is built (not with --quiet), and into DIR/log.txt.
-struct Tee : std::streambuf {
-  std::ostringstream copy;
-  bool echo = true;
-  int overflow(int c) override {
-    if (c != EOF) {
-      if (echo) std::cerr.put(static_cast<char>(c));
-      copy.put(static_cast<char>(c));
-    }
-    return c;
-  }
 };
 
 // The test's options: threads, progress, checkpoints to DIR/checkpoint, the interrupt.
@@ -137,18 +124,7 @@ int write_outputs(const AorRequest& request, const TestConfig& config, const Aor
 
 // The configuration of the command line: the file, --set, then --seed.
 TestConfig aor_config(const AorRequest& request) {
-  std::vector<Override> overrides;
-  for (const std::string& s : request.sets) overrides.push_back(parse_override(s));
-  TestConfig config = load_test_config(request.config_path, overrides);
-  if (request.seed) {
-    if (*request.seed < 0) {
-      throw ConfigError("--seed must be a non-negative integer, got " +
-                        std::to_string(*request.seed));
-    }
-    config.solver.seed = static_cast<unsigned long>(*request.seed);
-    config.origin["solver.seed"] = "--seed";
-  }
-  return config;
+  return command_line_config(request.config_path, request.sets, request.seed);
 }
 
 // Refuses DIR when it is a study's, or holds another configuration's results (unless --force);

@@ -29,6 +29,8 @@ struct Command {
 
 // repose aor (aor_command.cpp).
 Command add_aor_command(CLI::App& app);
+// repose shear (shear_command.cpp).
+Command add_shear_command(CLI::App& app);
 // repose run, merge and analyze (study_commands.cpp).
 std::vector<Command> add_study_commands(CLI::App& app);
 // repose calibrate (study_commands.cpp).

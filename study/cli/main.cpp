@@ -65,7 +65,7 @@ void describe_app(CLI::App& app) {
 
 // Every subcommand, in the order --help lists them.
 std::vector<Command> add_commands(CLI::App& app) {
-  std::vector<Command> commands = {add_aor_command(app)};
+  std::vector<Command> commands = {add_aor_command(app), add_shear_command(app)};
   for (Command& c : add_study_commands(app)) commands.push_back(std::move(c));
   commands.push_back(add_calibrate_command(app));
   for (Command& c : add_measure_commands(app)) commands.push_back(std::move(c));

@@ -5,13 +5,16 @@
 // so that a lid under too little stress moves down and one under too much moves up. The lid's
 // stress is its vertical wall force over W t, read after each step and applied to the next.
 //
-// The automatic gain (shear.servo_gain = 0): a lid step of v dt changes the force of its N
-// contacts by N k_w v dt, the stress by that over W t; the gain that corrects a fraction alpha of
-// the error in one step is G = alpha W t / (N k_w dt). With N = W / d_mean contacts across the lid:
-//   G = alpha d_mean t / (k_w dt),  alpha = 0.5
-// (k_w the normal stiffness of a mean disk on a wall). The powder behind the lid is far softer
-// than the lid's contacts, so the loop is overdamped: the error decays over a few hundred steps
-// and a lid that must follow a dilating sample at speed u lags by u / G in stress.
+// The automatic gain (shear.servo_gain = 0): a lid whose velocity changes by dv between two steps
+// changes the force of each of its N contacts by (k_w dt + c_w) dv: the spring by k_w dv dt over
+// the step, the normal dashpot (c_w = 2 beta_n sqrt(m k_w)) at once. The gain that corrects a
+// fraction alpha of a stress error in one step is then G = alpha W t / (N (k_w dt + c_w)); with
+// N = W / d_mean contacts across the lid:
+//   G = alpha d_mean t / (k_w dt + c_w),  alpha = 1
+// (k_w, c_w and m of a mean disk on a wall). Above about twice that the lid chatters, one step up
+// and one down. The powder behind the lid is far softer than the lid's contacts, so the loop is
+// overdamped: the error decays over many steps, and a lid that follows a dilating sample at speed
+// u lags by u / G in stress.
 #pragma once
 
 #include <algorithm>
@@ -31,13 +34,14 @@ struct LidServo {
   }
 };
 
-inline constexpr double kServoCorrectionPerStep = 0.5;  // alpha of the automatic gain
+inline constexpr double kServoCorrectionPerStep = 1.0;  // alpha of the automatic gain
 
-// G = alpha d_mean t / (k_w dt), see above.
+// G = alpha d_mean t / (k_w dt + c_w), see above.
 inline double automatic_servo_gain(double mean_diameter_m, double thickness_m,
-                                   double wall_stiffness_n_per_m, double time_step_s) {
+                                   double wall_stiffness_n_per_m, double wall_dashpot_n_s_per_m,
+                                   double time_step_s) {
   return kServoCorrectionPerStep * mean_diameter_m * thickness_m /
-         (wall_stiffness_n_per_m * time_step_s);
+         (wall_stiffness_n_per_m * time_step_s + wall_dashpot_n_s_per_m);
 }
 
 }  // namespace repose::study

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "engine/laws/linear_rolling_vdw.hpp"
+#include "engine/mass_model.hpp"
 #include "study/aor/psd.hpp"
 #include "study/shear/lid_servo.hpp"
 
@@ -36,13 +37,16 @@ ShearSettings provisional_settings(const TestConfig& config) {
 ShearSettings resolve_shear_settings(const TestConfig& config, double time_step_s) {
   ShearSettings s = provisional_settings(config);
   if (s.servo_gain_m_s_per_pa > 0) return s;
-  const double k_wall =
-      engine::spring_stiffness(config.material.contact, config.material.mass_model,
-                               config.material.thickness_m, 0.5 * s.mean_diameter_m,
-                               std::numeric_limits<double>::infinity())
-          .kn;
+  const MaterialConfig& m = config.material;
+  const double r = 0.5 * s.mean_diameter_m;
+  const double k_wall = engine::spring_stiffness(m.contact, m.mass_model, m.thickness_m, r,
+                                                 std::numeric_limits<double>::infinity())
+                            .kn;
+  const double mass =
+      engine::mass_properties(m.mass_model, r, m.density_kg_m3, m.thickness_m).mass_kg;
+  const double dashpot = 2 * m.contact.normal_damping_ratio * std::sqrt(mass * k_wall);
   s.servo_gain_m_s_per_pa =
-      automatic_servo_gain(s.mean_diameter_m, config.material.thickness_m, k_wall, time_step_s);
+      automatic_servo_gain(s.mean_diameter_m, m.thickness_m, k_wall, dashpot, time_step_s);
   return s;
 }
 
