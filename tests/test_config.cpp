@@ -124,9 +124,10 @@ TEST(TestConfig, DocumentedDefaultsListEveryKeyAndLoadBack) {
   for (const std::string& key : study::known_keys()) {
     const std::string name = key.substr(key.find('.') + 1);
     // The direct stiffness keys, the alternative to the modulus form, and the porosity fill's keys
-    // (written only when test.fill = "porosity") are listed commented out.
+    // (written only when test.fill = "porosity") and the shear test's (written only when one is
+    // set) are listed commented out.
     const bool alternative = name == "normal_stiffness" || name == "shear_stiffness" ||
-                             name == "fill" || name == "porosity";
+                             name == "fill" || name == "porosity" || key.rfind("shear.", 0) == 0;
     EXPECT_NE(text.find("\n" + std::string(alternative ? "# " : "") + name + " = "),
               std::string::npos)
         << key;
