@@ -18,7 +18,7 @@
 //      has converged and the answer is the solution of the fit that includes that evaluation.
 //      Otherwise the evaluation joins the fit and step 2 repeats, at most max_evaluations times.
 //   4. When the solution is not a point (the sensitivities are nearly parallel, several roots,
-//      none, or an interval wider than the box), the consistent set is the answer and no point is
+//      none, or a 95 % interval covering a parameter's whole range), the consistent set is the answer and no point is
 //      reported or written.
 //
 // Output directory (default results/<calibration name>): evaluations/step_NN_<test>/ (a study per

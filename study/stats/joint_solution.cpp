@@ -238,11 +238,12 @@ JointSolution solve_joint(const std::vector<ResponseSurface>& surfaces,
     return out;
   }
   for (std::size_t i = 0; i < lo.size(); ++i) {
-    if (!(2 * 1.96 * out.x_se[i] < hi[i] - lo[i])) {
+    if (out.x[i] - 1.96 * out.x_se[i] <= lo[i] && out.x[i] + 1.96 * out.x_se[i] >= hi[i]) {
       out.kind = JointKind::set;
-      out.reason =
-          "the point's 95 % interval is wider than the box in parameter " + std::to_string(i + 1) +
-          ": more replicates are needed before it means anything; the consistent set is the answer";
+      out.reason = "the point's 95 % interval covers the whole range of parameter " +
+                   std::to_string(i + 1) +
+                   ": the targets exclude none of its values; more replicates are needed; the "
+                   "consistent set is the answer";
       return out;
     }
   }

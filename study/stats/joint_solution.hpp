@@ -10,7 +10,8 @@
 //   - the roots: F(x) = f(x) - T = 0 by damped Newton from a grid of starts, kept when inside the
 //   box;
 //   - the answer is a point only when there is exactly one root, the sensitivities are not nearly
-//     parallel and the point's 95 % interval lies inside the box. The sensitivities are the rows of
+//     parallel and the point's 95 % interval x_i +- 1.96 u_i leaves out some of every
+//     parameter's range (an interval covering the whole range excludes nothing: no answer). The sensitivities are the rows of
 //     the Jacobian J_ki = df_k/dx_i, each scaled by 1/s_k and each column by the box width: their
 //     independence is the ratio of the smallest to the largest singular value of that matrix (for
 //     two targets, the sine of the angle between the scaled gradients); below kMinIndependence the
