@@ -9,6 +9,8 @@ add_library(repose_study
   stats/measurements.cpp
   stats/noisy_root.cpp
   stats/target_set.cpp
+  stats/response_surface.cpp
+  stats/joint_solution.cpp
   # aor/: the angle-of-repose test (configuration, size distributions, packing, the procedure,
   # the measurement, outputs, checkpoints, the blow-up guard)
   aor/test_config.cpp
@@ -20,6 +22,13 @@ add_library(repose_study
   aor/aor_output.cpp
   aor/aor_checkpoint.cpp
   aor/blowup_guard.cpp
+  # shear/: the virtual direct shear test (settings, box, servo, procedure, Mohr-Coulomb fit,
+  # outputs)
+  shear/shear_settings.cpp
+  shear/shear_box.cpp
+  shear/shear_test.cpp
+  shear/mohr_coulomb.cpp
+  shear/shear_output.cpp
   # doe/: orthogonal arrays and the assignment of factors to their columns
   doe/orthogonal_array.cpp
   doe/column_assignment.cpp
@@ -32,13 +41,16 @@ add_library(repose_study
   runner/study_jobs.cpp
   runner/checkpointed_run.cpp
   runner/study_analysis.cpp
+  runner/test_kind.cpp
   # analysis/: range analysis, ANOVA and their report
   analysis/analysis.cpp
   analysis/analysis_report.cpp
   # calibration/: calibration files, the calibration and its report
   calibration/calibration.cpp
   calibration/calibration_file.cpp
-  calibration/calibration_report.cpp)
+  calibration/calibration_report.cpp
+  calibration/joint_calibration.cpp
+  calibration/joint_report.cpp)
 target_include_directories(repose_study PUBLIC ${PROJECT_SOURCE_DIR})
 
 # The build fingerprint (study/build_fingerprint.hpp): checkpoints continue only in a build of the
@@ -66,7 +78,8 @@ find_package(Threads REQUIRED)
 target_link_libraries(repose_study PUBLIC repose_engine GSL::gsl tomlplusplus::tomlplusplus
                       Threads::Threads PRIVATE repose_warnings)
 
-add_executable(repose cli/main.cpp cli/aor_command.cpp cli/study_commands.cpp cli/data_commands.cpp)
+add_executable(repose cli/main.cpp cli/aor_command.cpp cli/shear_command.cpp cli/study_commands.cpp
+               cli/data_commands.cpp)
 target_link_libraries(repose PRIVATE repose_study CLI11::CLI11 repose_warnings)
 
 # -DREPOSE_MPI=ON: mpirun -n N repose run DESIGN spreads a study's jobs over the ranks.
