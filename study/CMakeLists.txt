@@ -20,6 +20,11 @@ add_library(repose_study
   aor/aor_output.cpp
   aor/aor_checkpoint.cpp
   aor/blowup_guard.cpp
+  # export/: the AOR test as a LAMMPS deck, and LAMMPS dumps read back
+  export/lammps_granular.cpp
+  export/lammps_data.cpp
+  export/lammps_deck.cpp
+  export/lammps_dump.cpp
   # doe/: orthogonal arrays and the assignment of factors to their columns
   doe/orthogonal_array.cpp
   doe/column_assignment.cpp
@@ -66,7 +71,8 @@ find_package(Threads REQUIRED)
 target_link_libraries(repose_study PUBLIC repose_engine GSL::gsl tomlplusplus::tomlplusplus
                       Threads::Threads PRIVATE repose_warnings)
 
-add_executable(repose cli/main.cpp cli/aor_command.cpp cli/study_commands.cpp cli/data_commands.cpp)
+add_executable(repose cli/main.cpp cli/aor_command.cpp cli/study_commands.cpp cli/data_commands.cpp
+               cli/export_command.cpp)
 target_link_libraries(repose PRIVATE repose_study CLI11::CLI11 repose_warnings)
 
 # -DREPOSE_MPI=ON: mpirun -n N repose run DESIGN spreads a study's jobs over the ranks.

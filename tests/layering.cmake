@@ -4,6 +4,7 @@
 #   stats       -> common
 #   aor         -> stats, common
 #   doe         -> common
+#   export      -> aor, stats, common
 #   runner      -> analysis, aor, doe, stats, common
 #   analysis    -> doe, stats, common
 #   calibration -> runner, aor, stats, doe, common
@@ -16,11 +17,12 @@ set(allowed_common "common")
 set(allowed_stats "stats;common")
 set(allowed_aor "aor;stats;common")
 set(allowed_doe "doe;common")
+set(allowed_export "export;aor;stats;common")
 set(allowed_runner "runner;analysis;aor;doe;stats;common")
 set(allowed_analysis "analysis;doe;stats;common")
 set(allowed_calibration "calibration;runner;aor;stats;doe;common")
-set(allowed_cli "cli;calibration;analysis;runner;aor;doe;stats;common")
-set(folders common stats aor doe runner analysis calibration cli)
+set(allowed_cli "cli;export;calibration;analysis;runner;aor;doe;stats;common")
+set(folders common stats aor doe export runner analysis calibration cli)
 
 # Known exceptions, "file -> include", each to be removed with the include it names (none today;
 # the test refuses an exception whose include is gone).

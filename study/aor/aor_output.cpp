@@ -36,9 +36,7 @@ std::string xml_text(const std::string& text) {
 
 }  // namespace
 
-std::vector<std::pair<std::string, std::string>> result_fields(const AorResult& r,
-                                                               const TestConfig& config) {
-  const HeapMeasurement& h = r.heap;
+std::vector<std::pair<std::string, std::string>> heap_fields(const HeapMeasurement& h) {
   return {{"aor_mean_deg", ten_digits(h.aor_mean_deg)},
           {"aor_left_deg", ten_digits(h.left.angle_deg)},
           {"aor_right_deg", ten_digits(h.right.angle_deg)},
@@ -49,31 +47,39 @@ std::vector<std::pair<std::string, std::string>> result_fields(const AorResult& 
           {"fit_residual_left_m", ten_digits(h.left.residual_m)},
           {"fit_residual_right_m", ten_digits(h.right.residual_m)},
           {"heap_height_m", ten_digits(h.heap_height_m)},
-          {"fixed_base_angle_deg", ten_digits(h.fixed_base_angle_deg)},
-          {"particles_generated", std::to_string(r.particles_generated)},
-          {"particles_retained", std::to_string(r.particles_retained)},
-          {"porosity_generated", ten_digits(r.porosity_generated)},
-          {"porosity_settled", ten_digits(r.porosity_settled)},
-          {"wall_mass_end_of_lift_kg", ten_digits(r.wall_mass_end_of_lift_kg)},
-          {"wall_mass_kg", ten_digits(r.wall_mass_kg)},
-          {"wall_particles", std::to_string(r.wall_particles)},
-          {"steps", std::to_string(r.steps)},
-          {"simulated_time_s", ten_digits(r.simulated_time_s)},
-          {"wall_time_s", ten_digits(r.wall_time_s)},
-          {"seed", std::to_string(r.seed)},
-          {"time_step_s", ten_digits(r.time_step_s)},
-          {"mass_model", engine::to_string(config.material.mass_model)},
-          {"psd_kind", to_string(config.psd.kind)},
-          {"psd_number_mean_m", ten_digits(r.sampled.number_mean_m)},
-          {"psd_d10_m", ten_digits(r.sampled.d10_m)},
-          {"psd_d50_m", ten_digits(r.sampled.d50_m)},
-          {"psd_d90_m", ten_digits(r.sampled.d90_m)},
-          {"settled", r.settled ? "1" : "0"},
-          {"lifted", r.lifted ? "1" : "0"},
-          {"at_rest", r.at_rest ? "1" : "0"},
-          {"settle_time_s", ten_digits(r.settle_time_s)},
-          {"lift_time_s", ten_digits(r.lift_time_s)},
-          {"rest_time_s", ten_digits(r.rest_time_s)}};
+          {"fixed_base_angle_deg", ten_digits(h.fixed_base_angle_deg)}};
+}
+
+std::vector<std::pair<std::string, std::string>> result_fields(const AorResult& r,
+                                                               const TestConfig& config) {
+  std::vector<std::pair<std::string, std::string>> fields = heap_fields(r.heap);
+  const std::vector<std::pair<std::string, std::string>> run = {
+      {"particles_generated", std::to_string(r.particles_generated)},
+      {"particles_retained", std::to_string(r.particles_retained)},
+      {"porosity_generated", ten_digits(r.porosity_generated)},
+      {"porosity_settled", ten_digits(r.porosity_settled)},
+      {"wall_mass_end_of_lift_kg", ten_digits(r.wall_mass_end_of_lift_kg)},
+      {"wall_mass_kg", ten_digits(r.wall_mass_kg)},
+      {"wall_particles", std::to_string(r.wall_particles)},
+      {"steps", std::to_string(r.steps)},
+      {"simulated_time_s", ten_digits(r.simulated_time_s)},
+      {"wall_time_s", ten_digits(r.wall_time_s)},
+      {"seed", std::to_string(r.seed)},
+      {"time_step_s", ten_digits(r.time_step_s)},
+      {"mass_model", engine::to_string(config.material.mass_model)},
+      {"psd_kind", to_string(config.psd.kind)},
+      {"psd_number_mean_m", ten_digits(r.sampled.number_mean_m)},
+      {"psd_d10_m", ten_digits(r.sampled.d10_m)},
+      {"psd_d50_m", ten_digits(r.sampled.d50_m)},
+      {"psd_d90_m", ten_digits(r.sampled.d90_m)},
+      {"settled", r.settled ? "1" : "0"},
+      {"lifted", r.lifted ? "1" : "0"},
+      {"at_rest", r.at_rest ? "1" : "0"},
+      {"settle_time_s", ten_digits(r.settle_time_s)},
+      {"lift_time_s", ten_digits(r.lift_time_s)},
+      {"rest_time_s", ten_digits(r.rest_time_s)}};
+  fields.insert(fields.end(), run.begin(), run.end());
+  return fields;
 }
 
 std::vector<std::string> result_columns() {

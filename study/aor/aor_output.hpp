@@ -10,6 +10,9 @@
 
 namespace repose::study {
 
+// The heap's columns of result.csv with their values (its first ones: the angles, fits, shape,
+// height), which a measurement of another code's heap also has (repose measure aor --dump).
+std::vector<std::pair<std::string, std::string>> heap_fields(const HeapMeasurement& heap);
 // The columns of result.csv with their values, in order (one list, so names and values agree).
 std::vector<std::pair<std::string, std::string>> result_fields(const AorResult& result,
                                                                const TestConfig& config);

@@ -117,36 +117,6 @@ double settled_porosity(const engine::World& world, const TestConfig& config, do
   return porosity_below(p.position, p.radius, -half_d, half_d, 0.0, surface);
 }
 
-engine::WorldDef world_definition(const TestConfig& config,
-                                  const std::vector<DepositedDisk>& deposit, double d_max,
-                                  double wall_height_m) {
-  engine::WorldDef def;
-  def.mass_model = config.material.mass_model;
-  def.thickness_m = config.material.thickness_m;
-  def.gravity = engine::Vec(0, -config.solver.gravity_m_s2);
-  def.contact = config.material.contact;
-  def.damping = config.material.damping;
-  def.time_step_s = config.solver.time_step_s;
-  def.time_step_safety = config.solver.time_step_safety;
-  def.min_steps_per_contact = config.solver.min_steps_per_contact;
-  def.deletion_height_m = -d_max;
-  const double half_l = 0.5 * config.test.plate_width_m;
-  const double half_d = 0.5 * config.test.cylinder_diameter_m;
-  const double h = wall_height_m;
-  def.walls = {
-      {"plate", engine::Vec(-half_l, 0), engine::Vec(half_l, 0), engine::Vec(0, 0)},
-      {"cylinder_left", engine::Vec(-half_d, 0), engine::Vec(-half_d, h), engine::Vec(0, 0)},
-      {"cylinder_right", engine::Vec(half_d, 0), engine::Vec(half_d, h), engine::Vec(0, 0)}};
-  for (const DepositedDisk& d : deposit) {
-    engine::ParticleDef p;
-    p.position = d.position;
-    p.radius_m = d.radius_m;
-    p.density_kg_m3 = config.material.density_kg_m3;
-    def.particles.push_back(p);
-  }
-  return def;
-}
-
 std::string engine_key(const std::string& field) {
   if (field == "time_step_s") return "solver.time_step";
   if (field == "time_step_safety") return "solver.time_step_safety";
@@ -317,6 +287,49 @@ void check_time_step(const TestConfig& config) {
   } catch (const engine::DefinitionError& e) {
     throw configuration_error(config, e);
   }
+}
+
+AorFill generate_fill(const TestConfig& config, unsigned long seed) {
+  AorFill f;
+  f.fill_height_m = config.test.fill_height();
+  f.trim_after_settle = config.test.fill == FillMethod::dense;
+  f.disks = f.trim_after_settle ? fill_cylinder(config, seed, kDepositOverfill * f.fill_height_m)
+                                : fill_at_porosity(config, seed, f.fill_height_m);
+  f.porosity_generated = generated_porosity(f.disks, config, f.fill_height_m);
+  for (const DepositedDisk& d : f.disks) f.d_max_m = std::max(f.d_max_m, 2 * d.radius_m);
+  // The walls reach over the deposit while it settles (the cylinder's height plays no other part:
+  // the lift ends when the walls' lower ends clear the heap).
+  f.wall_height_m = std::max(config.test.cylinder_height_m, kDepositOverfill * f.fill_height_m);
+  return f;
+}
+
+engine::WorldDef aor_world_definition(const TestConfig& config, const AorFill& fill) {
+  const double d_max = fill.d_max_m;
+  engine::WorldDef def;
+  def.mass_model = config.material.mass_model;
+  def.thickness_m = config.material.thickness_m;
+  def.gravity = engine::Vec(0, -config.solver.gravity_m_s2);
+  def.contact = config.material.contact;
+  def.damping = config.material.damping;
+  def.time_step_s = config.solver.time_step_s;
+  def.time_step_safety = config.solver.time_step_safety;
+  def.min_steps_per_contact = config.solver.min_steps_per_contact;
+  def.deletion_height_m = -d_max;
+  const double half_l = 0.5 * config.test.plate_width_m;
+  const double half_d = 0.5 * config.test.cylinder_diameter_m;
+  const double h = fill.wall_height_m;
+  def.walls = {
+      {"plate", engine::Vec(-half_l, 0), engine::Vec(half_l, 0), engine::Vec(0, 0)},
+      {"cylinder_left", engine::Vec(-half_d, 0), engine::Vec(-half_d, h), engine::Vec(0, 0)},
+      {"cylinder_right", engine::Vec(half_d, 0), engine::Vec(half_d, h), engine::Vec(0, 0)}};
+  for (const DepositedDisk& d : fill.disks) {
+    engine::ParticleDef p;
+    p.position = d.position;
+    p.radius_m = d.radius_m;
+    p.density_kg_m3 = config.material.density_kg_m3;
+    def.particles.push_back(p);
+  }
+  return def;
 }
 
 AorCostEstimate estimate_cost(const TestConfig& config) {
@@ -559,20 +572,16 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   if (options.progress) options.progress({AorPhase::fill, 0, 0, 0, 0});
 
   // Fill: the deposit, and the world of the plate, the cylinder and the deposit.
-  const double fill = config.test.fill_height();
-  const bool dense = config.test.fill == FillMethod::dense;
-  const std::vector<DepositedDisk> deposit =
-      dense ? fill_cylinder(config, result.seed, kDepositOverfill * fill)
-            : fill_at_porosity(config, result.seed, fill);
-  result.porosity_generated = generated_porosity(deposit, config, fill);
-  double d_max = 0;
-  for (const DepositedDisk& d : deposit) d_max = std::max(d_max, 2 * d.radius_m);
+  const AorFill filled = generate_fill(config, result.seed);
+  const double fill = filled.fill_height_m;
+  const bool dense = filled.trim_after_settle;
+  const std::vector<DepositedDisk>& deposit = filled.disks;
+  result.porosity_generated = filled.porosity_generated;
+  const double d_max = filled.d_max_m;
   result.target = target_summary(config.psd);
-  // The walls reach over the deposit while it settles (the cylinder's height plays no other part:
-  // the lift ends when the walls' lower ends clear the heap).
-  const double wall_height = std::max(config.test.cylinder_height_m, kDepositOverfill * fill);
+  const double wall_height = filled.wall_height_m;
   std::optional<engine::World> maybe_world;
-  const engine::WorldDef def = world_definition(config, deposit, d_max, wall_height);
+  const engine::WorldDef def = aor_world_definition(config, filled);
   try {
     maybe_world.emplace(def);
   } catch (const engine::DefinitionError& e) {

@@ -31,6 +31,7 @@
 #include "engine/world.hpp"
 #include "study/aor/aor_measure.hpp"
 #include "study/aor/blowup_guard.hpp"
+#include "study/aor/packing.hpp"
 #include "study/aor/psd.hpp"
 #include "study/aor/test_config.hpp"
 
@@ -130,6 +131,25 @@ struct AorCostEstimate {
   double wall_time_s;
 };
 AorCostEstimate estimate_cost(const TestConfig& config);
+
+// The fill phase of the test for a seed: the disks deposited into the cylinder (test.fill: the
+// dense deposit up to 1.1 times the fill height, or the porosity fill up to it), before they
+// settle, and the walls they settle between. run_aor_test starts from it; `repose export lammps`
+// writes it for LAMMPS.
+struct AorFill {
+  std::vector<DepositedDisk> disks;
+  double fill_height_m = 0;        // test.fill_height (or H)
+  double wall_height_m = 0;        // the cylinder walls' height: max(H, 1.1 fill height)
+  double d_max_m = 0;              // the largest diameter deposited
+  bool trim_after_settle = false;  // dense fill: disks reaching above the fill height are removed
+  double porosity_generated = 0;   // in the cylinder up to the fill height
+};
+AorFill generate_fill(const TestConfig& config, unsigned long seed);
+
+// The world of the test at the start of the settle: the plate, the cylinder's walls (at rest) and
+// the fill, with the configuration's contact law, mass model, damping and time step. Particles
+// falling below -d_max are deleted.
+engine::WorldDef aor_world_definition(const TestConfig& config, const AorFill& fill);
 
 // Refuses, before anything runs, a time step above the stability limit or one that resolves the
 // shortest contact (the smallest disks of the size distribution, against each other and a wall)

@@ -20,6 +20,22 @@ namespace repose::cli {
 
 using namespace repose::study;
 
+TestConfig command_line_config(const std::string& path, const std::vector<std::string>& sets,
+                               std::optional<std::int64_t> seed) {
+  std::vector<Override> overrides;
+  for (const std::string& s : sets) overrides.push_back(parse_override(s));
+  TestConfig config =
+      path.empty() ? default_test_config(overrides) : load_test_config(path, overrides);
+  if (seed) {
+    if (*seed < 0) {
+      throw ConfigError("--seed must be a non-negative integer, got " + std::to_string(*seed));
+    }
+    config.solver.seed = static_cast<unsigned long>(*seed);
+    config.origin["solver.seed"] = "--seed";
+  }
+  return config;
+}
+
 namespace {
 
 struct AorRequest {
@@ -137,18 +153,7 @@ int write_outputs(const AorRequest& request, const TestConfig& config, const Aor
 
 // The configuration of the command line: the file, --set, then --seed.
 TestConfig aor_config(const AorRequest& request) {
-  std::vector<Override> overrides;
-  for (const std::string& s : request.sets) overrides.push_back(parse_override(s));
-  TestConfig config = load_test_config(request.config_path, overrides);
-  if (request.seed) {
-    if (*request.seed < 0) {
-      throw ConfigError("--seed must be a non-negative integer, got " +
-                        std::to_string(*request.seed));
-    }
-    config.solver.seed = static_cast<unsigned long>(*request.seed);
-    config.origin["solver.seed"] = "--seed";
-  }
-  return config;
+  return command_line_config(request.config_path, request.sets, request.seed);
 }
 
 // Refuses DIR when it is a study's, or holds another configuration's results (unless --force);

@@ -4,9 +4,13 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "study/aor/test_config.hpp"
 
 namespace repose::cli {
 
@@ -29,6 +33,12 @@ struct Command {
 
 // repose aor (aor_command.cpp).
 Command add_aor_command(CLI::App& app);
+// The test configuration of a command line: the file (none: the defaults), each --set, then
+// --seed (refused when negative). Throws ConfigError.
+study::TestConfig command_line_config(const std::string& path, const std::vector<std::string>& sets,
+                                      std::optional<std::int64_t> seed);
+// repose export lammps (export_command.cpp).
+Command add_export_command(CLI::App& app);
 // repose run, merge and analyze (study_commands.cpp).
 std::vector<Command> add_study_commands(CLI::App& app);
 // repose calibrate (study_commands.cpp).

@@ -1,13 +1,17 @@
-// repose measure (statistics of measured data) and repose design (the orthogonal-array
-// catalogue).
+// repose measure (statistics of measured data, the angle of a LAMMPS heap) and repose design (the
+// orthogonal-array catalogue).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 
+#include "study/aor/aor_output.hpp"
 #include "study/cli/commands.hpp"
+#include "study/common/atomic_file.hpp"
 #include "study/doe/orthogonal_array.hpp"
+#include "study/export/lammps_dump.hpp"
 #include "study/stats/measurements.hpp"
 
 namespace repose::cli {
@@ -42,6 +46,66 @@ int run_measure_aor(const std::vector<double>& values, const std::string& file) 
       "n = %zu readings\nmean = %.4f deg\nsd = %.4f deg (n - 1)\nstandard error = %.4f deg\n95 %% "
       "interval of the mean = [%.4f, %.4f] deg (+- %.4f, t with %zu df)\n",
       s.n, s.mean, s.sd, s.se, s.mean - s.half_width, s.mean + s.half_width, s.half_width, s.n - 1);
+  return kExitOk;
+}
+
+struct DumpRequest {
+  std::string dump, config_path, out_dir;
+  std::vector<std::string> sets;
+};
+
+// DIR/result.csv (the heap's columns of repose aor's, and the dump's disk count and timestep),
+// profile.csv and pile.svg of a measured dump.
+void write_dump_outputs(const DumpRequest& request, const TestConfig& config,
+                        const DumpSnapshot& snapshot, const HeapMeasurement& heap) {
+  const std::string& dir = request.out_dir;
+  std::filesystem::create_directories(dir);
+  std::string header, row;
+  std::vector<std::pair<std::string, std::string>> fields = heap_fields(heap);
+  fields.emplace_back("dump_particles", std::to_string(snapshot.id.size()));
+  fields.emplace_back("dump_timestep", std::to_string(snapshot.timestep));
+  for (const auto& [name, value] : fields) {
+    header += (header.empty() ? "" : ",") + name;
+    row += (row.empty() ? "" : ",") + value;
+  }
+  write_file_atomically(dir + "/result.csv", header + "\n" + row + "\n");
+  write_file_atomically(dir + "/profile.csv", profile_csv(heap));
+  AorResult pile;
+  pile.heap = heap;
+  pile.position = snapshot.position;
+  pile.radius = snapshot.radius;
+  write_file_atomically(dir + "/pile.svg", pile_svg(pile, config));
+  std::printf("wrote %s/result.csv, profile.csv, pile.svg\n", dir.c_str());
+}
+
+// The angle of the heap in a LAMMPS dump, by Repose's contour method (aor_measure.hpp) with the
+// configuration's plate and measure.* settings. The dump has no contacts: every disk is measured
+// (without van der Waals nothing is carried by the walls).
+int run_measure_dump(const DumpRequest& request) {
+  const TestConfig config = command_line_config(request.config_path, request.sets, std::nullopt);
+  const DumpSnapshot snapshot = read_last_dump_snapshot(request.dump);
+  const HeapMeasurement heap =
+      measure_heap(snapshot.position, snapshot.radius,
+                   {config.test.plate_width_m, config.measure.column_width_m,
+                    config.measure.fit_low, config.measure.fit_high});
+  if (!heap.ok) {
+    std::cerr << "error: " << request.dump << ": the heap could not be measured: " << heap.problem
+              << "\n";
+    return kExitRunFailed;
+  }
+  std::printf(
+      "AOR %.2f deg (left %.2f, right %.2f; fit r2 %.3f / %.3f); heap height %.3f mm; "
+      "fixed-base atan(2h/L) %.2f deg\n%zu disks in %s (timestep %lld), %zu on the plate "
+      "measured\n",
+      heap.aor_mean_deg, heap.left.angle_deg, heap.right.angle_deg, heap.left.r2, heap.right.r2,
+      heap.heap_height_m * 1e3, heap.fixed_base_angle_deg, snapshot.id.size(), request.dump.c_str(),
+      static_cast<long long>(snapshot.timestep), heap.particles);
+  if (heap.shape == HeapShape::flat) {
+    std::printf(
+        "the heap is flat: its flanks hold too few contour points between the fit bounds, so "
+        "each is fitted to all its columns (heap = flat)\n");
+  }
+  if (!request.out_dir.empty()) write_dump_outputs(request, config, snapshot, heap);
   return kExitOk;
 }
 
@@ -115,13 +179,31 @@ int print_catalogue() {
 std::vector<Command> add_measure_commands(CLI::App& app) {
   CLI::App* measure = app.add_subcommand("measure", "Statistics of measured data");
   measure->require_subcommand(1);
-  CLI::App* aor =
-      measure->add_subcommand("aor", "Mean, sd and 95 % interval of repeated AOR readings (deg)");
+  CLI::App* aor = measure->add_subcommand(
+      "aor",
+      "Mean, sd and 95 % interval of repeated AOR readings (deg); or, with --dump, the angle of "
+      "a LAMMPS heap by Repose's contour method");
   auto readings = std::make_shared<std::vector<double>>();
   auto readings_file = std::make_shared<std::string>();
+  auto dump = std::make_shared<DumpRequest>();
   aor->add_option("readings", *readings, "readings in degrees, e.g. 36.1 35.3 35.3");
-  aor->add_option("--file", *readings_file,
-                  "a file of readings (spaces, commas or lines; # comments)");
+  CLI::Option* file_option = aor->add_option(
+      "--file", *readings_file, "a file of readings (spaces, commas or lines; # comments)");
+  CLI::Option* dump_option = aor->add_option(
+      "--dump", dump->dump,
+      "a LAMMPS text dump (its last snapshot; columns id x y radius in any order), e.g. the "
+      "final.dump of a deck of repose export lammps");
+  dump_option->excludes(file_option);
+  aor->add_option("--config", dump->config_path,
+                  "with --dump: the test configuration of the plate and measure.* keys (the "
+                  "export's config.toml; default: the defaults)")
+      ->needs(dump_option);
+  aor->add_option("--set", dump->sets, "with --dump: override a key (repeatable)")
+      ->needs(dump_option)
+      ->allow_extra_args(false);
+  aor->add_option("--out", dump->out_dir,
+                  "with --dump: write DIR/result.csv (the heap's columns), profile.csv, pile.svg")
+      ->needs(dump_option);
   CLI::App* shear = measure->add_subcommand(
       "shear", "Fit tau = mu sigma + c to direct shear data: internal friction and its angle");
   auto pairs = std::make_shared<std::vector<std::string>>();
@@ -133,6 +215,13 @@ std::vector<Command> add_measure_commands(CLI::App& app) {
                     "a file with two numbers per line: normal stress, shear stress");
   return {{aor,
            [=] {
+             if (!dump->dump.empty()) {
+               if (!readings->empty()) {
+                 std::cerr << "error: give readings or --dump FILE, not both\n";
+                 return kExitBadInput;
+               }
+               return run_measure_dump(*dump);
+             }
              return refusing_bad_data([&] { return run_measure_aor(*readings, *readings_file); });
            }},
           {shear, [=] {

@@ -69,6 +69,7 @@ std::vector<Command> add_commands(CLI::App& app) {
   for (Command& c : add_study_commands(app)) commands.push_back(std::move(c));
   commands.push_back(add_calibrate_command(app));
   for (Command& c : add_measure_commands(app)) commands.push_back(std::move(c));
+  commands.push_back(add_export_command(app));
   for (Command& c : add_design_commands(app)) commands.push_back(std::move(c));
   return commands;
 }

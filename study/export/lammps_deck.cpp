@@ -1,0 +1,284 @@
+#include "study/export/lammps_deck.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "engine/laws/linear_rolling_vdw.hpp"
+#include "engine/mass_model.hpp"
+#include "engine/time_step.hpp"
+#include "study/aor/aor_test.hpp"
+#include "study/export/lammps_data.hpp"
+#include "study/export/lammps_granular.hpp"
+
+namespace repose::study {
+
+namespace {
+
+// What LAMMPS's granular styles cannot run: ConfigError naming the key and the reason.
+void refuse_unmappable(const TestConfig& config) {
+  const engine::ContactModelDef& c = config.material.contact;
+  auto refuse = [&config](const std::string& key, double value, const std::string& why) {
+    std::ostringstream s;
+    s << config.where(key) << " = " << value << " cannot be exported to LAMMPS: " << why << "; set "
+      << key << " = 0 to export (the LAMMPS run then lacks it)";
+    throw ConfigError(s.str());
+  };
+  if (c.hamaker_j > 0) {
+    refuse("material.hamaker", c.hamaker_j,
+           "LAMMPS's granular pair style has no van der Waals (Hamaker) law (its JKR and DMT "
+           "cohesion models are contact adhesion, another model)");
+  }
+  if (config.material.damping.local > 0) {
+    refuse("material.local_damping", config.material.damping.local,
+           "LAMMPS has no Cundall local damping");
+  }
+  if (config.material.damping.global_rate_per_s > 0) {
+    refuse("material.global_damping", config.material.damping.global_rate_per_s,
+           "LAMMPS's fix viscous damps with one coefficient, not in proportion to each mass");
+  }
+  if (c.rolling_damping_ratio > 0) {
+    refuse("material.rolling_damping", c.rolling_damping_ratio,
+           "the SDS rolling model's damping acts on the rolling displacement, not on eq. 14's "
+           "rotation rate");
+  }
+  if (c.shear_damping_ratio > 0 && c.normal_damping_ratio <= 0) {
+    refuse("material.shear_damping", c.shear_damping_ratio,
+           "LAMMPS's shear dashpot is a multiple of the normal one, which material.normal_damping "
+           "= 0 switches off");
+  }
+}
+
+// The mean mass (kg) of the fill's disks under the mass model.
+double mean_mass_kg(const TestConfig& config, const AorFill& fill) {
+  double sum = 0;
+  for (const DepositedDisk& d : fill.disks) {
+    sum += engine::mass_properties(config.material.mass_model, d.radius_m,
+                                   config.material.density_kg_m3, config.material.thickness_m)
+               .mass_kg;
+  }
+  return sum / static_cast<double>(fill.disks.size());
+}
+
+// The LAMMPS model of particle-particle (wall = false) or particle-wall contacts: springs of the
+// mean disk (radius r_mean), damping at the mean pair (m_eff = m/2, or m against a wall).
+LammpsGranular contact_model(const TestConfig& config, double r_mean, double m_mean, bool wall) {
+  const engine::ContactModelDef& c = config.material.contact;
+  const double partner = wall ? std::numeric_limits<double>::infinity() : r_mean;
+  const engine::SpringStiffness k = engine::spring_stiffness(
+      c, config.material.mass_model, config.material.thickness_m, r_mean, partner);
+  LammpsGranular m;
+  m.kn_n_per_m = k.kn;
+  m.kt_n_per_m = k.ks;
+  m.eta_n0_per_s =
+      mass_velocity_damping_per_s(c.normal_damping_ratio, k.kn, wall ? m_mean : 0.5 * m_mean);
+  // Repose's shear dashpot 2 beta_s sqrt(m ks) = xgammat 2 beta_n sqrt(m kn).
+  m.xgammat = c.normal_damping_ratio > 0
+                  ? c.shear_damping_ratio / c.normal_damping_ratio * std::sqrt(k.ks / k.kn)
+                  : 0.0;
+  m.friction = wall ? c.wall_friction : c.friction;
+  m.k_roll_n_per_m = k.ks;
+  m.rolling_resistance = wall ? c.wall_rolling_resistance : c.rolling_resistance;
+  return m;
+}
+
+// What the LAMMPS run does differently from Repose's, in words.
+std::vector<std::string> approximations(const TestConfig& config, const LammpsGranular& pair,
+                                        const LammpsGranular& wall) {
+  std::vector<std::string> w;
+  const bool sizes = config.psd.max_m > config.psd.min_m;
+  const engine::ContactModelDef& c = config.material.contact;
+  if (c.stiffness_input == engine::StiffnessInput::modulus && sizes) {
+    std::ostringstream s;
+    s << "material.effective_modulus: Repose's kn = A E*/L depends on the pair's radii; LAMMPS's "
+         "hooke model has one kn, that of two equal disks of the mean radius ("
+      << pair.kn_n_per_m << " N/m; walls " << wall.kn_n_per_m
+      << " N/m); give material.normal_stiffness and material.shear_stiffness for an exact "
+         "mapping";
+    w.push_back(s.str());
+  }
+  if (c.normal_damping_ratio > 0 && sizes) {
+    w.push_back(
+        "material.normal_damping: Repose's dashpot is 2 beta sqrt(m_eff kn) per contact; "
+        "LAMMPS's mass_velocity damping uses one eta_n0 for all, set at the mean pair, so small "
+        "and large pairs are damped a little differently");
+  }
+  return w;
+}
+
+// Whole check intervals of steps_per_check steps covering limit_s, as PhaseRunner::run runs.
+long phase_steps(double limit_s, long steps_per_check, double dt_s) {
+  const double intervals = std::ceil(limit_s / (static_cast<double>(steps_per_check) * dt_s));
+  return std::max(1L, static_cast<long>(intervals)) * steps_per_check;
+}
+
+}  // namespace
+
+namespace {
+
+// A number as the deck writes it: ten significant digits.
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+// What the deck is built from: the fill, the models, the time step and the geometry.
+struct DeckPlan {
+  AorFill fill;
+  LammpsGranular pair, wall;
+  double dt_s = 0;
+  long steps_per_check = 1;
+  double wall_thickness_m = 0;  // of the thin blocks standing for Repose's wall segments
+  double r_mean_m = 0;
+  std::vector<std::string> warnings;
+};
+
+// The deck's opening: units, the disks, their mass model, the contact models.
+void write_model(std::ostream& in, const TestConfig& config, const DeckPlan& plan) {
+  const bool disk = config.material.mass_model == engine::MassModel::disk;
+  in << "units si\ndimension 2\natom_style sphere\nboundary f f p\ncomm_modify vel yes\n"
+     << "read_data " << kLammpsDataFile << "\n";
+  if (disk) {
+    in << "# disk mass model: m = rho t pi r^2, I = m r^2 / 2 (nve/sphere disc)\n"
+       << "set group all density/disc "
+       << config.material.density_kg_m3 * config.material.thickness_m << "\n";
+  } else {
+    in << "# sphere mass model: m = 4/3 pi r^3 rho (read_data's density), I = 2/5 m r^2\n";
+  }
+  in << "# hooke kn eta_n0 | linear_history kt (= ks) xgammat mu | sds k_roll (= ks) 0 mu_r\n"
+     << "variable pair_model string \"" << granular_arguments(plan.pair) << "\"\n"
+     << "variable wall_model string \"" << granular_arguments(plan.wall) << "\"\n"
+     << "pair_style granular\npair_coeff * * ${pair_model}\n";
+}
+
+// The plate and the cylinder's walls: thin blocks whose outside holds the disks; the cylinder's
+// move up by v_lift, V (t - lift_start) until lift_end.
+void write_walls(std::ostream& in, const TestConfig& config, const DeckPlan& plan) {
+  const double half_l = 0.5 * config.test.plate_width_m;
+  const double half_d = 0.5 * config.test.cylinder_diameter_m;
+  const double w = plan.wall_thickness_m, h = plan.fill.wall_height_m;
+  in << "variable V equal " << config.test.lift_speed_m_s << "  # test.lift_speed, m/s\n"
+     << "variable lift_start equal 1e30\nvariable lift_end equal 1e30\n"
+     << "variable lift equal \"v_V*((time-v_lift_start)*(time>v_lift_start)-(time-v_lift_end)*"
+        "(time>v_lift_end))\"\n"
+     << "# walls: finite blocks " << w << " m thick; the disks are outside them (side out)\n"
+     << "region plate block " << -half_l << " " << half_l << " " << -w
+     << " 0 INF INF side out units box\n"
+     << "region cylinder_left block " << -half_d - w << " " << -half_d << " 0 " << h
+     << " INF INF side out units box move NULL v_lift NULL\n"
+     << "region cylinder_right block " << half_d << " " << half_d + w << " 0 " << h
+     << " INF INF side out units box move NULL v_lift NULL\n";
+  for (const char* wall : {"plate", "cylinder_left", "cylinder_right"}) {
+    in << "fix " << wall << " all wall/gran/region granular ${wall_model} region " << wall << "\n";
+  }
+}
+
+// Integration, neighbours, and what the phases check: the fastest disk and the highest disk top.
+void write_integration(std::ostream& in, const TestConfig& config, const DeckPlan& plan) {
+  const bool disk = config.material.mass_model == engine::MassModel::disk;
+  const double rho = config.material.density_kg_m3;
+  double r_min = std::numeric_limits<double>::infinity();
+  for (const DepositedDisk& d : plan.fill.disks) r_min = std::min(r_min, d.radius_m);
+  in << "fix gravity all gravity " << config.solver.gravity_m_s2 << " vector 0 -1 0\n"
+     << "fix integrate all nve/sphere" << (disk ? " disc" : "") << "\nfix flat all enforce2d\n"
+     << "neighbor " << 0.2 * r_min << " bin  # Repose's skin: 0.2 r_min\n"
+     << "neigh_modify delay 0 every 1 check yes\ntimestep " << plan.dt_s
+     << "  # Repose's time step\n"
+     << "variable speed atom sqrt(vx*vx+vy*vy)\ncompute vmax all reduce max v_speed\n"
+     << "variable vmax equal c_vmax\n"
+     << "# a disk's top, its radius from its mass\nvariable top atom \"y+"
+     << (disk ? "sqrt(mass/(PI*" + number(rho * config.material.thickness_m) + "))"
+              : "(3*mass/(4*PI*" + number(rho) + "))^(1.0/3.0)")
+     << "\"\ncompute top all reduce max v_top\nvariable top_max equal c_top\n"
+     << "thermo_style custom step time atoms c_vmax c_top v_lift\n"
+     << "thermo_modify lost ignore norm no  # disks below -d_max leave the box: deleted\n"
+     << "thermo " << 10 * plan.steps_per_check << "\n";
+}
+
+// Settle, (trim), lift, rest and the final dump.
+void write_phases(std::ostream& in, const TestConfig& config, const DeckPlan& plan) {
+  const SolverConfig& s = config.solver;
+  const long n = plan.steps_per_check;
+  const double lift_limit = s.lift_time_limit_s > 0
+                                ? s.lift_time_limit_s
+                                : 2 * config.test.cylinder_height_m / config.test.lift_speed_m_s;
+  in << "# settle: until the fastest disk is slower than solver.rest_speed (checked every "
+        "solver.check_interval), at most solver.settle_time_limit\n"
+     << "fix at_rest all halt " << n << " v_vmax < " << s.rest_speed_m_s << " error continue\n"
+     << "run " << phase_steps(s.settle_time_limit_s, n, plan.dt_s) << "\nunfix at_rest\n"
+     << "print \"settle ended at t = $(time) s\"\n";
+  if (plan.fill.trim_after_settle) {
+    in << "# dense fill: the disks reaching above the fill height are removed\n"
+       << "variable above atom \"v_top > " << plan.fill.fill_height_m << "\"\n"
+       << "group above variable above\ndelete_atoms group above\ngroup above delete\n";
+  }
+  in << "# lift: until the walls' lower ends are a d_max above the highest disk top, at most "
+        "solver.lift_time_limit\n"
+     << "variable lift_start equal $(time)\n"
+     << "variable clearance equal \"v_top_max+" << plan.fill.d_max_m << "-v_lift\"\n"
+     << "fix cleared all halt " << n << " v_clearance < 0 error continue\n"
+     << "run " << phase_steps(lift_limit, n, plan.dt_s) << "\nunfix cleared\n"
+     << "variable lift_end equal $(time)\nprint \"lift ended at t = $(time) s\"\n"
+     << "# rest: the rest criterion again, at most solver.rest_time_limit\n"
+     << "fix at_rest all halt " << n << " v_vmax < " << s.rest_speed_m_s << " error continue\n"
+     << "run " << phase_steps(s.rest_time_limit_s, n, plan.dt_s) << "\nunfix at_rest\n"
+     << "print \"rest ended at t = $(time) s with $(atoms) disks\"\n"
+     << "write_dump all custom " << kLammpsDumpFile << " id x y radius modify format float %.17g\n";
+}
+
+DeckPlan plan_deck(const TestConfig& config) {
+  refuse_unmappable(config);
+  check_time_step(config);
+  DeckPlan plan;
+  plan.fill = generate_fill(config, config.solver.seed);
+  try {
+    plan.dt_s = engine::checked_time_step(aor_world_definition(config, plan.fill));
+  } catch (const engine::DefinitionError& e) {
+    throw ConfigError(config.where("solver.time_step") + ": " + e.what());
+  }
+  plan.steps_per_check =
+      std::max(1L, static_cast<long>(config.solver.check_interval_s / plan.dt_s));
+  double r_sum = 0, r_min = std::numeric_limits<double>::infinity();
+  for (const DepositedDisk& d : plan.fill.disks) {
+    r_sum += d.radius_m;
+    r_min = std::min(r_min, d.radius_m);
+  }
+  plan.r_mean_m = r_sum / static_cast<double>(plan.fill.disks.size());
+  plan.wall_thickness_m = 0.01 * r_min;
+  const double m_mean = mean_mass_kg(config, plan.fill);
+  plan.pair = contact_model(config, plan.r_mean_m, m_mean, false);
+  plan.wall = contact_model(config, plan.r_mean_m, m_mean, true);
+  plan.warnings = approximations(config, plan.pair, plan.wall);
+  return plan;
+}
+
+}  // namespace
+
+LammpsDeck lammps_aor_deck(const TestConfig& config) {
+  const DeckPlan plan = plan_deck(config);
+  LammpsDeck deck;
+  deck.particles = plan.fill.disks.size();
+  deck.time_step_s = plan.dt_s;
+  deck.warnings = plan.warnings;
+  const double half_l = 0.5 * config.test.plate_width_m, h = plan.fill.wall_height_m;
+  deck.data = lammps_data_file(
+      "Repose AOR test of " + config.source + ", seed " + std::to_string(config.solver.seed) +
+          ": the fill before the settle",
+      plan.fill.disks, config.material.density_kg_m3,
+      {-half_l - h, half_l + h, -plan.fill.d_max_m, 3 * h + config.test.plate_width_m});
+  std::ostringstream in;
+  in.precision(10);
+  in << "# LAMMPS deck of Repose's AOR test: " << config.source << ", seed " << config.solver.seed
+     << ", " << deck.particles << " disks (written by repose export lammps; docs/validation.md)\n";
+  for (const std::string& w : deck.warnings) in << "# approximate: " << w << "\n";
+  write_model(in, config, plan);
+  write_walls(in, config, plan);
+  write_integration(in, config, plan);
+  write_phases(in, config, plan);
+  deck.input = in.str();
+  return deck;
+}
+
+}  // namespace repose::study
