@@ -24,6 +24,7 @@ add_executable(study_tests
   test_csv.cpp
   test_design.cpp
   test_heap_places.cpp
+  test_lammps_export.cpp
   test_calibration_file.cpp
   test_column_assignment.cpp
   test_measurements.cpp
@@ -90,6 +91,14 @@ add_test(NAME cli.aor_interrupt_and_resume
 add_test(NAME cli.disk_errors
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_errors.sh $<TARGET_FILE:repose>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/disk_errors)
+add_test(NAME cli.lammps_export_and_measure
+         COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_lammps_export.cmake)
+# LAMMPS runs an exported deck (skipped, exit 77, where lmp is not installed).
+add_test(NAME cli.lammps_deck_runs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps_deck_runs.sh $<TARGET_FILE:repose>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.lammps_deck_runs PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME cli.flat_heap_and_failed_run
          COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_flat_and_failed.cmake)
@@ -97,7 +106,8 @@ set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run cli.bad_desig
                      cli.analyze_table8 cli.labels_with_commas_quotes_and_failed
                      cli.measure_and_calibrate cli.inputs_directories_and_plausibility
                      cli.kill_and_resume cli.aor_interrupt_and_resume
-                     cli.disk_errors cli.flat_heap_and_failed_run PROPERTIES LABELS cli)
+                     cli.disk_errors cli.flat_heap_and_failed_run cli.lammps_export_and_measure
+                     cli.lammps_deck_runs PROPERTIES LABELS cli)
 
 # The MPI build: mpirun -np 2 on the tiny study equals the local run (tests/cli_mpi.cmake).
 if(REPOSE_MPI)

@@ -6,33 +6,12 @@
 #include <random>
 
 #include "study/aor/aor_measure.hpp"
+#include "synthetic_heap.hpp"
 
 namespace repose::test {
 namespace {
 
 using engine::Vec;
-
-// Disks of diameter 20-40 um on a hexagonal lattice filling a symmetric triangle of base L and
-// base angle `angle_deg` centred on x = 0 (a disk is kept when its whole body is inside).
-void synthetic_heap(double angle_deg, double plate_m, std::vector<Vec>& x, std::vector<double>& r) {
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> radius(10e-6, 20e-6);
-  const double slope = std::tan(angle_deg * std::numbers::pi / 180);
-  const double pitch = 40e-6;
-  const double half = 0.5 * plate_m;
-  for (int row = 0;; ++row) {
-    const double y = 20e-6 + row * pitch * std::sqrt(3.0) / 2;
-    if (y > slope * half) break;
-    for (double xc = -half + (row % 2 ? pitch / 2 : 0); xc < half; xc += pitch) {
-      const double rad = radius(rng);
-      // Inside the triangle: the disk's top stays below the flank line (normal distance).
-      const double flank = slope * (half - std::abs(xc));
-      if ((flank - y) * std::cos(std::atan(slope)) < rad) continue;
-      x.emplace_back(xc, y);
-      r.push_back(rad);
-    }
-  }
-}
 
 TEST(HeapMeasurement, MeasuresSyntheticFlanksWithinHalfADegree) {
   for (double angle : {25.0, 35.0, 45.0}) {

@@ -1,6 +1,7 @@
 // What the LAMMPS comparisons (peer_lift, peer_box) share: the contact model both codes can run
 // identically, the Repose world of a set of deposited disks with it, and the LAMMPS data and input
-// files of the same disks (every parameter mapped; see bench/peers/README.md).
+// files of the same disks (every parameter mapped; see bench/peers/README.md). The data file and
+// the granular model's arguments are study/export's, which `repose export lammps` writes too.
 //
 // One normal stiffness kn for every contact (Repose's StiffnessInput::direct; kn = t E* = 1e7 N/m,
 // the value of A E*/L for two equal disks of unit thickness), ks = kn / 1.5, no van der Waals
@@ -18,6 +19,8 @@
 #include "engine/time_step.hpp"
 #include "engine/world.hpp"
 #include "study/aor/packing.hpp"
+#include "study/export/lammps_data.hpp"
+#include "study/export/lammps_granular.hpp"
 
 namespace repose::peers {
 
@@ -69,21 +72,19 @@ inline bool write_lammps_case(const std::string& dir, const std::string& name,
   mean_mass /= static_cast<double>(disks.size());
   {
     std::ofstream data(dir + "/" + name + ".data");
-    data << "Repose peer " << name << ": " << disks.size() << " disks\n\n"
-         << disks.size() << " atoms\n1 atom types\n\n"
-         << x_lo << " " << x_hi << " xlo xhi\n"
-         << y_lo << " " << y_hi << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
-    data.precision(17);
-    for (std::size_t i = 0; i < disks.size(); ++i) {
-      data << i + 1 << " 1 " << 2 * disks[i].radius_m << " " << kDensity << " "
-           << disks[i].position.x() << " " << disks[i].position.y() << " 0\n";
-    }
+    data << study::lammps_data_file(
+        "Repose peer " + name + ": " + std::to_string(disks.size()) + " disks", disks, kDensity,
+        {x_lo, x_hi, y_lo, y_hi});
     if (!data.flush()) return false;
   }
   // Damping: Repose's dashpot is 2 beta sqrt(m_eff kn) per contact; LAMMPS's mass_velocity
-  // damping is eta_n0 m_eff, one eta_n0 for all contacts: 2 beta sqrt(kn / m_eff) at the mean
-  // disk pair (m_eff = m / 2).
-  const double eta = 2 * kDampingRatio * std::sqrt(kNormal / (0.5 * mean_mass));
+  // damping is eta_n0 m_eff, one eta_n0 for all contacts, set at the mean pair (m_eff = m / 2).
+  study::LammpsGranular model;
+  model.kn_n_per_m = kNormal;
+  model.eta_n0_per_s = study::mass_velocity_damping_per_s(kDampingRatio, kNormal, 0.5 * mean_mass);
+  model.kt_n_per_m = model.k_roll_n_per_m = kShear;
+  model.friction = kFriction;
+  model.rolling_resistance = kRolling;
   std::ofstream in(dir + "/in." + name);
   in.precision(10);
   in << "# LAMMPS side of Repose's peer " << name << " (generated; see bench/peers/README.md)\n"
@@ -92,9 +93,7 @@ inline bool write_lammps_case(const std::string& dir, const std::string& name,
      << "set group all density/disc " << kDensity << "  # m = rho pi r^2 (t = 1 m), as Repose\n"
      << "# hooke kn eta_n0 | linear_history kt (= ks) xgammat (0: no shear dashpot) mu |\n"
      << "# sds k_roll (= ks: torque = Rbar k_roll Rbar theta = ks Rbar^2 theta) gamma 0 mu_r\n"
-     << "variable model string \"hooke " << kNormal << " " << eta << " tangential linear_history "
-     << kShear << " 0 " << kFriction << " rolling sds " << kShear << " 0 " << kRolling
-     << " damping mass_velocity\"\n"
+     << "variable model string \"" << study::granular_arguments(model) << "\"\n"
      << "pair_style granular\npair_coeff * * ${model}\n"
      << wall_fixes << "fix gravity all gravity 9.81 vector 0 -1 0\n"
      << "fix integrate all nve/sphere disc\nfix flat all enforce2d\n"

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# The LAMMPS cross-validation of the AOR test (docs/validation.md): for each rolling resistance
+# MU_R and seed 1..SEEDS, the same configuration (bench/peers/aor_validation.toml, or $CONFIG) runs
+# in Repose (repose aor) and in LAMMPS (repose export lammps -> lmp -> repose measure aor --dump),
+# one after the other on one core each; both heaps are measured by Repose's contour method. Prints
+# per MU_R each code's mean AOR and standard deviation over the seeds and the difference of the
+# means (LAMMPS - Repose) with its standard error, sqrt(sd_R^2 / n + sd_L^2 / n), and, as both
+# codes start from the same fill for a seed, the standard error of the mean paired difference.
+# Needs Debian's lammps package (apt-get install lammps) and build/study/repose.
+#
+#   bash bench/peers/lammps_aor.sh SEEDS [MU_R ...]     # default MU_R: 0.2 0.5
+#
+# Every run is kept in $OUT (default results/lammps_aor/): mu_<MU_R>/seed_<N>/{repose,lammps};
+# pairs.csv lists each pair's angles and wall times. A pair whose run failed stops the script.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+seeds=${1:?usage: lammps_aor.sh SEEDS [MU_R ...]}
+shift
+mu_values=("$@")
+[ ${#mu_values[@]} -gt 0 ] || mu_values=(0.2 0.5)
+config=${CONFIG:-bench/peers/aor_validation.toml}
+out=${OUT:-results/lammps_aor}
+repose=${REPOSE:-build/study/repose}
+command -v lmp > /dev/null || { echo "LAMMPS (lmp) not found: apt-get install lammps" >&2; exit 2; }
+[ -x "$repose" ] || { echo "$repose not found: build it first (cmake --build build)" >&2; exit 2; }
+mkdir -p "$out"
+pairs=$out/pairs.csv
+echo "mu_r,seed,repose_aor_deg,lammps_aor_deg,repose_wall_s,lammps_wall_s" > "$pairs"
+
+# The aor_mean_deg column of a result.csv.
+aor_of() { awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "aor_mean_deg") c = i }
+                    NR == 2 { print $c }' "$1"; }
+
+for mu in "${mu_values[@]}"; do
+  for seed in $(seq "$seeds"); do
+    dir=$out/mu_$mu/seed_$seed
+    sets=(--set "material.rolling_resistance=$mu" --set "material.wall_rolling_resistance=$mu")
+    start=$(date +%s.%N)
+    taskset -c 0 "$repose" aor "$config" "${sets[@]}" --seed "$seed" --out "$dir/repose" --quiet \
+      --threads 1 --force > /dev/null
+    mid=$(date +%s.%N)
+    "$repose" export lammps "$config" "${sets[@]}" --seed "$seed" --out "$dir/lammps" \
+      > /dev/null 2> "$dir/export_warnings.txt"
+    (cd "$dir/lammps" && taskset -c 0 lmp -in in.aor -log log.lammps > /dev/null)
+    "$repose" measure aor --dump "$dir/lammps/final.dump" --config "$dir/lammps/config.toml" \
+      --out "$dir/lammps" > /dev/null
+    end=$(date +%s.%N)
+    r=$(aor_of "$dir/repose/result.csv")
+    l=$(aor_of "$dir/lammps/result.csv")
+    echo "$mu,$seed,$r,$l,$(awk -v a="$start" -v b="$mid" -v c="$end" 'BEGIN { printf "%.1f,%.1f", b - a, c - b }')" >> "$pairs"
+    printf 'mu_r %s seed %s: Repose %.2f deg, LAMMPS %.2f deg\n' "$mu" "$seed" "$r" "$l"
+  done
+done
+
+echo
+echo "$config, seeds 1-$seeds ($pairs):"
+awk -F, 'NR > 1 { k = $1; n[k]++; r[k] += $3; rr[k] += $3 * $3; l[k] += $4; ll[k] += $4 * $4
+                  d = $4 - $3; dd[k] += d; d2[k] += d * d; if (!(k in seen)) { seen[k] = 1; order[++m] = k } }
+  function sd(sum, sq, n) { return n > 1 ? sqrt((sq - sum * sum / n) / (n - 1)) : 0 }
+  END {
+    printf "| mu_r | n | Repose mean | Repose SD | LAMMPS mean | LAMMPS SD | LAMMPS - Repose | SE | SE (paired) |\n"
+    printf "|---|---|---|---|---|---|---|---|---|\n"
+    for (i = 1; i <= m; ++i) {
+      k = order[i]; c = n[k]
+      sr = sd(r[k], rr[k], c); sl = sd(l[k], ll[k], c); spd = sd(dd[k], d2[k], c)
+      printf "| %s | %d | %.2f | %.2f | %.2f | %.2f | %+.2f | %.2f | %.2f |\n", k, c, r[k] / c, sr,
+             l[k] / c, sl, (l[k] - r[k]) / c, sqrt((sr * sr + sl * sl) / c), spd / sqrt(c)
+    }
+  }' "$pairs"

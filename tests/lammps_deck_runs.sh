@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# LAMMPS runs a deck of repose export lammps to a heap that repose measure aor --dump measures
+# (a smaller cylinder of bench/peers/aor_validation.toml: about 450 disks, 10-30 s). Exits 77
+# (skipped, ctest SKIP_RETURN_CODE) when lmp is not installed: CI has no LAMMPS.
+#
+#   tests/lammps_deck_runs.sh REPOSE SOURCE WORK
+set -euo pipefail
+repose=$1 source=$2 work=$3/lammps_deck_runs
+command -v lmp > /dev/null || { echo "lmp not found: skipped (apt-get install lammps)"; exit 77; }
+rm -rf "$work" && mkdir -p "$work"
+small=(--set test.cylinder_diameter=8e-3 --set test.cylinder_height=14e-3
+       --set test.plate_width=16e-3)
+"$repose" export lammps "$source/bench/peers/aor_validation.toml" "${small[@]}" --out "$work/deck"
+(cd "$work/deck" && lmp -in in.aor -log log.lammps > /dev/null)
+grep -q "lift ended" "$work/deck/log.lammps"
+out=$("$repose" measure aor --dump "$work/deck/final.dump" --config "$work/deck/config.toml")
+echo "$out"
+# Frictional disks with rolling resistance 0.5 stand in a heap, not a layer: a normal heap of at
+# least 15 degrees (the 8 seeds of docs/validation.md range from 21 to 38 degrees).
+angle=$(echo "$out" | sed -nE 's/^AOR ([0-9.]+) deg.*/\1/p')
+if [ -z "$angle" ] || echo "$out" | grep -q "heap is flat"; then
+  echo "no normal heap measured"
+  exit 1
+fi
+if ! awk -v a="$angle" 'BEGIN { exit !(a >= 15 && a <= 50) }'; then
+  echo "angle $angle deg out of 15-50"
+  exit 1
+fi

@@ -1,0 +1,218 @@
+// repose export lammps and reading LAMMPS dumps back: the deck's disks are the fill Repose
+// generates for the seed, what LAMMPS cannot run is refused naming its key, the contact law's
+// coefficients map to Repose's, and a heap written as a dump measures exactly as Repose measures
+// it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <numeric>
+#include <sstream>
+
+#include "scaled_aor_config.hpp"
+#include "study/aor/aor_measure.hpp"
+#include "study/aor/aor_test.hpp"
+#include "study/export/lammps_deck.hpp"
+#include "study/export/lammps_dump.hpp"
+#include "study/export/lammps_granular.hpp"
+#include "synthetic_heap.hpp"
+
+namespace repose::test {
+namespace {
+
+using engine::Vec;
+
+struct DataAtom {
+  double diameter, density, x, y;
+};
+
+// The atoms of a data file written by lammps_data_file, and its atom count line.
+std::vector<DataAtom> data_atoms(const std::string& data, std::size_t& count) {
+  std::istringstream in(data);
+  std::string line;
+  std::vector<DataAtom> atoms;
+  bool in_atoms = false;
+  while (std::getline(in, line)) {
+    if (line.find(" atoms") != std::string::npos && !in_atoms) {
+      count = std::stoul(line);
+    } else if (line.rfind("Atoms", 0) == 0) {
+      in_atoms = true;
+    } else if (in_atoms && !line.empty()) {
+      std::istringstream s(line);
+      long id = 0, type = 0;
+      DataAtom a{};
+      double z = 0;
+      s >> id >> type >> a.diameter >> a.density >> a.x >> a.y >> z;
+      EXPECT_EQ(static_cast<std::size_t>(id), atoms.size() + 1);
+      atoms.push_back(a);
+    }
+  }
+  return atoms;
+}
+
+TEST(LammpsExport, DataFileHoldsTheFillOfTheSeed) {
+  for (unsigned long seed : {1ul, 2ul}) {
+    study::TestConfig c = scaled({{"material.hamaker", "0"}});
+    c.solver.seed = seed;
+    const study::LammpsDeck deck = study::lammps_aor_deck(c);
+    const study::AorFill fill = study::generate_fill(c, seed);
+    std::size_t count = 0;
+    const std::vector<DataAtom> atoms = data_atoms(deck.data, count);
+    ASSERT_EQ(count, fill.disks.size());
+    ASSERT_EQ(atoms.size(), fill.disks.size());
+    EXPECT_EQ(deck.particles, fill.disks.size());
+    for (std::size_t i = 0; i < atoms.size(); ++i) {
+      // 17 significant digits: the same doubles.
+      EXPECT_EQ(atoms[i].diameter, 2 * fill.disks[i].radius_m) << "disk " << i;
+      EXPECT_EQ(atoms[i].x, fill.disks[i].position.x()) << "disk " << i;
+      EXPECT_EQ(atoms[i].y, fill.disks[i].position.y()) << "disk " << i;
+      EXPECT_EQ(atoms[i].density, c.material.density_kg_m3);
+    }
+  }
+}
+
+TEST(LammpsExport, DeckHasFiniteLiftingWallsAndThePhases) {
+  const study::LammpsDeck deck = study::lammps_aor_deck(scaled({{"material.hamaker", "0"}}));
+  auto occurrences = [&deck](const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = deck.input.find(what); at != std::string::npos;
+         at = deck.input.find(what, at + 1))
+      ++n;
+    return n;
+  };
+  EXPECT_EQ(occurrences("wall/gran/region granular ${wall_model}"), 3u);
+  EXPECT_EQ(occurrences("side out units box move NULL v_lift NULL"), 2u);  // the cylinder's walls
+  EXPECT_EQ(occurrences(" halt "), 3u);                                    // settle, lift, rest
+  EXPECT_EQ(occurrences("delete_atoms group above"), 1u);                  // the dense fill's trim
+  EXPECT_EQ(occurrences("write_dump all custom final.dump id x y radius"), 1u);
+  // The time step is Repose's.
+  std::ostringstream dt;
+  dt.precision(10);
+  dt << "timestep " << deck.time_step_s;
+  EXPECT_EQ(occurrences(dt.str()), 1u);
+}
+
+TEST(LammpsExport, RefusesVanDerWaalsNamingTheKey) {
+  const study::TestConfig c = scaled({{"material.hamaker", "6.5e-20"}});
+  try {
+    study::lammps_aor_deck(c);
+    FAIL() << "a configuration with van der Waals was exported";
+  } catch (const study::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("test: material.hamaker = 6.5e-20"), std::string::npos) << m;
+    EXPECT_NE(m.find("no van der Waals"), std::string::npos) << m;
+  }
+  for (const char* key :
+       {"material.local_damping", "material.global_damping", "material.rolling_damping"}) {
+    try {
+      study::lammps_aor_deck(scaled({{"material.hamaker", "0"}, {key, "0.3"}}));
+      ADD_FAILURE() << key << " > 0 was exported";
+    } catch (const study::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The dashpots LAMMPS computes from the exported coefficients are Repose's at the mean pair of the
+// fill (m_eff = m / 2 of the mean disk mass): normal eta_n0 m_eff = 2 beta_n sqrt(m_eff kn), shear
+// xgammat eta_n0 m_eff = 2 beta_s sqrt(m_eff ks); the springs are the direct stiffnesses.
+TEST(LammpsExport, DashpotsMatchReposeAtTheMeanPair) {
+  const study::TestConfig c = study::load_test_config(
+      REPOSE_SOURCE_DIR "/bench/peers/aor_validation.toml", {{"material.shear_damping", "0.1"}});
+  const study::LammpsDeck deck = study::lammps_aor_deck(c);
+  const std::string tag = "variable pair_model string \"hooke ";
+  const auto at = deck.input.find(tag);
+  ASSERT_NE(at, std::string::npos) << deck.input;
+  std::istringstream s(deck.input.substr(at + tag.size()));
+  double kn = 0, eta = 0, kt = 0, xgammat = 0;
+  std::string tangential, linear_history;
+  s >> kn >> eta >> tangential >> linear_history >> kt >> xgammat;
+  EXPECT_EQ(kn, 1e5);
+  EXPECT_NEAR(kt, 1e5 / 1.5, 1e-4);
+  double mass = 0;
+  const study::AorFill fill = study::generate_fill(c, c.solver.seed);
+  for (const auto& d : fill.disks) mass += 1000.0 * std::numbers::pi * d.radius_m * d.radius_m;
+  const double m_eff = 0.5 * mass / static_cast<double>(fill.disks.size());
+  const double normal = 2 * 0.2 * std::sqrt(m_eff * 1e5), shear = 2 * 0.1 * std::sqrt(m_eff * kt);
+  EXPECT_NEAR(eta * m_eff, normal, 1e-9 * normal);  // ten significant digits in the deck
+  EXPECT_NEAR(xgammat * eta * m_eff, shear, 1e-9 * shear);
+  EXPECT_EQ(deck.warnings.size(), 1u) << "direct stiffnesses: only the damping is approximate";
+}
+
+// A dump of `x`, `r` with the columns in another order and the atoms shuffled, after an earlier
+// snapshot that must be skipped.
+std::string write_dump(const std::vector<Vec>& x, const std::vector<double>& r) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "repose_test_lammps.dump").string();
+  std::ofstream out(path);
+  out.precision(17);
+  out << "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS ff ff pp\n-1 1\n-1 1\n"
+         "-0.5 0.5\nITEM: ATOMS id x y radius\n1 0 0 1\n";
+  out << "ITEM: TIMESTEP\n1234\nITEM: NUMBER OF ATOMS\n"
+      << x.size() << "\nITEM: BOX BOUNDS ff ff pp\n-1 1\n-1 1\n-0.5 0.5\n"
+      << "ITEM: ATOMS radius vx y id x\n";
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const std::size_t i = (k * 7919) % x.size();  // a permutation (7919 is prime)
+    out << r[i] << " 0 " << x[i].y() << " " << i + 1 << " " << x[i].x() << "\n";
+  }
+  return path;
+}
+
+TEST(LammpsDump, AHeapReadBackMeasuresAsRepose) {
+  std::vector<Vec> x;
+  std::vector<double> r;
+  const double plate = 4e-3;
+  synthetic_heap(32.0, plate, x, r);
+  ASSERT_NE(x.size() % 7919, 0u);
+  const std::string path = write_dump(x, r);
+  const study::DumpSnapshot s = study::read_last_dump_snapshot(path);
+  EXPECT_EQ(s.timestep, 1234);
+  ASSERT_EQ(s.id.size(), x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    EXPECT_EQ(s.id[i], static_cast<std::int64_t>(i + 1));
+    EXPECT_EQ(s.position[i].x(), x[i].x());
+    EXPECT_EQ(s.position[i].y(), x[i].y());
+    EXPECT_EQ(s.radius[i], r[i]);
+  }
+  const study::MeasureSettings settings{plate, 0, 0.15, 0.85};
+  const study::HeapMeasurement direct = study::measure_heap(x, r, settings);
+  const study::HeapMeasurement read = study::measure_heap(s.position, s.radius, settings);
+  ASSERT_TRUE(read.ok) << read.problem;
+  EXPECT_EQ(read.aor_mean_deg, direct.aor_mean_deg);  // the same method on the same disks
+  EXPECT_EQ(read.left.angle_deg, direct.left.angle_deg);
+  EXPECT_NEAR(read.aor_mean_deg, 32.0, 0.5);  // the heap's angle
+  std::filesystem::remove(path);
+}
+
+TEST(LammpsDump, RefusesADumpWithoutRadiusNamingTheLine) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "repose_test_bad.dump").string();
+  {
+    std::ofstream out(path);
+    out << "ITEM: TIMESTEP\n5\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id x y\n1 0 0\n";
+  }
+  try {
+    study::read_last_dump_snapshot(path);
+    ADD_FAILURE() << "a dump without radius was read";
+  } catch (const study::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":5: the ATOMS columns lack 'radius'"),
+              std::string::npos)
+        << e.what();
+  }
+  {
+    std::ofstream out(path);
+    out << "not a dump\n";
+  }
+  EXPECT_THROW(study::read_last_dump_snapshot(path), study::ConfigError);
+  {
+    std::ofstream out(path);
+    out << "ITEM: TIMESTEP\n5\nITEM: NUMBER OF ATOMS\n3\nITEM: ATOMS id x y radius\n1 0 0 1\n";
+  }
+  EXPECT_THROW(study::read_last_dump_snapshot(path), study::ConfigError);  // 1 of 3 atoms
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace repose::test
