@@ -15,7 +15,7 @@ function(expect_help)
   endforeach()
 endfunction()
 
-expect_help(NAMES "aor" "run" "merge" "analyze" "calibrate" "measure" "design")
+expect_help(NAMES "aor" "run" "merge" "analyze" "calibrate" "measure" "design" "export")
 # The exit code of an interrupted, resumable run and the signals that give it.
 expect_help(NAMES "130 interrupted by Ctrl-C, SIGTERM or SIGUSR1" "resumable")
 expect_help(ARGS aor NAMES "config" "--set" "--seed" "--out" "--force" "--vtk-every" "--threads" "--quiet"
@@ -25,4 +25,7 @@ expect_help(ARGS merge NAMES "design" "shards" "--out")
 expect_help(ARGS analyze NAMES "design" "--responses" "--pool" "--pool-below-one" "--missing")
 expect_help(ARGS calibrate NAMES "file" "--sweep" "--jobs" "--dry-run")
 expect_help(ARGS measure NAMES "aor" "shear")
+expect_help(ARGS measure aor NAMES "readings" "--file" "--dump" "--config" "--set" "--out")
+expect_help(ARGS export NAMES "lammps")
+expect_help(ARGS export lammps NAMES "config" "--set" "--seed" "--out" "material.hamaker")
 expect_help(ARGS design NAMES "list" "show")

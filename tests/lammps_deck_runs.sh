@@ -16,7 +16,7 @@ grep -q "lift ended" "$work/deck/log.lammps"
 out=$("$repose" measure aor --dump "$work/deck/final.dump" --config "$work/deck/config.toml")
 echo "$out"
 # Frictional disks with rolling resistance 0.5 stand in a heap, not a layer: a normal heap of at
-# least 15 degrees (the 8 seeds of docs/validation.md range from 21 to 38 degrees).
+# least 15 degrees (the 32 LAMMPS runs of docs/validation.md range from 21 to 42 degrees).
 angle=$(echo "$out" | sed -nE 's/^AOR ([0-9.]+) deg.*/\1/p')
 if [ -z "$angle" ] || echo "$out" | grep -q "heap is flat"; then
   echo "no normal heap measured"

@@ -3,6 +3,7 @@
 // coefficients map to Repose's, and a heap written as a dump measures exactly as Repose measures
 // it.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -144,8 +145,9 @@ TEST(LammpsExport, DashpotsMatchReposeAtTheMeanPair) {
 // A dump of `x`, `r` with the columns in another order and the atoms shuffled, after an earlier
 // snapshot that must be skipped.
 std::string write_dump(const std::vector<Vec>& x, const std::vector<double>& r) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "repose_test_lammps.dump").string();
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("repose_test_lammps_" + std::to_string(::getpid()) + ".dump"))
+                               .string();
   std::ofstream out(path);
   out.precision(17);
   out << "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS ff ff pp\n-1 1\n-1 1\n"
@@ -187,8 +189,9 @@ TEST(LammpsDump, AHeapReadBackMeasuresAsRepose) {
 }
 
 TEST(LammpsDump, RefusesADumpWithoutRadiusNamingTheLine) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "repose_test_bad.dump").string();
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("repose_test_bad_" + std::to_string(::getpid()) + ".dump"))
+                               .string();
   {
     std::ofstream out(path);
     out << "ITEM: TIMESTEP\n5\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id x y\n1 0 0\n";

@@ -11,7 +11,9 @@
 #   bash bench/peers/lammps_aor.sh SEEDS [MU_R ...]     # default MU_R: 0.2 0.5
 #
 # Every run is kept in $OUT (default results/lammps_aor/): mu_<MU_R>/seed_<N>/{repose,lammps};
-# pairs.csv lists each pair's angles and wall times. A pair whose run failed stops the script.
+# pairs.csv lists each pair's angles and wall times (Repose's run; LAMMPS's export, run and
+# measurement). A pair whose run failed stops the script; a pair that ran before (its
+# mu_<MU_R>/seed_<N>/pair.csv exists) is kept, so that more seeds add to the earlier ones.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seeds=${1:?usage: lammps_aor.sh SEEDS [MU_R ...]}
@@ -34,7 +36,13 @@ aor_of() { awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "aor_mean_deg"
 for mu in "${mu_values[@]}"; do
   for seed in $(seq "$seeds"); do
     dir=$out/mu_$mu/seed_$seed
+    if [ -f "$dir/pair.csv" ]; then  # this pair ran before (the runs are deterministic): kept
+      cat "$dir/pair.csv" >> "$pairs"
+      echo "mu_r $mu seed $seed: kept from $dir/pair.csv"
+      continue
+    fi
     sets=(--set "material.rolling_resistance=$mu" --set "material.wall_rolling_resistance=$mu")
+    mkdir -p "$dir"
     start=$(date +%s.%N)
     taskset -c 0 "$repose" aor "$config" "${sets[@]}" --seed "$seed" --out "$dir/repose" --quiet \
       --threads 1 --force > /dev/null
@@ -47,7 +55,9 @@ for mu in "${mu_values[@]}"; do
     end=$(date +%s.%N)
     r=$(aor_of "$dir/repose/result.csv")
     l=$(aor_of "$dir/lammps/result.csv")
-    echo "$mu,$seed,$r,$l,$(awk -v a="$start" -v b="$mid" -v c="$end" 'BEGIN { printf "%.1f,%.1f", b - a, c - b }')" >> "$pairs"
+    times=$(awk -v a="$start" -v b="$mid" -v c="$end" 'BEGIN { printf "%.1f,%.1f", b - a, c - b }')
+    echo "$mu,$seed,$r,$l,$times" > "$dir/pair.csv"
+    cat "$dir/pair.csv" >> "$pairs"
     printf 'mu_r %s seed %s: Repose %.2f deg, LAMMPS %.2f deg\n' "$mu" "$seed" "$r" "$l"
   done
 done
