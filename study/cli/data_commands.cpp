@@ -74,6 +74,7 @@ void write_dump_outputs(const DumpRequest& request, const TestConfig& config,
   pile.heap = heap;
   pile.position = snapshot.position;
   pile.radius = snapshot.radius;
+  pile.particles_retained = snapshot.id.size();
   write_file_atomically(dir + "/pile.svg", pile_svg(pile, config));
   std::printf("wrote %s/result.csv, profile.csv, pile.svg\n", dir.c_str());
 }
