@@ -5,6 +5,7 @@
 #   aor         -> stats, common
 #   shear       -> aor, stats, common
 #   doe         -> common
+#   export      -> aor, stats, common
 #   runner      -> analysis, shear, aor, doe, stats, common
 #   analysis    -> doe, stats, common
 #   calibration -> runner, shear, aor, stats, doe, common
@@ -18,11 +19,12 @@ set(allowed_stats "stats;common")
 set(allowed_aor "aor;stats;common")
 set(allowed_shear "shear;aor;stats;common")
 set(allowed_doe "doe;common")
+set(allowed_export "export;aor;stats;common")
 set(allowed_runner "runner;analysis;shear;aor;doe;stats;common")
 set(allowed_analysis "analysis;doe;stats;common")
 set(allowed_calibration "calibration;runner;shear;aor;stats;doe;common")
-set(allowed_cli "cli;calibration;analysis;runner;shear;aor;doe;stats;common")
-set(folders common stats aor shear doe runner analysis calibration cli)
+set(allowed_cli "cli;export;calibration;analysis;runner;shear;aor;doe;stats;common")
+set(folders common stats aor shear doe export runner analysis calibration cli)
 
 # Known exceptions, "file -> include", each to be removed with the include it names (none today;
 # the test refuses an exception whose include is gone).

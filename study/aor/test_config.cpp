@@ -127,7 +127,8 @@ KeySpec normal_stresses_key() {
        [](const TestConfig& c) {
          std::string out = "[";
          for (std::size_t i = 0; i < c.shear.normal_stresses_pa.size(); ++i) {
-           out += (i ? ", " : "") + six_digit_toml_float(c.shear.normal_stresses_pa[i]);
+           if (i > 0) out += ", ";  // appended piece by piece: GCC 12's -Wstringop-overflow
+           out += six_digit_toml_float(c.shear.normal_stresses_pa[i]);
          }
          return out + "]";
        }});

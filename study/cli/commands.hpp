@@ -4,9 +4,13 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "study/aor/test_config.hpp"
 
 namespace repose::cli {
 
@@ -31,6 +35,8 @@ struct Command {
 Command add_aor_command(CLI::App& app);
 // repose shear (shear_command.cpp).
 Command add_shear_command(CLI::App& app);
+// repose export lammps (export_command.cpp).
+Command add_export_command(CLI::App& app);
 // repose run, merge and analyze (study_commands.cpp).
 std::vector<Command> add_study_commands(CLI::App& app);
 // repose calibrate (study_commands.cpp).

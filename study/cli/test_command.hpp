@@ -27,13 +27,15 @@ struct Tee : std::streambuf {
   }
 };
 
-// The configuration file with the --set overrides applied, then --seed; throws ConfigError.
+// The configuration file (none: the defaults) with the --set overrides applied, then --seed
+// (refused when negative); throws ConfigError.
 inline study::TestConfig command_line_config(const std::string& path,
                                              const std::vector<std::string>& sets,
                                              const std::optional<std::int64_t>& seed) {
   std::vector<study::Override> overrides;
   for (const std::string& s : sets) overrides.push_back(study::parse_override(s));
-  study::TestConfig config = study::load_test_config(path, overrides);
+  study::TestConfig config = path.empty() ? study::default_test_config(overrides)
+                                          : study::load_test_config(path, overrides);
   if (seed) {
     if (*seed < 0) {
       throw study::ConfigError("--seed must be a non-negative integer, got " +
