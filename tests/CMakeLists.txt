@@ -47,7 +47,7 @@ gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scena
 # The virtual shear test end to end on a small box (a second or two a run, about 15 s in all).
 add_executable(shear_tests test_shear_scenario.cpp)
 target_link_libraries(shear_tests PRIVATE repose_study GTest::gtest_main repose_warnings)
-gtest_discover_tests(shear_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "scenario;shear" TIMEOUT 300)
+gtest_discover_tests(shear_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT 300)
 
 # The shipped quick calibration, automatic and sweep, agree (about 100 simulations: 2 to 8 minutes
 # on two cores): labelled "slow" as well (ctest -LE slow leaves it out).
@@ -56,7 +56,10 @@ target_link_libraries(calibration_agreement_tests PRIVATE repose_study GTest::gt
                       repose_warnings)
 target_compile_definitions(calibration_agreement_tests PRIVATE
                            REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(calibration_agreement_tests DISCOVERY_TIMEOUT 60
+# One test each: added by name, because gtest_discover_tests cannot give a test two labels.
+add_test(NAME CalibrationAgreement.QuickCalibrationAutomaticAndSweepAgreeWithinTheirUncertainties
+         COMMAND calibration_agreement_tests)
+set_tests_properties(CalibrationAgreement.QuickCalibrationAutomaticAndSweepAgreeWithinTheirUncertainties
                      PROPERTIES LABELS "scenario;slow" TIMEOUT 1200)
 
 # The joint calibration recovers known parameters on the quick configuration (about 100
@@ -66,7 +69,9 @@ target_link_libraries(joint_calibration_tests PRIVATE repose_study GTest::gtest_
                       repose_warnings)
 target_compile_definitions(joint_calibration_tests PRIVATE
                            REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(joint_calibration_tests DISCOVERY_TIMEOUT 60
+add_test(NAME JointCalibration.TheAnswerHoldsTheParametersThatMadeTheTargets
+         COMMAND joint_calibration_tests)
+set_tests_properties(JointCalibration.TheAnswerHoldsTheParametersThatMadeTheTargets
                      PROPERTIES LABELS "scenario;slow" TIMEOUT 1200)
 
 # The layers of the source: engine/ never includes study/, study's sub-folders depend one way
