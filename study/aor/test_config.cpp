@@ -112,26 +112,29 @@ KeySpec shear_number(std::string key, std::string unit, std::string doc,
 
 // shear.normal_stresses: an array of numbers (Pa).
 KeySpec normal_stresses_key() {
-  return shear_key(
-      {"shear.normal_stresses", "Pa", "normal stresses of the test, one shear each (Figure 6)",
-       [](TestConfig& c, const toml::node& n) {
-         const toml::array* values = n.as_array();
-         if (!values) throw std::invalid_argument("must be an array of numbers, e.g. [1e5, 2e5]");
-         c.shear.normal_stresses_pa.clear();
-         for (const toml::node& v : *values) {
-           const double x = as_number(v);
-           if (!std::isfinite(x)) throw std::invalid_argument("must hold finite numbers");
-           c.shear.normal_stresses_pa.push_back(x);
-         }
-       },
-       [](const TestConfig& c) {
-         std::string out = "[";
-         for (std::size_t i = 0; i < c.shear.normal_stresses_pa.size(); ++i) {
-           if (i > 0) out += ", ";  // appended piece by piece: GCC 12's -Wstringop-overflow
-           out += six_digit_toml_float(c.shear.normal_stresses_pa[i]);
-         }
-         return out + "]";
-       }});
+  return shear_key({"shear.normal_stresses", "Pa",
+                    "normal stresses of the test, one shear each (Figure 6)",
+                    [](TestConfig& c, const toml::node& n) {
+                      const toml::array* values = n.as_array();
+                      if (!values)
+                        throw std::invalid_argument("must be an array of numbers, e.g. [1e5, 2e5]");
+                      c.shear.normal_stresses_pa.clear();
+                      for (const toml::node& v : *values) {
+                        const double x = as_number(v);
+                        if (!std::isfinite(x))
+                          throw std::invalid_argument("must hold finite numbers");
+                        c.shear.normal_stresses_pa.push_back(x);
+                      }
+                    },
+                    [](const TestConfig& c) {
+                      std::string out = "[";
+                      for (std::size_t i = 0; i < c.shear.normal_stresses_pa.size(); ++i) {
+                        if (i > 0)
+                          out += ", ";  // appended piece by piece: GCC 12's -Wstringop-overflow
+                        out += six_digit_toml_float(c.shear.normal_stresses_pa[i]);
+                      }
+                      return out + "]";
+                    }});
 }
 
 template <class Enum>

@@ -18,8 +18,8 @@
 //      has converged and the answer is the solution of the fit that includes that evaluation.
 //      Otherwise the evaluation joins the fit and step 2 repeats, at most max_evaluations times.
 //   4. When the solution is not a point (the sensitivities are nearly parallel, several roots,
-//      none, or a 95 % interval covering a parameter's whole range), the consistent set is the answer and no point is
-//      reported or written.
+//      none, or a 95 % interval covering a parameter's whole range), the consistent set is the
+//      answer and no point is reported or written.
 //
 // Output directory (default results/<calibration name>): evaluations/step_NN_<test>/ (a study per
 // step and test), evaluations.csv, joint.svg (each target's fitted response over the parameter

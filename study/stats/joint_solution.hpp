@@ -11,11 +11,12 @@
 //   box;
 //   - the answer is a point only when there is exactly one root, the sensitivities are not nearly
 //     parallel and the point's 95 % interval x_i +- 1.96 u_i leaves out some of every
-//     parameter's range (an interval covering the whole range excludes nothing: no answer). The sensitivities are the rows of
-//     the Jacobian J_ki = df_k/dx_i, each scaled by 1/s_k and each column by the box width: their
-//     independence is the ratio of the smallest to the largest singular value of that matrix (for
-//     two targets, the sine of the angle between the scaled gradients); below kMinIndependence the
-//     targets do not determine the parameters. The point's covariance is, to first order,
+//     parameter's range (an interval covering the whole range excludes nothing: no answer). The
+//     sensitivities are the rows of the Jacobian J_ki = df_k/dx_i, each scaled by 1/s_k and each
+//     column by the box width: their independence is the ratio of the smallest to the largest
+//     singular value of that matrix (for two targets, the sine of the angle between the scaled
+//     gradients); below kMinIndependence the targets do not determine the parameters. The point's
+//     covariance is, to first order,
 //       Cov(x) = J^-1 diag(s_k^2) J^-T
 //     (the targets' and the fits' errors carried through the sensitivities); its standard
 //     uncertainties are the square roots of its diagonal. Otherwise the answer is the consistent
