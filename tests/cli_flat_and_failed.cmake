@@ -32,6 +32,12 @@ endif()
 if(NOT EXISTS ${dir}/study/report.md)
   message(FATAL_ERROR "the study was not analysed: no report.md\n${out}\n${err}")
 endif()
+# A frictionless job's heap is flat (its replicate 2 keeps a sliver of flank), and the report
+# says which jobs.
+file(READ ${dir}/study/report.md report)
+if(NOT runs MATCHES ",flat," OR NOT report MATCHES "Flat heaps[.]\\*\\* 1 job\\(s\\) \\(run/replicate 1/1\\)")
+  message(FATAL_ERROR "report.md must list the flat heaps of runs.csv:\n${runs}\n${report}")
+endif()
 
 execute_process(COMMAND ${REPOSE} aor ${dir}/tiny_base.toml --set measure.column_width=5e-3
                         --out ${dir}/failed --quiet --checkpoint-every 0

@@ -170,6 +170,9 @@ struct ReportHeading {
   std::string study_name;
   std::string plan;             // the plan in words (describe_plan)
   bool full_factorial = false;  // the empty columns hold the factors' interactions
+  // Paragraphs about the data (Markdown), printed after the response line: e.g. which jobs
+  // measured a flat heap.
+  std::vector<std::string> notes;
 };
 
 // Outputs: range.csv, anova.csv, report.md, main_effects.svg in dir; the console summary.

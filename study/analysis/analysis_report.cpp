@@ -514,8 +514,9 @@ void write_analysis(const StudyAnalysis& sa, const ReportHeading& heading, const
   r << "# Analysis of study " << heading.study_name << "\n\n"
     << heading.plan << "\nResponse: `" << a.response_name
     << "`, objective: " << to_string(sa.input.objective) << " is better; " << a.runs << " runs x "
-    << a.replicates << " replicate(s).\n"
-    << missing_values_note(a) << design_and_range_table(sa)
+    << a.replicates << " replicate(s).\n";
+  for (const std::string& note : heading.notes) r << "\n" << note << "\n";
+  r << missing_values_note(a) << design_and_range_table(sa)
     << anova_section(sa, heading.full_factorial) << signal_to_noise_section(sa)
     << level_means_section(sa);
   write_file_atomically(dir + "/report.md", r.str());

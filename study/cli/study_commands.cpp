@@ -27,9 +27,11 @@ using namespace repose::study;
 namespace {
 
 // Analyses responses and writes range.csv, anova.csv, report.md and main_effects.svg to dir.
+// The report's notes come from runs_csv (empty: responses from elsewhere, no notes).
 void analyze_and_report(const StudyDesign& design, std::vector<std::vector<double>> y,
                         const std::string& response, const PoolRequest& pool,
-                        const std::string& dir, const std::vector<MissingValue>& missing = {}) {
+                        const std::string& dir, const std::vector<MissingValue>& missing = {},
+                        const std::string& runs_csv = "") {
   const StudyAnalysis a =
       analyze_study(analysis_input(design, std::move(y), response, missing), pool);
   if (!missing.empty()) {
@@ -38,7 +40,10 @@ void analyze_and_report(const StudyDesign& design, std::vector<std::vector<doubl
                  "(--missing run-mean); the error has "
               << missing.size() << " degree(s) of freedom less (report.md lists them)\n";
   }
-  write_analysis(a, report_heading(design), dir);
+  write_analysis(
+      a,
+      runs_csv.empty() ? report_heading(design) : report_heading(design, read_runs_csv(runs_csv)),
+      dir);
   std::cout << console_summary(a) << "wrote " << dir
             << "/report.md, range.csv, anova.csv, main_effects.svg\n";
 }
@@ -46,7 +51,7 @@ void analyze_and_report(const StudyDesign& design, std::vector<std::vector<doubl
 // The analysis of a finished study's DIR/runs.csv, every job needed.
 void analyze_study_dir(const StudyDesign& design, const std::string& dir) {
   analyze_and_report(design, responses_from_runs_csv(design, dir + "/runs.csv"), design.response,
-                     {}, dir);
+                     {}, dir, {}, dir + "/runs.csv");
 }
 
 struct AnalyzeRequest {
@@ -75,13 +80,16 @@ int run_analyze(const AnalyzeRequest& r) {
   std::vector<std::vector<double>> y;
   std::vector<MissingValue> missing;
   std::string response = design.response;
+  std::string runs_csv;
   if (!r.responses.empty()) {
     y = read_responses_csv(r.responses, design.array.runs(), &response);
   } else {
-    y = responses_from_runs_csv(design, out_dir + "/runs.csv", policy, &missing);
+    runs_csv = out_dir + "/runs.csv";
+    y = responses_from_runs_csv(design, runs_csv, policy, &missing);
   }
   analyze_and_report(design, std::move(y), response,
-                     {r.pool, r.pool_below_one, r.alpha, r.confirmation_runs}, out_dir, missing);
+                     {r.pool, r.pool_below_one, r.alpha, r.confirmation_runs}, out_dir, missing,
+                     runs_csv);
   return kExitOk;
 }
 

@@ -29,7 +29,27 @@ AnalysisInput analysis_input(const StudyDesign& d, std::vector<std::vector<doubl
 }
 
 ReportHeading report_heading(const StudyDesign& d) {
-  return {d.name, describe_plan(d), d.full_factorial};
+  return {d.name, describe_plan(d), d.full_factorial, {}};
+}
+
+ReportHeading report_heading(const StudyDesign& d, const RunsTable& runs) {
+  ReportHeading h = report_heading(d);
+  const std::optional<std::size_t> heap = runs.result_column("heap");
+  if (!heap) return h;
+  std::string jobs;
+  std::size_t flat = 0;
+  for (const RunsRow& row : runs.rows) {
+    if (row.status != RunStatus::ok || row.results[*heap] != "flat") continue;
+    jobs += (flat++ ? ", " : "") + std::to_string(row.run + 1) + "/" +
+            std::to_string(row.replicate + 1);
+  }
+  if (flat > 0) {
+    h.notes.push_back("**Flat heaps.** " + std::to_string(flat) + " job(s) (run/replicate " + jobs +
+                      ") left particles on the plate without flanks long enough to fit "
+                      "(`heap = flat` in runs.csv): their angle is what the contour gives, a few "
+                      "degrees at most, and is analysed as a result, not a failure.");
+  }
+  return h;
 }
 
 namespace {

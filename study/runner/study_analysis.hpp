@@ -17,6 +17,10 @@ AnalysisInput analysis_input(const StudyDesign& design, std::vector<std::vector<
                              const std::string& response_name,
                              std::vector<MissingValue> missing = {});
 ReportHeading report_heading(const StudyDesign& design);
+// The heading with notes on the jobs of a runs table: the jobs whose heap was flat (heap = flat:
+// particles stay on the plate but the flanks are too short to fit; the angle is what the contour
+// gives, a few degrees at most).
+ReportHeading report_heading(const StudyDesign& design, const RunsTable& runs);
 
 // The design's response of every job in a runs table (read from `path`, named in the errors).
 // Missing or failed jobs are refused, naming them, unless the policy is run_mean: each is then
