@@ -1,6 +1,7 @@
 # The DEM engine: particles, contact law, walls, neighbour search, integration. Reads no files.
 add_library(repose_engine
   definitions.cpp
+  laws/hertz_mindlin.cpp
   laws/linear_rolling_vdw.cpp
   neighbor_list.cpp
   particles.cpp

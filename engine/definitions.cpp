@@ -12,6 +12,24 @@ const char* to_string(MassModel model) {
   return model == MassModel::disk ? "disk" : "sphere";
 }
 
+const char* to_string(ContactLawKind law) {
+  return law == ContactLawKind::linear ? "linear" : "hertz_mindlin";
+}
+
+const char* to_string(RollingModel model) {
+  switch (model) {
+    case RollingModel::epsd:
+      return "epsd";
+    case RollingModel::epsd2:
+      return "epsd2";
+    case RollingModel::cdt:
+      return "cdt";
+    case RollingModel::rrlinear:
+      break;
+  }
+  return "rrlinear";
+}
+
 namespace {
 
 std::string format(double value) {
@@ -44,9 +62,44 @@ void require_finite(const std::string& field, const Vec& value) {
   if (!value.allFinite()) throw DefinitionError(field, "must be finite");
 }
 
+// A Poisson ratio of an isotropic solid, -1 < nu < 0.5 (0.5, incompressible, makes G* infinite
+// in Mindlin's stiffness only through 2 - nu; it is refused to keep E* finite and positive).
+void require_poisson(const std::string& field, double value) {
+  require_finite(field, value);
+  if (!(value > -1 && value < 0.5)) {
+    throw DefinitionError(field, "must be in (-1, 0.5), got " + format(value));
+  }
+}
+
+// A coefficient of restitution, 0 < e <= 1 (0 would need an infinite dashpot).
+void require_restitution(const std::string& field, double value) {
+  require_finite(field, value);
+  if (!(value > 0 && value <= 1)) {
+    throw DefinitionError(field, "must be in (0, 1], got " + format(value));
+  }
+}
+
+void validate_hertz_mindlin(const HertzMindlinDef& h) {
+  require_positive("contact.hertz_mindlin.youngs_modulus_pa", h.youngs_modulus_pa, "Pa");
+  require_poisson("contact.hertz_mindlin.poisson_ratio", h.poisson_ratio);
+  if (h.wall_youngs_modulus_pa) {
+    require_positive("contact.hertz_mindlin.wall_youngs_modulus_pa", *h.wall_youngs_modulus_pa,
+                     "Pa");
+  }
+  if (h.wall_poisson_ratio) {
+    require_poisson("contact.hertz_mindlin.wall_poisson_ratio", *h.wall_poisson_ratio);
+  }
+  require_restitution("contact.hertz_mindlin.restitution", h.restitution);
+  if (h.wall_restitution) {
+    require_restitution("contact.hertz_mindlin.wall_restitution", *h.wall_restitution);
+  }
+  require_positive("contact.hertz_mindlin.impact_speed_m_s", h.impact_speed_m_s, "m/s");
+}
+
 }  // namespace
 
 void ContactModelDef::validate() const {
+  if (law == ContactLawKind::hertz_mindlin) validate_hertz_mindlin(hertz_mindlin);
   if (stiffness_input == StiffnessInput::modulus) {
     require_positive("contact.effective_modulus_pa", effective_modulus_pa, "Pa");
     require_positive("contact.stiffness_ratio", stiffness_ratio, "kn/ks");
@@ -83,6 +136,12 @@ void WorldDef::validate() const {
   require_positive("thickness_m", thickness_m, "m");
   require_finite("gravity", gravity);
   contact.validate();
+  if (contact.law == ContactLawKind::hertz_mindlin && *mass_model != MassModel::sphere) {
+    throw DefinitionError("contact.law",
+                          "hertz_mindlin is the contact law of spheres (Hertz's point contact); "
+                          "it needs the sphere mass model (disks of thickness t touch along a "
+                          "line, for which Hertz's law does not hold)");
+  }
   require_below_one("damping.local", damping.local);
   require_non_negative("damping.global_rate_per_s", damping.global_rate_per_s);
   require_non_negative("time_step_s", time_step_s);

@@ -40,10 +40,55 @@ enum class StiffnessInput {
   direct,   // kn and ks given in N/m, the same for every contact (LIGGGHTS hooke/stiffness)
 };
 
-// The contact law shared by every particle-particle and particle-wall contact: linear spring and
-// dashpot, Coulomb friction, rolling resistance (paper eqs. 9-16) and van der Waals attraction
-// (paper eqs. 5-8). Defaults are the paper's Table 5 where it gives a value.
+// Which contact law a world's contacts follow (engine/laws/, chosen per world at run time).
+enum class ContactLawKind {
+  linear,         // the paper's: linear spring and dashpot, rrlinear, Hamaker (linear_rolling_vdw)
+  hertz_mindlin,  // EDEM's and LIGGGHTS's default: Hertz, Mindlin no-slip, Tsuji damping
+};
+
+const char* to_string(ContactLawKind law);
+
+// How a Hertz-Mindlin contact resists rolling (engine/laws/hertz_mindlin.hpp). The limit is
+// mu_r Rbar F_n in every model, F_n the elastic normal force.
+enum class RollingModel {
+  rrlinear,  // PFC's rrlinear (paper eqs. 9-16): spring k_r = S_t Rbar^2, viscous part eq. 14
+  epsd,      // LIGGGHTS epsd: spring k_r = 2.25 k_n mu_r^2 Rbar^2, dashpot off at the limit
+  epsd2,     // LIGGGHTS epsd2: spring k_r = S_t Rbar^2, no dashpot
+  cdt,       // constant directional torque (EDEM type A, LIGGGHTS cdt): mu_r Rbar F_n against spin
+};
+
+const char* to_string(RollingModel model);
+
+// The Hertz-Mindlin law's own inputs (engine/laws/hertz_mindlin.hpp): elastic constants of the
+// particles and of the walls, the coefficients of restitution, and the impact speed its time step
+// is sized for. Friction, rolling resistance and van der Waals are ContactModelDef's, shared with
+// the linear law.
+struct HertzMindlinDef {
+  double youngs_modulus_pa = 1.0e7;  // E of the particles (a softened polymer; PA12 is ~1.7e9)
+  double poisson_ratio = 0.3;        // nu of the particles
+  // The walls' E and nu; unset: the particles' values.
+  std::optional<double> wall_youngs_modulus_pa;
+  std::optional<double> wall_poisson_ratio;
+  double restitution = 0.5;                // e of a head-on particle-particle impact
+  std::optional<double> wall_restitution;  // e of a particle-wall impact; unset: restitution
+  double impact_speed_m_s = 1.0;           // the fastest expected impact (time step, duration)
+  RollingModel rolling_model = RollingModel::rrlinear;
+
+  double wall_youngs_modulus() const { return wall_youngs_modulus_pa.value_or(youngs_modulus_pa); }
+  double wall_poisson() const { return wall_poisson_ratio.value_or(poisson_ratio); }
+  double wall_restitution_or_default() const { return wall_restitution.value_or(restitution); }
+};
+
+// The contact law shared by every particle-particle and particle-wall contact. By default the
+// paper's: linear spring and dashpot, Coulomb friction, rolling resistance (paper eqs. 9-16) and
+// van der Waals attraction (paper eqs. 5-8); defaults are the paper's Table 5 where it gives a
+// value. With law = hertz_mindlin the normal and shear springs and their damping are
+// Hertz-Mindlin's (hertz_mindlin), and the stiffness and damping fields of the linear law are not
+// read.
 struct ContactModelDef {
+  ContactLawKind law = ContactLawKind::linear;
+  HertzMindlinDef hertz_mindlin;  // law = hertz_mindlin only
+
   StiffnessInput stiffness_input = StiffnessInput::modulus;
   double effective_modulus_pa = 1.0e7;  // E*, Table 5
   double stiffness_ratio = 1.5;         // kappa = kn / ks, Table 5

@@ -87,18 +87,23 @@ double checked_time_step(const Law& law, const WorldDef& def) {
   return dt;
 }
 
-template StabilityLimit stability_limit(const ChosenLaw&, const WorldDef&);
-template ContactDuration shortest_contact_duration(const ChosenLaw&, const WorldDef&);
-template double checked_time_step(const ChosenLaw&, const WorldDef&);
+#define REPOSE_TIME_STEP_FOR(LAW)                                                  \
+  template StabilityLimit stability_limit(const LAW&, const WorldDef&);            \
+  template ContactDuration shortest_contact_duration(const LAW&, const WorldDef&); \
+  template double checked_time_step(const LAW&, const WorldDef&);
+REPOSE_TIME_STEP_FOR(LinearRollingVdw)
+REPOSE_TIME_STEP_FOR(HertzMindlin)
+#undef REPOSE_TIME_STEP_FOR
 
 StabilityLimit stability_limit(const WorldDef& def) {
-  return stability_limit(ChosenLaw(def), def);
+  return with_contact_law(def, [&def](const auto& law) { return stability_limit(law, def); });
 }
 ContactDuration shortest_contact_duration(const WorldDef& def) {
-  return shortest_contact_duration(ChosenLaw(def), def);
+  return with_contact_law(def,
+                          [&def](const auto& law) { return shortest_contact_duration(law, def); });
 }
 double checked_time_step(const WorldDef& def) {
-  return checked_time_step(ChosenLaw(def), def);
+  return with_contact_law(def, [&def](const auto& law) { return checked_time_step(law, def); });
 }
 
 }  // namespace repose::engine

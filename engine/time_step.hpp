@@ -6,8 +6,8 @@
 // stiffest mode for that particle (stiffest_mode_rad2_s2, contact_law.hpp). The default step is a
 // safety factor (0.2) times that limit, which resolves a contact by about 15 steps or more.
 //
-// Each function takes the law (contact_law.hpp) it is for; without one, the engine's ChosenLaw
-// (law_choice.hpp) of def.
+// Each function takes the law (contact_law.hpp) it is for; without one, the law def chooses
+// (ContactModelDef::law, law_choice.hpp).
 #pragma once
 
 #include <vector>

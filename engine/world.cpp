@@ -493,6 +493,7 @@ std::uint64_t BasicWorld<L>::state_hash() const {
   return h.value();
 }
 
-template class BasicWorld<ChosenLaw>;
+template class BasicWorld<LinearRollingVdw>;
+template class BasicWorld<HertzMindlin>;
 
 }  // namespace repose::engine

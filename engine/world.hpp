@@ -24,8 +24,9 @@
 // reach (for the neighbour search and the cell size), its per-pair coefficients (at each rebuild),
 // its force and torques (in the force pass), whether it touches and its elastic energy (for the
 // observables), and what it remembers (NeighborList<Law::History>, saved by world_state.cpp).
-// The study layer uses World, the world of the law the engine is built with (law_choice.hpp);
-// the members are defined in world.cpp and world_state.cpp and instantiated there for that law.
+// The study layer uses World, which holds the BasicWorld of the law its definition chooses
+// (law_choice.hpp); the members are defined in world.cpp and world_state.cpp and instantiated
+// there for every law of EngineLaws.
 #pragma once
 
 #include <cstdint>
@@ -33,6 +34,9 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "engine/contact_law.hpp"
@@ -183,7 +187,113 @@ class BasicWorld {
   std::int64_t steps_ = 0;
 };
 
-// The world of the law the engine is built with: what the study layer steps.
-using World = BasicWorld<ChosenLaw>;
+// The world the study layer steps: a BasicWorld of the law its definition chooses
+// (ContactModelDef::law, law_choice.hpp), picked once at creation. Each call is forwarded to that
+// world; the time step runs entirely inside it, so the law still inlines into the force loop.
+class World {
+ private:
+  // One alternative per law of EngineLaws, in ContactLawKind order.
+  using Alternatives = std::variant<BasicWorld<LinearRollingVdw>, BasicWorld<HertzMindlin>>;
+  static_assert(std::variant_size_v<Alternatives> == std::tuple_size_v<EngineLaws>);
+
+  static Alternatives make(const WorldDef& def) {
+    return with_contact_law(def, [&def](const auto& law) -> Alternatives {
+      using L = std::decay_t<decltype(law)>;
+      return Alternatives(std::in_place_type<BasicWorld<L>>, def);
+    });
+  }
+  template <class F>
+  decltype(auto) visit(F&& f) {
+    return std::visit(std::forward<F>(f), world_);
+  }
+  template <class F>
+  decltype(auto) visit(F&& f) const {
+    return std::visit(std::forward<F>(f), world_);
+  }
+
+ public:
+  explicit World(const WorldDef& def) : world_(make(def)) {}
+
+  ContactLawKind law() const { return static_cast<ContactLawKind>(world_.index()); }
+  // The world of law L (throws std::bad_variant_access for another law), for tests and tools that
+  // need the law's own types (its lists, its history).
+  template <class L>
+  BasicWorld<L>& of_law() {
+    return std::get<BasicWorld<L>>(world_);
+  }
+  template <class L>
+  const BasicWorld<L>& of_law() const {
+    return std::get<BasicWorld<L>>(world_);
+  }
+
+  void set_threads(int threads) {
+    visit([threads](auto& w) { w.set_threads(threads); });
+  }
+  int threads() const {
+    return visit([](const auto& w) { return w.threads(); });
+  }
+  void step() {
+    visit([](auto& w) { w.step(); });
+  }
+  void run(std::int64_t steps) {
+    visit([steps](auto& w) { w.run(steps); });
+  }
+  double time_step_s() const {
+    return visit([](const auto& w) { return w.time_step_s(); });
+  }
+  double stability_limit_s() const {
+    return visit([](const auto& w) { return w.stability_limit_s(); });
+  }
+  double time_s() const {
+    return visit([](const auto& w) { return w.time_s(); });
+  }
+  std::int64_t step_count() const {
+    return visit([](const auto& w) { return w.step_count(); });
+  }
+  const Particles& particles() const {
+    return visit([](const auto& w) -> const Particles& { return w.particles(); });
+  }
+  std::size_t particle_count() const {
+    return visit([](const auto& w) { return w.particle_count(); });
+  }
+  MassModel mass_model() const {
+    return visit([](const auto& w) { return w.mass_model(); });
+  }
+  const std::vector<Wall>& walls() const {
+    return visit([](const auto& w) -> const std::vector<Wall>& { return w.walls(); });
+  }
+  void set_wall_velocity(std::size_t wall, const Vec& velocity_m_s) {
+    visit([&](auto& w) { w.set_wall_velocity(wall, velocity_m_s); });
+  }
+  std::size_t remove_particles(const std::function<bool(std::size_t)>& remove) {
+    return visit([&remove](auto& w) { return w.remove_particles(remove); });
+  }
+  const std::vector<Vec>& wall_forces() const {
+    return visit([](const auto& w) -> const std::vector<Vec>& { return w.wall_forces(); });
+  }
+  Observables observe() const {
+    return visit([](const auto& w) { return w.observe(); });
+  }
+  std::vector<ContactRecord> contacts() const {
+    return visit([](const auto& w) { return w.contacts(); });
+  }
+  std::uint64_t state_hash() const {
+    return visit([](const auto& w) { return w.state_hash(); });
+  }
+  std::string save_state() const {
+    return visit([](const auto& w) { return w.save_state(); });
+  }
+  void restore_state(std::string_view bytes) {
+    visit([bytes](auto& w) { w.restore_state(bytes); });
+  }
+  std::int64_t neighbor_rebuilds() const {
+    return visit([](const auto& w) { return w.neighbor_rebuilds(); });
+  }
+  double interaction_reach_m() const {
+    return visit([](const auto& w) { return w.interaction_reach_m(); });
+  }
+
+  Alternatives world_;
+};
 
 }  // namespace repose::engine

@@ -16,7 +16,9 @@
 
 namespace repose::engine {
 
-namespace {
+// Named, not anonymous: the members below are templates of external linkage whose lambdas
+// capture these types (GCC's -Wsubobject-linkage).
+namespace state_bytes {
 
 constexpr std::string_view kMagic = "repose world state\n";
 constexpr std::uint32_t kFormat = 1;
@@ -151,7 +153,9 @@ NeighborList<History> read_list(StateReader& r, const char* what, std::size_t ro
   return list;
 }
 
-}  // namespace
+}  // namespace state_bytes
+
+using namespace state_bytes;
 
 template <ContactLaw L>
 std::string BasicWorld<L>::save_state() const {
@@ -251,7 +255,9 @@ void BasicWorld<L>::restore_state(std::string_view bytes) {
   refresh_pair_constants();  // and the thread buffers, as at the rebuild that made these lists
 }
 
-template std::string BasicWorld<ChosenLaw>::save_state() const;
-template void BasicWorld<ChosenLaw>::restore_state(std::string_view bytes);
+template std::string BasicWorld<LinearRollingVdw>::save_state() const;
+template void BasicWorld<LinearRollingVdw>::restore_state(std::string_view bytes);
+template std::string BasicWorld<HertzMindlin>::save_state() const;
+template void BasicWorld<HertzMindlin>::restore_state(std::string_view bytes);
 
 }  // namespace repose::engine

@@ -4,6 +4,7 @@ include(GoogleTest)
 
 add_executable(engine_tests
   test_collision.cpp
+  test_hertz_mindlin.cpp
   test_energy.cpp
   test_friction_rolling.cpp
   test_threads.cpp

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "engine/laws/linear_rolling_vdw.hpp"
 #include "engine/world.hpp"
@@ -125,9 +126,14 @@ TEST(TestConfig, DocumentedDefaultsListEveryKeyAndLoadBack) {
     const std::string name = key.substr(key.find('.') + 1);
     // The direct stiffness keys, the alternative to the modulus form, and the porosity fill's keys
     // (written only when test.fill = "porosity") and the shear test's (written only when one is
-    // set) are listed commented out.
+    // set) are listed commented out, and so are the Hertz-Mindlin law's (written only under it).
+    const std::set<std::string> hertz_mindlin = {
+        "contact_law",      "youngs_modulus",      "poisson_ratio",
+        "restitution",      "wall_youngs_modulus", "wall_poisson_ratio",
+        "wall_restitution", "impact_speed",        "rolling_model"};
     const bool alternative = name == "normal_stiffness" || name == "shear_stiffness" ||
-                             name == "fill" || name == "porosity" || key.rfind("shear.", 0) == 0;
+                             name == "fill" || name == "porosity" || key.rfind("shear.", 0) == 0 ||
+                             hertz_mindlin.count(name) > 0;
     EXPECT_NE(text.find("\n" + std::string(alternative ? "# " : "") + name + " = "),
               std::string::npos)
         << key;
@@ -181,6 +187,62 @@ TEST(TestConfig, DirectStiffnessKeysSelectTheDirectFormAndRoundTrip) {
   const std::string modulus = study::to_toml(study::TestConfig{}, "");
   EXPECT_EQ(modulus.find("normal_stiffness"), std::string::npos) << modulus;
   EXPECT_EQ(modulus.find("shear_stiffness"), std::string::npos) << modulus;
+}
+
+TEST(TestConfig, HertzMindlinKeysSelectTheLawAndRoundTrip) {
+  const study::TestConfig c = study::load_test_config(
+      write_config("hertz.toml",
+                   "[material]\ncontact_law = \"hertz_mindlin\"\nmass_model = \"sphere\"\n"
+                   "youngs_modulus = 5e6\npoisson_ratio = 0.25\nrestitution = 0.6\n"
+                   "wall_youngs_modulus = 2e8\nimpact_speed = 0.5\n"));
+  const engine::ContactModelDef& contact = c.material.contact;
+  EXPECT_EQ(contact.law, engine::ContactLawKind::hertz_mindlin);
+  EXPECT_EQ(contact.hertz_mindlin.youngs_modulus_pa, 5e6);
+  EXPECT_EQ(contact.hertz_mindlin.poisson_ratio, 0.25);
+  EXPECT_EQ(contact.hertz_mindlin.restitution, 0.6);
+  EXPECT_EQ(contact.hertz_mindlin.wall_youngs_modulus(), 2e8);
+  EXPECT_EQ(contact.hertz_mindlin.wall_poisson(), 0.25);  // unset: the particles'
+  EXPECT_EQ(contact.hertz_mindlin.wall_restitution_or_default(), 0.6);
+  EXPECT_EQ(contact.hertz_mindlin.impact_speed_m_s, 0.5);
+  // Written with the law's keys, without the linear law's springs and dashpots; loads back.
+  const std::string text = study::to_toml(c, "");
+  EXPECT_NE(text.find("contact_law = \"hertz_mindlin\""), std::string::npos) << text;
+  EXPECT_NE(text.find("wall_poisson_ratio = 0.25"), std::string::npos) << text;
+  EXPECT_EQ(text.find("effective_modulus"), std::string::npos) << text;
+  EXPECT_EQ(text.find("normal_damping"), std::string::npos) << text;
+  const study::TestConfig back = study::load_test_config(write_config("hertz_back.toml", text));
+  EXPECT_EQ(study::to_toml(back, ""), text);
+  // A linear-law configuration (every existing one) writes none of the Hertz-Mindlin keys: its
+  // text, and the fingerprints hashed from it, are as before the law existed.
+  const std::string linear = study::to_toml(study::TestConfig{}, "");
+  for (const char* key :
+       {"contact_law", "youngs_modulus", "poisson_ratio", "restitution", "impact_speed"}) {
+    EXPECT_EQ(linear.find(key), std::string::npos) << key;
+  }
+}
+
+TEST(TestConfig, HertzMindlinNeedsSpheresAndValidConstants) {
+  const std::string disk =
+      error_of(write_config("hertz_disk.toml", "[material]\ncontact_law = \"hertz_mindlin\"\n"));
+  EXPECT_NE(disk.find(":2: material.contact_law = \"hertz_mindlin\" needs material.mass_model = "
+                      "\"sphere\""),
+            std::string::npos)
+      << disk;
+  const std::string nu =
+      error_of(write_config("hertz_nu.toml",
+                            "[material]\ncontact_law = \"hertz_mindlin\"\nmass_model = "
+                            "\"sphere\"\npoisson_ratio = 0.6\n"));
+  EXPECT_NE(nu.find(":4: material.poisson_ratio must be in (-1, 0.5), got 0.6"), std::string::npos)
+      << nu;
+  const std::string e =
+      error_of(write_config("hertz_e.toml",
+                            "[material]\ncontact_law = \"hertz_mindlin\"\nmass_model = "
+                            "\"sphere\"\nwall_restitution = 0\n"));
+  EXPECT_NE(e.find(":4: material.wall_restitution must be in (0, 1], got 0"), std::string::npos)
+      << e;
+  const std::string law =
+      error_of(write_config("hertz_law.toml", "[material]\ncontact_law = \"hertz\"\n"));
+  EXPECT_NE(law.find("must be one of linear, hertz_mindlin"), std::string::npos) << law;
 }
 
 TEST(TestConfig, BothStiffnessFormsOrHalfTheDirectFormAreRefused) {

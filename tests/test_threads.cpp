@@ -38,7 +38,7 @@ TEST(Threads, TrajectoryIsBitIdenticalForAnyNumberOfThreads) {
 
 TEST(NeighborList, RenumberingKeepsHistoriesWithTheBodiesSwapped) {
   // Rows 0..2; entries (0,1), (0,2), (1,2) with distinct histories.
-  engine::World::List list;
+  engine::BasicWorld<engine::LinearRollingVdw>::List list;
   list.offsets = {0, 2, 3, 3};
   list.partner = {1, 2, 2};
   list.history = {{1.0, 10.0}, {2.0, 20.0}, {3.0, 30.0}};
@@ -57,7 +57,7 @@ TEST(NeighborList, RenumberingKeepsHistoriesWithTheBodiesSwapped) {
   EXPECT_EQ(list.history[2].rolling_moment_n_m, -20.0);
 
   // A wall list: rows move, partners (walls) stay.
-  engine::World::List walls;
+  engine::BasicWorld<engine::LinearRollingVdw>::List walls;
   walls.offsets = {0, 1, 1, 3};
   walls.partner = {0, 0, 1};
   walls.history = {{1.0, 1.0}, {2.0, 2.0}, {3.0, 3.0}};

@@ -69,7 +69,7 @@ TEST(World, ContactForcesObeyNewtonsThirdLawAndAPileComesToRest) {
 void expect_lists_complete(const engine::World& world) {
   const auto& x = world.particles().position;
   const auto& r = world.particles().radius;
-  const engine::World::List& list = world.neighbor_pairs();
+  const auto& list = world.of_law<engine::LinearRollingVdw>().neighbor_pairs();
   std::set<std::pair<std::uint32_t, std::uint32_t>> listed, touching_brute, touching_world;
   for (std::uint32_t i = 0; i < list.rows(); ++i) {
     for (std::uint32_t e = list.offsets[i]; e < list.offsets[i + 1]; ++e) {

@@ -28,6 +28,7 @@
 
 #include "engine/contact_law.hpp"
 #include "engine/definitions.hpp"
+#include "engine/laws/contact_parts.hpp"
 #include "engine/space.hpp"
 
 namespace repose::engine {
@@ -45,13 +46,6 @@ struct LinearRollingVdwHistory {
   // shear force on body 2 along t keeps its value (-F_s t = F_s (-t)), the rolling moment on body
   // 1 changes sign (it was -M on the new body 1).
   LinearRollingVdwHistory swapped_bodies() const { return {shear_force_n, -rolling_moment_n_m}; }
-};
-
-// The motion of one body at the contact point (lever_m: from its centre to the contact point).
-struct ContactBody {
-  Vec velocity{0, 0};  // m/s
-  Rotation omega = 0;  // rad/s
-  double lever_m = 0;  // distance from the body's centre to the contact point
 };
 
 // Per-contact coefficients, from the radii and masses of the two bodies.
@@ -99,43 +93,6 @@ struct SpringStiffness {
 };
 SpringStiffness spring_stiffness(const ContactModelDef& contact, MassModel mass_model,
                                  double thickness_m, double radius_1_m, double radius_2_m);
-
-// van der Waals attraction between two spheres of diameters d1, d2 with surface gap Z (eq. 6):
-// F = Q / (12 Z^2) d1 d2 / (d1 + d2), Z = max(gap, Z0), zero beyond the cutoff gap.
-// For a particle and a wall, d2 -> infinity (eq. 7): F = Q d / (12 Z^2); pass d2 = infinity.
-// The size part is constant for a pair: van_der_waals_prefactor (N m^2) is computed once, and
-// van_der_waals_force_at applies the gap.
-inline double van_der_waals_prefactor(const ContactModelDef& def, double diameter_1_m,
-                                      double diameter_2_m) {
-  if (def.hamaker_j <= 0) return 0;
-  return std::isinf(diameter_2_m)
-             ? def.hamaker_j / 12.0 * diameter_1_m
-             : def.hamaker_j / 12.0 * diameter_1_m * diameter_2_m / (diameter_1_m + diameter_2_m);
-}
-
-inline double van_der_waals_force_at(const ContactModelDef& def, double prefactor_n_m2,
-                                     double gap_m) {
-  if (prefactor_n_m2 <= 0 || gap_m >= def.vdw_cutoff_m) return 0;
-  const double z = std::max(gap_m, def.min_separation_m);
-  return prefactor_n_m2 / (z * z);
-}
-
-inline double van_der_waals_force(const ContactModelDef& def, double diameter_1_m,
-                                  double diameter_2_m, double gap_m) {
-  return van_der_waals_force_at(def, van_der_waals_prefactor(def, diameter_1_m, diameter_2_m),
-                                gap_m);
-}
-
-namespace detail {
-// Caps |value| at limit (>= 0); returns whether it was capped (the contact slips). Written as a
-// clamp and a select, without a branch: whether a contact slips changes from pair to pair, so a
-// branch would be mispredicted often. Same value as copysign(limit, value) when capped.
-inline bool cap_magnitude(double& value, double limit) {
-  const bool capped = !(std::abs(value) <= limit);
-  value = std::min(std::max(value, -limit), limit);
-  return capped;
-}
-}  // namespace detail
 
 // The contact law of a touching contact (overlap delta > 0) over one time step dt (s): normal,
 // shear and rolling parts in that order, updating the history. n is the unit normal from body 1 to

@@ -403,6 +403,15 @@ void log_run_header(std::ostream& log, const TestConfig& config, const AorResult
   if (config.material.mass_model == engine::MassModel::disk) {
     log << " (cylinders of thickness " << config.material.thickness_m << " m)";
   }
+  const engine::ContactModelDef& contact = config.material.contact;
+  log << "\ncontact law: " << engine::to_string(contact.law);
+  if (contact.law == engine::ContactLawKind::hertz_mindlin) {
+    const engine::HertzMindlinDef& h = contact.hertz_mindlin;
+    log << " (E " << h.youngs_modulus_pa << " Pa, nu " << h.poisson_ratio << ", e " << h.restitution
+        << "; walls E " << h.wall_youngs_modulus() << " Pa, nu " << h.wall_poisson() << ", e "
+        << h.wall_restitution_or_default() << "; rolling " << engine::to_string(h.rolling_model)
+        << "; time step sized for impacts at " << h.impact_speed_m_s << " m/s)";
+  }
   log << "\nBond number (van der Waals at contact / weight):";
   for (const BondNumber& b : result.bond_numbers) {
     log << "  d = " << b.diameter_m * 1e6 << " um: " << b.bond << ";";

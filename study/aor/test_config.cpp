@@ -80,8 +80,47 @@ KeySpec direct_stiffness(std::string key, std::string doc,
 
 // A key of the modulus form of the stiffness (the default), not written under the direct form.
 KeySpec modulus_form(KeySpec spec) {
-  spec.written = [](const TestConfig& c) { return !uses_direct_stiffness(c); };
+  spec.written = [](const TestConfig& c) {
+    return !uses_direct_stiffness(c) &&
+           c.material.contact.law != engine::ContactLawKind::hertz_mindlin;
+  };
   return spec;
+}
+
+bool uses_hertz_mindlin(const TestConfig& c) {
+  return c.material.contact.law == engine::ContactLawKind::hertz_mindlin;
+}
+
+// A key of the linear law's springs and dashpots, not read (and not written) under Hertz-Mindlin.
+KeySpec linear_law_key(KeySpec spec) {
+  spec.written = [inner = spec.written](const TestConfig& c) {
+    return !uses_hertz_mindlin(c) && (!inner || inner(c));
+  };
+  return spec;
+}
+
+// A key of the Hertz-Mindlin law, written only when material.contact_law = "hertz_mindlin", so
+// that the text of a linear-law configuration, and its fingerprints, are what they were before
+// the law existed.
+KeySpec hertz_mindlin_key(KeySpec spec) {
+  spec.written = uses_hertz_mindlin;
+  return spec;
+}
+
+// A Hertz-Mindlin wall constant that defaults to the particles' value (unset: as the particles).
+KeySpec wall_counterpart(std::string key, std::string unit, std::string doc,
+                         std::function<std::optional<double>&(TestConfig&)> field,
+                         std::function<double(const engine::HertzMindlinDef&)> resolved) {
+  return hertz_mindlin_key({std::move(key), std::move(unit), std::move(doc),
+                            [field](TestConfig& c, const toml::node& n) {
+                              const double v = as_number(n);
+                              if (!std::isfinite(v)) throw std::invalid_argument("must be finite");
+                              field(c) = v;
+                            },
+                            [resolved](const TestConfig& c) {
+                              return six_digit_toml_float(
+                                  resolved(c.material.contact.hertz_mindlin));
+                            }});
 }
 
 // A key of the porosity fill, written only when test.fill = "porosity", so that the text of a
@@ -170,6 +209,62 @@ const std::vector<KeySpec>& key_table() {
       // [material]: the paper's Table 5 where it gives a value.
       number("material.density", "kg/m^3", "particle density (Table 5)",
              [](TestConfig& c) -> double& { return c.material.density_kg_m3; }),
+      hertz_mindlin_key(choice<engine::ContactLawKind>(
+          "material.contact_law",
+          "\"linear\" (the paper's: linear springs, rrlinear, Hamaker) or \"hertz_mindlin\" "
+          "(EDEM's and LIGGGHTS's default; needs mass_model = \"sphere\")",
+          {{"linear", engine::ContactLawKind::linear},
+           {"hertz_mindlin", engine::ContactLawKind::hertz_mindlin}},
+          [](TestConfig& c) -> engine::ContactLawKind& { return c.material.contact.law; })),
+      hertz_mindlin_key(number("material.youngs_modulus", "Pa",
+                               "E of the particles (hertz_mindlin)",
+                               [](TestConfig& c) -> double& {
+                                 return c.material.contact.hertz_mindlin.youngs_modulus_pa;
+                               })),
+      hertz_mindlin_key(number(
+          "material.poisson_ratio", "-", "nu of the particles (hertz_mindlin)",
+          [](TestConfig& c) -> double& { return c.material.contact.hertz_mindlin.poisson_ratio; })),
+      hertz_mindlin_key(number(
+          "material.restitution", "-", "restitution of a particle-particle impact (hertz_mindlin)",
+          [](TestConfig& c) -> double& { return c.material.contact.hertz_mindlin.restitution; })),
+      wall_counterpart(
+          "material.wall_youngs_modulus", "Pa",
+          "E of the walls (hertz_mindlin; default: as the particles)",
+          [](TestConfig& c) -> std::optional<double>& {
+            return c.material.contact.hertz_mindlin.wall_youngs_modulus_pa;
+          },
+          [](const engine::HertzMindlinDef& h) { return h.wall_youngs_modulus(); }),
+      wall_counterpart(
+          "material.wall_poisson_ratio", "-",
+          "nu of the walls (hertz_mindlin; default: as the particles)",
+          [](TestConfig& c) -> std::optional<double>& {
+            return c.material.contact.hertz_mindlin.wall_poisson_ratio;
+          },
+          [](const engine::HertzMindlinDef& h) { return h.wall_poisson(); }),
+      wall_counterpart(
+          "material.wall_restitution", "-",
+          "restitution of a particle-wall impact (hertz_mindlin; default: restitution)",
+          [](TestConfig& c) -> std::optional<double>& {
+            return c.material.contact.hertz_mindlin.wall_restitution;
+          },
+          [](const engine::HertzMindlinDef& h) { return h.wall_restitution_or_default(); }),
+      hertz_mindlin_key(number(
+          "material.impact_speed", "m/s",
+          "fastest expected impact: sizes the time step and the contact duration (hertz_mindlin)",
+          [](TestConfig& c) -> double& {
+            return c.material.contact.hertz_mindlin.impact_speed_m_s;
+          })),
+      hertz_mindlin_key(choice<engine::RollingModel>(
+          "material.rolling_model",
+          "rolling resistance under hertz_mindlin: \"rrlinear\" (eqs. 9-16), \"epsd\", \"epsd2\" "
+          "(LIGGGHTS) or \"cdt\" (constant torque, EDEM type A)",
+          {{"rrlinear", engine::RollingModel::rrlinear},
+           {"epsd", engine::RollingModel::epsd},
+           {"epsd2", engine::RollingModel::epsd2},
+           {"cdt", engine::RollingModel::cdt}},
+          [](TestConfig& c) -> engine::RollingModel& {
+            return c.material.contact.hertz_mindlin.rolling_model;
+          })),
       modulus_form(
           number("material.effective_modulus", "Pa", "E*, kn = A E*/L (PFC deformability; Table 5)",
                  [](TestConfig& c) -> double& { return c.material.contact.effective_modulus_pa; })),
@@ -190,10 +285,12 @@ const std::vector<KeySpec>& key_table() {
              [](TestConfig& c) -> double& { return c.material.contact.rolling_resistance; }),
       number("material.wall_rolling_resistance", "-", "mu_r, particle-wall",
              [](TestConfig& c) -> double& { return c.material.contact.wall_rolling_resistance; }),
-      number("material.normal_damping", "-", "normal critical damping ratio beta_n (assumed)",
-             [](TestConfig& c) -> double& { return c.material.contact.normal_damping_ratio; }),
-      number("material.shear_damping", "-", "shear critical damping ratio beta_s",
-             [](TestConfig& c) -> double& { return c.material.contact.shear_damping_ratio; }),
+      linear_law_key(
+          number("material.normal_damping", "-", "normal critical damping ratio beta_n (assumed)",
+                 [](TestConfig& c) -> double& { return c.material.contact.normal_damping_ratio; })),
+      linear_law_key(
+          number("material.shear_damping", "-", "shear critical damping ratio beta_s",
+                 [](TestConfig& c) -> double& { return c.material.contact.shear_damping_ratio; })),
       number("material.rolling_damping", "-", "rolling viscous damping ratio eta_r (eq. 14)",
              [](TestConfig& c) -> double& { return c.material.contact.rolling_damping_ratio; }),
       number("material.hamaker", "J", "Hamaker constant Q (assumed: the paper gives none)",
@@ -643,7 +740,14 @@ void validate(const TestConfig& c) {
       {"contact.wall_rolling_resistance", "material.wall_rolling_resistance"},
       {"contact.hamaker_j", "material.hamaker"},
       {"contact.min_separation_m", "material.min_separation"},
-      {"contact.vdw_cutoff_m", "material.vdw_cutoff"}};
+      {"contact.vdw_cutoff_m", "material.vdw_cutoff"},
+      {"contact.hertz_mindlin.youngs_modulus_pa", "material.youngs_modulus"},
+      {"contact.hertz_mindlin.poisson_ratio", "material.poisson_ratio"},
+      {"contact.hertz_mindlin.wall_youngs_modulus_pa", "material.wall_youngs_modulus"},
+      {"contact.hertz_mindlin.wall_poisson_ratio", "material.wall_poisson_ratio"},
+      {"contact.hertz_mindlin.restitution", "material.restitution"},
+      {"contact.hertz_mindlin.wall_restitution", "material.wall_restitution"},
+      {"contact.hertz_mindlin.impact_speed_m_s", "material.impact_speed"}};
   try {
     c.material.contact.validate();
   } catch (const engine::DefinitionError& e) {
@@ -652,6 +756,21 @@ void validate(const TestConfig& c) {
     std::string message = e.what();
     message = message.substr(message.find(": ") + 2);
     fail(key, message);
+  }
+  if (c.material.contact.law == engine::ContactLawKind::hertz_mindlin &&
+      c.material.mass_model != engine::MassModel::sphere) {
+    fail("material.contact_law",
+         "= \"hertz_mindlin\" needs material.mass_model = \"sphere\" (" +
+             c.where("material.mass_model") +
+             " is \"disk\"): Hertz's law is that of spheres touching at a point, disks of "
+             "thickness t touch along a line (docs/contact_laws.md)");
+  }
+  if (c.material.contact.law == engine::ContactLawKind::linear &&
+      c.material.contact.hertz_mindlin.rolling_model != engine::RollingModel::rrlinear) {
+    fail("material.rolling_model",
+         std::string("= \"") + engine::to_string(c.material.contact.hertz_mindlin.rolling_model) +
+             "\" needs material.contact_law = \"hertz_mindlin\": the linear law's rolling "
+             "resistance is the paper's rrlinear");
   }
   if (c.material.damping.local < 0 || c.material.damping.local >= 1) {
     fail("material.local_damping", "must be in [0, 1)");
@@ -692,7 +811,10 @@ std::string documented_defaults() {
                     "# Repose test configuration: every key with its default value and unit.\n"
                     "# Copy what you change into your own file; keys left out take these values.\n"
                     "# The stiffness is given either as effective_modulus and stiffness_ratio or\n"
-                    "# as normal_stiffness and shear_stiffness (commented out here), not both.\n",
+                    "# as normal_stiffness and shear_stiffness (commented out here), not both.\n"
+                    "# The Hertz-Mindlin keys (contact_law = \"hertz_mindlin\" to youngs_modulus,\n"
+                    "# ..., impact_speed) are commented out too: they apply to that law only\n"
+                    "# (docs/contact_laws.md).\n",
                     true);
 }
 

@@ -24,6 +24,11 @@ void refuse_unmappable(const TestConfig& config) {
       << key << " = 0 to export (the LAMMPS run then lacks it)";
     throw ConfigError(s.str());
   };
+  if (c.law != engine::ContactLawKind::linear) {
+    throw ConfigError(config.where("material.contact_law") + " = \"" + engine::to_string(c.law) +
+                      "\" cannot be exported to LAMMPS yet: the deck maps the linear law only "
+                      "(hooke, sds rolling)");
+  }
   if (c.hamaker_j > 0) {
     refuse("material.hamaker", c.hamaker_j,
            "LAMMPS's granular pair style has no van der Waals (Hamaker) law (its JKR and DMT "

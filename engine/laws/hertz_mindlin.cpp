@@ -1,0 +1,141 @@
+// The Hertz-Mindlin law: effective constants, per-pair coefficients, energy and the stiffest
+// contact (see hertz_mindlin.hpp).
+#include "engine/laws/hertz_mindlin.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <utility>
+
+namespace repose::engine {
+
+namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+}  // namespace
+
+double hertz_effective_modulus(double e1_pa, double nu1, double e2_pa, double nu2) {
+  return 1.0 / ((1.0 - nu1 * nu1) / e1_pa + (1.0 - nu2 * nu2) / e2_pa);
+}
+
+double mindlin_effective_shear_modulus(double e1_pa, double nu1, double e2_pa, double nu2) {
+  return 1.0 / (2.0 * (2.0 - nu1) * (1.0 + nu1) / e1_pa + 2.0 * (2.0 - nu2) * (1.0 + nu2) / e2_pa);
+}
+
+double restitution_damping_ratio(double restitution) {
+  const double log_e = std::log(restitution);
+  return log_e / std::sqrt(log_e * log_e + std::numbers::pi * std::numbers::pi);
+}
+
+double hertz_max_overlap_m(double e_star_pa, double r_star_m, double m_star_kg, double speed_m_s) {
+  return std::pow(
+      15.0 * m_star_kg * speed_m_s * speed_m_s / (16.0 * e_star_pa * std::sqrt(r_star_m)), 0.4);
+}
+
+double hertz_contact_duration_s(double e_star_pa, double r_star_m, double m_star_kg,
+                                double speed_m_s) {
+  // 2.9432 = 2 * integral_0^1 dx / sqrt(1 - x^(5/2)).
+  return 2.9432 * hertz_max_overlap_m(e_star_pa, r_star_m, m_star_kg, speed_m_s) / speed_m_s;
+}
+
+HertzMindlin::HertzMindlin(const WorldDef& def)
+    : def_(def.contact),
+      rolling_(def.contact.hertz_mindlin.rolling_model),
+      reach_m_(def.contact.hamaker_j > 0 ? def.contact.vdw_cutoff_m : 0.0) {
+  const HertzMindlinDef& h = def_.hertz_mindlin;
+  const double e = h.youngs_modulus_pa, nu = h.poisson_ratio;
+  const double e_wall = h.wall_youngs_modulus(), nu_wall = h.wall_poisson();
+  e_star_pp_pa_ = hertz_effective_modulus(e, nu, e, nu);
+  g_star_pp_pa_ = mindlin_effective_shear_modulus(e, nu, e, nu);
+  e_star_pw_pa_ = hertz_effective_modulus(e, nu, e_wall, nu_wall);
+  g_star_pw_pa_ = mindlin_effective_shear_modulus(e, nu, e_wall, nu_wall);
+  const double tsuji = -2.0 * std::sqrt(5.0 / 6.0);
+  damping_pp_ = tsuji * restitution_damping_ratio(h.restitution);
+  damping_pw_ = tsuji * restitution_damping_ratio(h.wall_restitution_or_default());
+}
+
+HertzMindlin::Pair HertzMindlin::particle_pair(const Particles& p, std::size_t i,
+                                               std::size_t j) const {
+  const double ri = p.radius[i], rj = p.radius[j];
+  Pair pc;
+  pc.radius_sum_m = ri + rj;
+  pc.range_sq_m2 = (pc.radius_sum_m + reach_m_) * (pc.radius_sum_m + reach_m_);
+  pc.effective_radius_m = ri * rj / (ri + rj);
+  const double root_r = std::sqrt(pc.effective_radius_m);
+  pc.normal_factor = 2.0 * e_star_pp_pa_ * root_r;
+  pc.tangential_factor = 8.0 * g_star_pp_pa_ * root_r;
+  const double m_eff = 1.0 / (p.inverse_mass[i] + p.inverse_mass[j]);
+  pc.damping_factor = damping_pp_ * std::sqrt(m_eff);
+  if (def_.rolling_damping_ratio > 0) {
+    // eq. 16: I_r = 1 / (1/(I1 + m1 r1^2) + 1/(I2 + m2 r2^2))
+    const double inertia_r = 1.0 / (1.0 / (p.inertia[i] + p.mass[i] * ri * ri) +
+                                    1.0 / (p.inertia[j] + p.mass[j] * rj * rj));
+    pc.rolling_damping = def_.rolling_damping_ratio * std::sqrt(inertia_r);
+  }
+  pc.friction = def_.friction;
+  pc.rolling_resistance = def_.rolling_resistance;
+  pc.vdw_n_m2 = van_der_waals_prefactor(def_, 2 * ri, 2 * rj);
+  pc.vdw_touching_n = van_der_waals_force_at(def_, pc.vdw_n_m2, 0.0);
+  return pc;
+}
+
+HertzMindlin::Pair HertzMindlin::wall_pair(const Particles& p, std::size_t i) const {
+  const double ri = p.radius[i];
+  Pair pc;
+  pc.radius_sum_m = ri;
+  pc.range_sq_m2 = (ri + reach_m_) * (ri + reach_m_);
+  pc.effective_radius_m = ri;
+  const double root_r = std::sqrt(ri);
+  pc.normal_factor = 2.0 * e_star_pw_pa_ * root_r;
+  pc.tangential_factor = 8.0 * g_star_pw_pa_ * root_r;
+  pc.damping_factor = damping_pw_ * std::sqrt(p.mass[i]);
+  if (def_.rolling_damping_ratio > 0) {
+    pc.rolling_damping = def_.rolling_damping_ratio * std::sqrt(p.inertia[i] + p.mass[i] * ri * ri);
+  }
+  pc.friction = def_.wall_friction;
+  pc.rolling_resistance = def_.wall_rolling_resistance;
+  pc.vdw_n_m2 = van_der_waals_prefactor(def_, 2 * ri, kInfinity);
+  pc.vdw_touching_n = van_der_waals_force_at(def_, pc.vdw_n_m2, 0.0);
+  return pc;
+}
+
+double HertzMindlin::elastic_energy(const Pair& pc, double overlap_m,
+                                    const History& history) const {
+  const double root_overlap = std::sqrt(overlap_m);
+  // integral of F_n = 2/3 normal_factor delta^(3/2): 4/15 normal_factor delta^(5/2)
+  double e = 4.0 / 15.0 * pc.normal_factor * root_overlap * overlap_m * overlap_m;
+  const double s_t = pc.tangential_factor * root_overlap;
+  e += 0.5 * s_t * history.tangential_displacement_m * history.tangential_displacement_m;
+  const double k_r = s_t * pc.effective_radius_m * pc.effective_radius_m;
+  if (k_r > 0) e += 0.5 * history.rolling_moment_n_m * history.rolling_moment_n_m / k_r;
+  return e;
+}
+
+double HertzMindlin::stiffest_mode_rad2_s2(double radius_m, double mass_kg, double inertia_kg_m2,
+                                           bool with_walls) const {
+  const double v = def_.hertz_mindlin.impact_speed_m_s;
+  // Tangent stiffnesses at the largest overlap of an impact: S = factor sqrt(R* delta_max).
+  const auto stiffness = [&](double e_star, double g_star, double r_star, double m_star) {
+    const double root = std::sqrt(r_star * hertz_max_overlap_m(e_star, r_star, m_star, v));
+    return std::pair{2.0 * e_star * root, 8.0 * g_star * root};
+  };
+  auto [s_n, s_t] = stiffness(e_star_pp_pa_, g_star_pp_pa_, 0.5 * radius_m, 0.5 * mass_kg);
+  if (with_walls) {
+    const auto [w_n, w_t] = stiffness(e_star_pw_pa_, g_star_pw_pa_, radius_m, mass_kg);
+    s_n = std::max(s_n, w_n);
+    s_t = std::max(s_t, w_t);
+  }
+  const double r2 = radius_m * radius_m;
+  return std::max(s_n / mass_kg, s_t * (1.0 / mass_kg + r2 / inertia_kg_m2));
+}
+
+double HertzMindlin::shortest_duration_s(double radius_m, double mass_kg, bool with_walls) const {
+  const double v = def_.hertz_mindlin.impact_speed_m_s;
+  double t_c = hertz_contact_duration_s(e_star_pp_pa_, 0.5 * radius_m, 0.5 * mass_kg, v);
+  if (with_walls) {
+    t_c = std::min(t_c, hertz_contact_duration_s(e_star_pw_pa_, radius_m, mass_kg, v));
+  }
+  return t_c;
+}
+
+}  // namespace repose::engine
