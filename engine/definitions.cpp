@@ -30,6 +30,18 @@ const char* to_string(RollingModel model) {
   return "rrlinear";
 }
 
+const char* to_string(CohesionModel model) {
+  switch (model) {
+    case CohesionModel::jkr:
+      return "jkr";
+    case CohesionModel::sjkr:
+      return "sjkr";
+    case CohesionModel::hamaker:
+      break;
+  }
+  return "hamaker";
+}
+
 namespace {
 
 std::string format(double value) {
@@ -94,12 +106,35 @@ void validate_hertz_mindlin(const HertzMindlinDef& h) {
     require_restitution("contact.hertz_mindlin.wall_restitution", *h.wall_restitution);
   }
   require_positive("contact.hertz_mindlin.impact_speed_m_s", h.impact_speed_m_s, "m/s");
+  if (h.cohesion_model == CohesionModel::jkr) {
+    require_positive("contact.hertz_mindlin.work_of_adhesion_j_m2", h.work_of_adhesion_j_m2,
+                     "J/m^2, with the jkr cohesion model");
+  } else {
+    require_non_negative("contact.hertz_mindlin.work_of_adhesion_j_m2", h.work_of_adhesion_j_m2);
+  }
+  if (h.cohesion_model == CohesionModel::sjkr) {
+    require_positive("contact.hertz_mindlin.cohesion_energy_density_j_m3",
+                     h.cohesion_energy_density_j_m3, "J/m^3, with the sjkr cohesion model");
+  } else {
+    require_non_negative("contact.hertz_mindlin.cohesion_energy_density_j_m3",
+                         h.cohesion_energy_density_j_m3);
+  }
 }
 
 }  // namespace
 
 void ContactModelDef::validate() const {
-  if (law == ContactLawKind::hertz_mindlin) validate_hertz_mindlin(hertz_mindlin);
+  if (law == ContactLawKind::hertz_mindlin) {
+    validate_hertz_mindlin(hertz_mindlin);
+    if (hertz_mindlin.cohesion_model != CohesionModel::hamaker && hamaker_j > 0) {
+      throw DefinitionError("contact.hamaker_j",
+                            std::string("must be 0 with the ") +
+                                to_string(hertz_mindlin.cohesion_model) +
+                                " cohesion model (one adhesion law: contact adhesion or Hamaker's "
+                                "van der Waals across gaps), got " +
+                                format(hamaker_j) + " J");
+    }
+  }
   if (stiffness_input == StiffnessInput::modulus) {
     require_positive("contact.effective_modulus_pa", effective_modulus_pa, "Pa");
     require_positive("contact.stiffness_ratio", stiffness_ratio, "kn/ks");

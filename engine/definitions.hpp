@@ -59,6 +59,15 @@ enum class RollingModel {
 
 const char* to_string(RollingModel model);
 
+// The adhesion of a Hertz-Mindlin contact (engine/laws/adhesion.hpp).
+enum class CohesionModel {
+  hamaker,  // van der Waals across gaps (ContactModelDef::hamaker_j; none when it is 0)
+  jkr,      // JKR theory: work of adhesion w, pull-off 3/2 pi w R*, contacts break at -delta_c
+  sjkr,     // LIGGGHTS's simplified JKR: attraction k x the intersection area, in contact only
+};
+
+const char* to_string(CohesionModel model);
+
 // The Hertz-Mindlin law's own inputs (engine/laws/hertz_mindlin.hpp): elastic constants of the
 // particles and of the walls, the coefficients of restitution, and the impact speed its time step
 // is sized for. Friction, rolling resistance and van der Waals are ContactModelDef's, shared with
@@ -73,6 +82,9 @@ struct HertzMindlinDef {
   std::optional<double> wall_restitution;  // e of a particle-wall impact; unset: restitution
   double impact_speed_m_s = 1.0;           // the fastest expected impact (time step, duration)
   RollingModel rolling_model = RollingModel::rrlinear;
+  CohesionModel cohesion_model = CohesionModel::hamaker;
+  double work_of_adhesion_j_m2 = 0;         // w of jkr (J/m^2), particles and walls alike
+  double cohesion_energy_density_j_m3 = 0;  // k of sjkr (J/m^3), particles and walls alike
 
   double wall_youngs_modulus() const { return wall_youngs_modulus_pa.value_or(youngs_modulus_pa); }
   double wall_poisson() const { return wall_poisson_ratio.value_or(poisson_ratio); }

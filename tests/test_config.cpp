@@ -128,9 +128,9 @@ TEST(TestConfig, DocumentedDefaultsListEveryKeyAndLoadBack) {
     // (written only when test.fill = "porosity") and the shear test's (written only when one is
     // set) are listed commented out, and so are the Hertz-Mindlin law's (written only under it).
     const std::set<std::string> hertz_mindlin = {
-        "contact_law",      "youngs_modulus",      "poisson_ratio",
-        "restitution",      "wall_youngs_modulus", "wall_poisson_ratio",
-        "wall_restitution", "impact_speed",        "rolling_model"};
+        "contact_law",         "youngs_modulus",     "poisson_ratio",    "restitution",
+        "wall_youngs_modulus", "wall_poisson_ratio", "wall_restitution", "impact_speed",
+        "rolling_model",       "cohesion_model",     "work_of_adhesion", "cohesion_energy_density"};
     const bool alternative = name == "normal_stiffness" || name == "shear_stiffness" ||
                              name == "fill" || name == "porosity" || key.rfind("shear.", 0) == 0 ||
                              hertz_mindlin.count(name) > 0;
@@ -240,6 +240,24 @@ TEST(TestConfig, HertzMindlinNeedsSpheresAndValidConstants) {
                             "\"sphere\"\nwall_restitution = 0\n"));
   EXPECT_NE(e.find(":4: material.wall_restitution must be in (0, 1], got 0"), std::string::npos)
       << e;
+  const std::string jkr_hamaker =
+      error_of(write_config("hertz_jkr.toml",
+                            "[material]\ncontact_law = \"hertz_mindlin\"\nmass_model = \"sphere\"\n"
+                            "cohesion_model = \"jkr\"\nwork_of_adhesion = 0.05\n"));
+  EXPECT_NE(jkr_hamaker.find("material.hamaker (default) must be 0 with the jkr cohesion model"),
+            std::string::npos)
+      << jkr_hamaker;
+  const std::string jkr_w =
+      error_of(write_config("hertz_jkr_w.toml",
+                            "[material]\ncontact_law = \"hertz_mindlin\"\nmass_model = \"sphere\"\n"
+                            "cohesion_model = \"jkr\"\nhamaker = 0\n"));
+  EXPECT_NE(jkr_w.find("material.work_of_adhesion (default) must be positive"), std::string::npos)
+      << jkr_w;
+  const std::string linear_jkr =
+      error_of(write_config("linear_jkr.toml", "[material]\ncohesion_model = \"jkr\"\n"));
+  EXPECT_NE(linear_jkr.find(":2: material.cohesion_model = \"jkr\" needs material.contact_law"),
+            std::string::npos)
+      << linear_jkr;
   const std::string law =
       error_of(write_config("hertz_law.toml", "[material]\ncontact_law = \"hertz\"\n"));
   EXPECT_NE(law.find("must be one of linear, hertz_mindlin"), std::string::npos) << law;

@@ -327,6 +327,139 @@ TEST(HertzMindlin, EachRollingModelStopsARollingSphereAfterTheAnalyticDistance) 
   }
 }
 
+// Two equal spheres at rest, body 2 at a chosen approach: the law evaluated directly.
+struct StaticPair {
+  engine::Particles p;
+  StaticPair() {
+    const double m = sphere_mass(kRadius);
+    for (int k = 0; k < 2; ++k) {
+      p.position.push_back(Vec(0, 0));
+      p.velocity.push_back(Vec(0, 0));
+      p.angular_velocity.push_back(0);
+      p.radius.push_back(kRadius);
+      p.mass.push_back(m);
+      p.inertia.push_back(0.4 * m * kRadius * kRadius);
+      p.inverse_mass.push_back(1 / m);
+    }
+  }
+  // The normal force on body 2 (repulsive positive) at approach delta; false: out of range.
+  bool normal_force(const engine::HertzMindlin& law, double overlap,
+                    engine::HertzMindlin::History& history, double& force) {
+    p.position[1] = Vec(2 * kRadius - overlap, 0);
+    const engine::HertzMindlin::Pair pair = law.particle_pair(p, 0, 1);
+    engine::ContactForce out;
+    const bool listed = law.particle_contact(pair, p.position[1], p, 0, 1, 1e-7, history, out);
+    force = out.force_on_2.x();
+    return listed;
+  }
+};
+
+engine::WorldDef jkr_world(double work_of_adhesion) {
+  engine::WorldDef def = hertz_world(0.5);
+  def.contact.hertz_mindlin.cohesion_model = engine::CohesionModel::jkr;
+  def.contact.hertz_mindlin.work_of_adhesion_j_m2 = work_of_adhesion;
+  def.particles = {sphere(Vec(0, 0))};
+  return def;
+}
+
+TEST(HertzMindlin, JkrContactRadiusSolvesJohnsonsApproach) {
+  const double r_star = 0.5 * kRadius, es = e_star(kE, kNu, kE, kNu), w = 0.05;
+  const double delta_c = 0.75 * std::cbrt(std::pow(std::numbers::pi * w, 2) * r_star / (es * es));
+  for (double ratio : {-0.999, -0.5, 0.0, 1.0, 10.0, 1e3, 1e5}) {
+    const double delta = ratio * delta_c;
+    const double a = engine::jkr_contact_radius_m(delta, r_star, es, w);
+    // delta = a^2 / R* - sqrt(2 pi w a / E*), Johnson (1985) eq. 5.60.
+    const double back = a * a / r_star - std::sqrt(2 * std::numbers::pi * w * a / es);
+    EXPECT_NEAR(back, delta, 1e-9 * (std::abs(delta) + delta_c)) << "delta / delta_c " << ratio;
+  }
+}
+
+TEST(HertzMindlin, JkrPullsOffAtThreeHalvesPiWRAndBreaksAtMinusDeltaC) {
+  const double w = 0.05;
+  const engine::HertzMindlin law(jkr_world(w));
+  const double r_star = 0.5 * kRadius, es = e_star(kE, kNu, kE, kNu);
+  const double f_c = 1.5 * std::numbers::pi * w * r_star;  // 3/2 pi w R*
+  const double delta_c = 0.75 * std::cbrt(std::pow(std::numbers::pi * w, 2) * r_star / (es * es));
+  StaticPair pair;
+  engine::HertzMindlin::History history;
+  double force = 0;
+  // Approaching, inside -delta_c but not yet touching: no contact, no force.
+  ASSERT_TRUE(pair.normal_force(law, -0.5 * delta_c, history, force));
+  EXPECT_EQ(force, 0.0);
+  EXPECT_EQ(history.jkr_bonded, 0.0);
+  // Touching: the contact forms; at delta = 0 the force is -8/9 F_c.
+  ASSERT_TRUE(pair.normal_force(law, 0.0, history, force));
+  EXPECT_EQ(history.jkr_bonded, 0.0) << "delta = 0 does not touch";
+  ASSERT_TRUE(pair.normal_force(law, 1e-3 * delta_c, history, force));
+  EXPECT_EQ(history.jkr_bonded, 1.0);
+  ASSERT_TRUE(pair.normal_force(law, 0.0, history, force));
+  EXPECT_NEAR(force, -8.0 / 9.0 * f_c, 1e-9 * f_c);
+  // Pulled apart slowly from 20 delta_c: the least force is -F_c, and just before -delta_c the
+  // force approaches -5/9 F_c.
+  double least = 0, last = 0;
+  const int steps = 200000;
+  for (int k = 0; k <= steps; ++k) {
+    const double delta = 20 * delta_c - (21 * delta_c) * k / steps * (1 - 1e-9);
+    ASSERT_TRUE(pair.normal_force(law, delta, history, force));
+    least = std::min(least, force);
+    last = force;
+  }
+  EXPECT_NEAR(least, -f_c, 1e-6 * f_c);
+  EXPECT_NEAR(last, -5.0 / 9.0 * f_c, 1e-3 * f_c);
+  EXPECT_EQ(history.jkr_bonded, 1.0);
+  // Beyond -delta_c it breaks, and does not form again until the spheres touch.
+  ASSERT_TRUE(pair.normal_force(law, -1.001 * delta_c, history, force));
+  EXPECT_EQ(force, 0.0);
+  EXPECT_EQ(history.jkr_bonded, 0.0);
+  ASSERT_TRUE(pair.normal_force(law, -0.5 * delta_c, history, force));
+  EXPECT_EQ(force, 0.0);
+}
+
+// A sphere hanging under a ceiling by JKR adhesion: it holds while its weight is below the
+// pull-off force 3/2 pi w R (load control), and falls when it is above.
+TEST(HertzMindlin, JkrHoldsAHangingSphereLighterThanThePullOffForce) {
+  const double weight = sphere_mass(kRadius) * kG;
+  // F_c / m g: 1.25 holds, 0.8 falls; both sides of 1 (and the displacement-controlled break at
+  // 5/9 F_c would let the first fall too).
+  for (const double ratio : {1.25, 0.8}) {
+    const double w = ratio * weight / (1.5 * std::numbers::pi * kRadius);
+    engine::WorldDef def = jkr_world(w);
+    def.gravity = Vec(0, -kG);
+    def.contact.hertz_mindlin.restitution = 0.3;
+    def.contact.hertz_mindlin.impact_speed_m_s = 0.1;
+    def.walls.push_back({"ceiling", Vec(1, 0), Vec(-1, 0), Vec(0, 0)});
+    def.particles = {sphere(Vec(0, -kRadius + 1e-8))};
+    engine::World world(def);
+    while (world.time_s() < 0.05) world.step();
+    const double drop = -kRadius - world.particles().position[0].y();
+    if (ratio > 1) {
+      EXPECT_LT(std::abs(drop), 1e-3 * kRadius) << "F_c = 1.25 m g must hold the sphere";
+    } else {
+      EXPECT_GT(drop, kRadius) << "F_c = 0.8 m g must let the sphere fall";
+    }
+  }
+}
+
+TEST(HertzMindlin, SimplifiedJkrAttractsByTheEnergyDensityTimesTheIntersectionArea) {
+  engine::WorldDef def = hertz_world(1.0);
+  const double k = 2e5;  // J/m^3
+  def.contact.hertz_mindlin.cohesion_model = engine::CohesionModel::sjkr;
+  def.contact.hertz_mindlin.cohesion_energy_density_j_m3 = k;
+  def.particles = {sphere(Vec(0, 0))};
+  const engine::HertzMindlin law(def);
+  StaticPair pair;
+  engine::HertzMindlin::History history;
+  const double overlap = 1e-2 * kRadius, r_star = 0.5 * kRadius, d = 2 * kRadius - overlap;
+  double force = 0;
+  ASSERT_TRUE(pair.normal_force(law, overlap, history, force));
+  // Intersection circle of two equal spheres d apart: radius^2 = R^2 - d^2 / 4.
+  const double area = std::numbers::pi * (kRadius * kRadius - 0.25 * d * d);
+  const double expected = hertz_force(e_star(kE, kNu, kE, kNu), r_star, overlap) - k * area;
+  EXPECT_NEAR(force, expected, 1e-9 * std::abs(expected));
+  // Apart, it does not act (no reach: the pair is not even listed).
+  EXPECT_FALSE(pair.normal_force(law, -1e-9, history, force));
+}
+
 TEST(HertzMindlin, DiskMassModelIsRefused) {
   engine::WorldDef def = hertz_world(0.5);
   def.mass_model = engine::MassModel::disk;

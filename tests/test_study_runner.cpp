@@ -448,3 +448,60 @@ TEST(StudyRunner, LabelsWithCommasQuotesOrFailedRunAndAnalyseCorrectly) {
 
 }  // namespace
 }  // namespace repose::test
+
+namespace repose::test {
+namespace {
+
+// The contact law as a factor: one level the paper's linear law, the other Hertz-Mindlin, on the
+// same spheres; both run, and each job's configuration carries its law.
+TEST(StudyRunner, TheContactLawIsAFactorOfADesign) {
+  const fs::path dir = fresh("laws");
+  fs::create_directories(dir);
+  std::ofstream(dir / "laws_base.toml")
+      << "[material]\neffective_modulus = 1.0e5\nmass_model = \"sphere\"\nhamaker = 0.0\n"
+         "youngs_modulus = 2.0e5\nrestitution = 0.5\nimpact_speed = 0.5\n"
+         "[psd]\nmin = 0.4e-3\nmax = 0.6e-3\n"
+         "[test]\ncylinder_diameter = 6.0e-3\ncylinder_height = 8.0e-3\nplate_width = 14.0e-3\n"
+         "lift_speed = 0.05\n"
+         "[solver]\nrest_speed = 2.0e-3\nsettle_time_limit = 0.05\nrest_time_limit = 0.15\n"
+         "check_interval = 2.0e-3\n[measure]\ncolumn_width = 0.6e-3\n";
+  std::ofstream(dir / "laws.toml")
+      << "[study]\nname = \"laws\"\nbase = \"laws_base.toml\"\narray = \"full_factorial\"\n"
+         "[[factor]]\nname = \"law\"\nlevels = [\n"
+         "  { label = \"linear\", set = { \"material.contact_law\" = \"linear\" } },\n"
+         "  { label = \"Hertz-Mindlin\", set = { \"material.contact_law\" = \"hertz_mindlin\" } "
+         "},\n"
+         "]\n";
+  const study::StudyDesign d = study::load_design((dir / "laws.toml").string());
+  const study::StudyRunSummary s = run(d, dir / "out", 2);
+  EXPECT_EQ(s.finished, 2u);
+  EXPECT_EQ(s.failed, 0u);
+  const std::string csv = read(dir / "out" / "runs.csv");
+  EXPECT_NE(csv.find(",Hertz-Mindlin,"), std::string::npos) << csv;
+  EXPECT_EQ(csv.find(",failed,"), std::string::npos) << csv;
+  // Each job ran its own law: Hertz-Mindlin's time step (sized for impacts at 0.5 m/s, from E)
+  // is not the linear law's (from E*), so the two rows' time_step_s differ.
+  std::istringstream rows(csv);
+  std::string header, line;
+  std::getline(rows, header);
+  std::size_t column = 0;
+  {
+    std::istringstream h(header);
+    std::string name;
+    while (std::getline(h, name, ',') && name != "time_step_s") ++column;
+  }
+  std::vector<std::string> steps;
+  while (std::getline(rows, line)) {
+    std::istringstream l(line);
+    std::string cell;
+    for (std::size_t k = 0; k <= column; ++k) std::getline(l, cell, ',');
+    steps.push_back(cell);
+  }
+  ASSERT_EQ(steps.size(), 2u);
+  EXPECT_NE(steps[0], steps[1]) << csv;
+  // The study's base configuration keeps the Hertz-Mindlin keys the design's levels need.
+  EXPECT_NE(read(dir / "out" / "base.toml").find("youngs_modulus"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace repose::test

@@ -41,6 +41,9 @@ double hertz_contact_duration_s(double e_star_pa, double r_star_m, double m_star
 HertzMindlin::HertzMindlin(const WorldDef& def)
     : def_(def.contact),
       rolling_(def.contact.hertz_mindlin.rolling_model),
+      cohesion_(def.contact.hertz_mindlin.cohesion_model),
+      work_of_adhesion_(def.contact.hertz_mindlin.work_of_adhesion_j_m2),
+      cohesion_density_(def.contact.hertz_mindlin.cohesion_energy_density_j_m3),
       reach_m_(def.contact.hamaker_j > 0 ? def.contact.vdw_cutoff_m : 0.0) {
   const HertzMindlinDef& h = def_.hertz_mindlin;
   const double e = h.youngs_modulus_pa, nu = h.poisson_ratio;
@@ -52,6 +55,16 @@ HertzMindlin::HertzMindlin(const WorldDef& def)
   const double tsuji = -2.0 * std::sqrt(5.0 / 6.0);
   damping_pp_ = tsuji * restitution_damping_ratio(h.restitution);
   damping_pw_ = tsuji * restitution_damping_ratio(h.wall_restitution_or_default());
+  if (cohesion_ == CohesionModel::jkr) {
+    // A JKR contact stretches to -delta_c before it breaks: the lists must reach the largest
+    // delta_c, that of the largest particle (R* = R against a wall, R/2 against its equal) and
+    // the softer contact (the smaller E*).
+    double r_max = 0;
+    for (const ParticleDef& p : def.particles) r_max = std::max(r_max, p.radius_m);
+    reach_m_ = std::max(
+        reach_m_,
+        jkr_break_separation_m(r_max, std::min(e_star_pp_pa_, e_star_pw_pa_), work_of_adhesion_));
+  }
 }
 
 HertzMindlin::Pair HertzMindlin::particle_pair(const Particles& p, std::size_t i,
@@ -61,9 +74,9 @@ HertzMindlin::Pair HertzMindlin::particle_pair(const Particles& p, std::size_t i
   pc.radius_sum_m = ri + rj;
   pc.range_sq_m2 = (pc.radius_sum_m + reach_m_) * (pc.radius_sum_m + reach_m_);
   pc.effective_radius_m = ri * rj / (ri + rj);
-  const double root_r = std::sqrt(pc.effective_radius_m);
-  pc.normal_factor = 2.0 * e_star_pp_pa_ * root_r;
-  pc.tangential_factor = 8.0 * g_star_pp_pa_ * root_r;
+  pc.e_star_pa = e_star_pp_pa_;
+  pc.g_star_pa = g_star_pp_pa_;
+  set_adhesion(pc);
   const double m_eff = 1.0 / (p.inverse_mass[i] + p.inverse_mass[j]);
   pc.damping_factor = damping_pp_ * std::sqrt(m_eff);
   if (def_.rolling_damping_ratio > 0) {
@@ -85,9 +98,9 @@ HertzMindlin::Pair HertzMindlin::wall_pair(const Particles& p, std::size_t i) co
   pc.radius_sum_m = ri;
   pc.range_sq_m2 = (ri + reach_m_) * (ri + reach_m_);
   pc.effective_radius_m = ri;
-  const double root_r = std::sqrt(ri);
-  pc.normal_factor = 2.0 * e_star_pw_pa_ * root_r;
-  pc.tangential_factor = 8.0 * g_star_pw_pa_ * root_r;
+  pc.e_star_pa = e_star_pw_pa_;
+  pc.g_star_pa = g_star_pw_pa_;
+  set_adhesion(pc);
   pc.damping_factor = damping_pw_ * std::sqrt(p.mass[i]);
   if (def_.rolling_damping_ratio > 0) {
     pc.rolling_damping = def_.rolling_damping_ratio * std::sqrt(p.inertia[i] + p.mass[i] * ri * ri);
@@ -101,14 +114,22 @@ HertzMindlin::Pair HertzMindlin::wall_pair(const Particles& p, std::size_t i) co
 
 double HertzMindlin::elastic_energy(const Pair& pc, double overlap_m,
                                     const History& history) const {
-  const double root_overlap = std::sqrt(overlap_m);
-  // integral of F_n = 2/3 normal_factor delta^(3/2): 4/15 normal_factor delta^(5/2)
-  double e = 4.0 / 15.0 * pc.normal_factor * root_overlap * overlap_m * overlap_m;
-  const double s_t = pc.tangential_factor * root_overlap;
+  // Hertz's at the overlap: the integral of F_n = 4/3 E* sqrt(R*) delta^(3/2).
+  const double r_star = pc.effective_radius_m;
+  const double a = std::sqrt(r_star * std::max(overlap_m, 0.0));
+  double e =
+      8.0 / 15.0 * pc.e_star_pa * std::sqrt(r_star) * std::pow(std::max(overlap_m, 0.0), 2.5);
+  const double s_t = 8.0 * pc.g_star_pa * a;
   e += 0.5 * s_t * history.tangential_displacement_m * history.tangential_displacement_m;
-  const double k_r = s_t * pc.effective_radius_m * pc.effective_radius_m;
+  const double k_r = s_t * r_star * r_star;
   if (k_r > 0) e += 0.5 * history.rolling_moment_n_m * history.rolling_moment_n_m / k_r;
   return e;
+}
+
+void HertzMindlin::set_adhesion(Pair& pc) const {
+  if (cohesion_ != CohesionModel::jkr) return;
+  pc.jkr_break_m = jkr_break_separation_m(pc.effective_radius_m, pc.e_star_pa, work_of_adhesion_);
+  pc.jkr_pull_off_n = jkr_pull_off_force_n(pc.effective_radius_m, work_of_adhesion_);
 }
 
 double HertzMindlin::stiffest_mode_rad2_s2(double radius_m, double mass_kg, double inertia_kg_m2,

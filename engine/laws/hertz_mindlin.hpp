@@ -49,6 +49,7 @@
 
 #include "engine/contact_law.hpp"
 #include "engine/definitions.hpp"
+#include "engine/laws/adhesion.hpp"
 #include "engine/laws/contact_parts.hpp"
 #include "engine/space.hpp"
 
@@ -58,14 +59,16 @@ namespace repose::engine {
 struct HertzMindlinHistory {
   double tangential_displacement_m = 0;  // u_t along t, of body 2's contact point on body 1's
   double rolling_moment_n_m = 0;         // rolling spring moment M_r^k (on body 1; body 2 gets -M)
+  double jkr_bonded = 0;                 // 1 once a JKR contact has formed, until it breaks
 
-  static constexpr std::array<double HertzMindlinHistory::*, 2> kFields{
-      &HertzMindlinHistory::tangential_displacement_m, &HertzMindlinHistory::rolling_moment_n_m};
+  static constexpr std::array<double HertzMindlinHistory::*, 3> kFields{
+      &HertzMindlinHistory::tangential_displacement_m, &HertzMindlinHistory::rolling_moment_n_m,
+      &HertzMindlinHistory::jkr_bonded};
 
   // Seen with the bodies numbered the other way round (n -> -n, t -> -t): the displacement of the
   // new body 2 on the new body 1 is -u along -t, the same value; the moment on body 1 changes sign.
   HertzMindlinHistory swapped_bodies() const {
-    return {tangential_displacement_m, -rolling_moment_n_m};
+    return {tangential_displacement_m, -rolling_moment_n_m, jkr_bonded};
   }
 };
 
@@ -92,8 +95,10 @@ class HertzMindlin {
     double radius_sum_m = 0;        // R1 + R2 (R for a wall)
     double range_sq_m2 = 0;         // (R1 + R2 + reach)^2: the pair interacts when closer
     double effective_radius_m = 0;  // R* = Rbar (eq. 11), R for a wall
-    double normal_factor = 0;       // 2 E* sqrt(R*) (N/m^1.5): S_n = normal_factor sqrt(delta)
-    double tangential_factor = 0;   // 8 G* sqrt(R*) (N/m^1.5): S_t = tangential_factor sqrt(delta)
+    double e_star_pa = 0;           // E*: S_n = 2 E* a, a the contact radius
+    double g_star_pa = 0;           // G*: S_t = 8 G* a
+    double jkr_break_m = 0;         // delta_c: a JKR contact breaks at the approach -delta_c
+    double jkr_pull_off_n = 0;      // F_c = 3/2 pi w R*
     double damping_factor = 0;      // -2 sqrt(5/6) beta sqrt(m*) (kg^0.5): c = factor sqrt(S)
     double rolling_damping = 0;     // eta_r sqrt(I_r) (eqs. 14-16): C_r = it sqrt(k_r)
     double friction = 0;            // mu
@@ -122,11 +127,14 @@ class HertzMindlin {
     const double dist = std::sqrt(dist_sq);
     const Vec n = dist > 0 ? Vec(branch_m / dist) : Vec(1, 0);
     const double overlap = pc.radius_sum_m - dist;
-    if (touches(overlap)) {
+    if (in_contact(pc, overlap, history)) {
       const ContactBody b1{p.velocity[i], p.angular_velocity[i], p.radius[i] - 0.5 * overlap};
       const ContactBody b2{p.velocity[j], p.angular_velocity[j], p.radius[j] - 0.5 * overlap};
       out = touching(pc, n, overlap, b1, b2, dt_s, history);
       if (pc.vdw_n_m2 > 0) out.force_on_2 -= pc.vdw_touching_n * n;
+      if (cohesion_ == CohesionModel::sjkr) {
+        out.force_on_2 -= cohesion_density_ * lens_area_m2(dist, p.radius[i], p.radius[j]) * n;
+      }
     } else {
       history = History{};
       out = ContactForce{};
@@ -147,10 +155,13 @@ class HertzMindlin {
     const Vec n = dist > 0 ? Vec(branch_m / dist) : wall.unit_normal();
     const double overlap = pc.radius_sum_m - dist;
     out = ContactForce{};
-    if (touches(overlap)) {
+    if (in_contact(pc, overlap, history)) {
       const ContactBody b1{wall.velocity, 0.0, 0.0};
       const ContactBody b2{p.velocity[i], p.angular_velocity[i], dist};
       out = touching(pc, n, overlap, b1, b2, dt_s, history);
+      if (cohesion_ == CohesionModel::sjkr) {
+        out.force_on_2 -= cohesion_density_ * wall_lens_area_m2(dist, p.radius[i]) * n;
+      }
     } else {
       history = History{};
     }
@@ -182,26 +193,38 @@ class HertzMindlin {
     const double slip_velocity =
         relative_velocity.dot(t) - (body_1.omega * body_1.lever_m + body_2.omega * body_2.lever_m);
 
-    // 1. Normal: Hertz's spring, S_n = 2 E* sqrt(R* delta), F_n = 2/3 S_n delta, and Tsuji's
-    //    dashpot.
-    const double root_overlap = std::sqrt(overlap_m);
-    const double s_n = pc.normal_factor * root_overlap;
-    const double normal_spring = (2.0 / 3.0) * s_n * overlap_m;
+    // 1. Normal: Hertz's spring F_n = 4 E* a^3 / (3 R*), a = sqrt(R* delta) (or JKR's, with its
+    //    own a, adhesion.hpp), stiffness S_n = 2 E* a, and Tsuji's dashpot. The limits of friction
+    //    and rolling use F_n, and under JKR F_n + 2 F_c (LAMMPS's choice: adhesion presses the
+    //    surfaces together as a load would).
+    const double r_star = pc.effective_radius_m;
+    double a, normal_spring, limit_force;
+    if (cohesion_ == CohesionModel::jkr) {
+      a = jkr_contact_radius_m(overlap_m, r_star, pc.e_star_pa, work_of_adhesion_);
+      normal_spring = jkr_normal_force_n(a, r_star, pc.e_star_pa, work_of_adhesion_);
+      limit_force = normal_spring + 2.0 * pc.jkr_pull_off_n;
+      history.jkr_bonded = 1;
+    } else {
+      a = std::sqrt(r_star * overlap_m);
+      normal_spring = 4.0 * pc.e_star_pa * a * a * a / (3.0 * r_star);
+      limit_force = normal_spring;
+    }
+    const double s_n = 2.0 * pc.e_star_pa * a;
     const double normal_dashpot = -pc.damping_factor * std::sqrt(s_n) * normal_velocity;
 
     // 2. Tangential: u_t += v_t dt, F_t = -S_t u_t, plus the dashpot; Coulomb limit on the total.
-    const double s_t = pc.tangential_factor * root_overlap;
+    const double s_t = 8.0 * pc.g_star_pa * a;
     double displacement = history.tangential_displacement_m + slip_velocity * dt_s;
     double tangential_total =
         -s_t * displacement - pc.damping_factor * std::sqrt(s_t) * slip_velocity;
-    const bool sliding = detail::cap_magnitude(tangential_total, pc.friction * normal_spring);
+    const bool sliding = detail::cap_magnitude(tangential_total, pc.friction * limit_force);
     displacement = sliding ? -tangential_total / s_t : displacement;
     history.tangential_displacement_m = displacement;
 
     // 3. Rolling resistance: the moment on body 1 against the relative spin w1 - w2, at most
     //    mu_r Rbar F_n (eq. 13).
     const double rolling_total =
-        rolling_moment(pc, s_n, s_t, normal_spring, body_1.omega - body_2.omega, dt_s, history);
+        rolling_moment(pc, s_n, s_t, limit_force, body_1.omega - body_2.omega, dt_s, history);
 
     ContactForce out;
     out.force_on_2 = (normal_spring + normal_dashpot) * n + tangential_total * t;
@@ -212,10 +235,10 @@ class HertzMindlin {
 
   // The rolling moment on body 1 (body 2 receives its opposite) of the chosen rolling model;
   // updates the rolling spring of the history.
-  double rolling_moment(const Pair& pc, double s_n, double s_t, double normal_spring,
+  double rolling_moment(const Pair& pc, double s_n, double s_t, double limit_force,
                         double relative_omega, double dt_s, History& history) const {
     const double rbar = pc.effective_radius_m;
-    const double limit = pc.rolling_resistance * rbar * normal_spring;
+    const double limit = pc.rolling_resistance * rbar * limit_force;
     switch (rolling_) {
       case RollingModel::cdt:
         // A constant moment against the relative spin, none without it.
@@ -248,8 +271,19 @@ class HertzMindlin {
     return rolling_total;
   }
 
+  void set_adhesion(Pair& pc) const;  // the JKR constants of a pair
+
+  // Touching, or a JKR contact that formed earlier and has not yet stretched to -delta_c.
+  bool in_contact(const Pair& pc, double overlap_m, const History& history) const {
+    if (touches(overlap_m)) return true;
+    return cohesion_ == CohesionModel::jkr && history.jkr_bonded > 0 && overlap_m > -pc.jkr_break_m;
+  }
+
   ContactModelDef def_;
   RollingModel rolling_;
+  CohesionModel cohesion_;
+  double work_of_adhesion_;  // w (J/m^2), jkr
+  double cohesion_density_;  // k (J/m^3), sjkr
   double reach_m_;
   double e_star_pp_pa_, g_star_pp_pa_;  // particle-particle E*, G*
   double e_star_pw_pa_, g_star_pw_pa_;  // particle-wall E*, G*

@@ -80,9 +80,10 @@ KeySpec direct_stiffness(std::string key, std::string doc,
 
 // A key of the modulus form of the stiffness (the default), not written under the direct form.
 KeySpec modulus_form(KeySpec spec) {
-  spec.written = [](const TestConfig& c) {
+  spec.written = [key = spec.key](const TestConfig& c) {
     return !uses_direct_stiffness(c) &&
-           c.material.contact.law != engine::ContactLawKind::hertz_mindlin;
+           (c.material.contact.law != engine::ContactLawKind::hertz_mindlin ||
+            c.origin.count(key) > 0);
   };
   return spec;
 }
@@ -91,19 +92,37 @@ bool uses_hertz_mindlin(const TestConfig& c) {
   return c.material.contact.law == engine::ContactLawKind::hertz_mindlin;
 }
 
-// A key of the linear law's springs and dashpots, not read (and not written) under Hertz-Mindlin.
+// A key of the linear law's springs and dashpots: not read under Hertz-Mindlin, and written there
+// only when given (a base configuration that a design's level switches to the linear law).
 KeySpec linear_law_key(KeySpec spec) {
-  spec.written = [inner = spec.written](const TestConfig& c) {
-    return !uses_hertz_mindlin(c) && (!inner || inner(c));
+  spec.written = [inner = spec.written, key = spec.key](const TestConfig& c) {
+    return (!uses_hertz_mindlin(c) || c.origin.count(key) > 0) && (!inner || inner(c));
   };
   return spec;
 }
 
-// A key of the Hertz-Mindlin law, written only when material.contact_law = "hertz_mindlin", so
-// that the text of a linear-law configuration, and its fingerprints, are what they were before
-// the law existed.
+// The Hertz-Mindlin keys, written when the law is chosen or any of its keys is given (a base
+// configuration that a design's level switches to it), so that the text of a linear-law
+// configuration, and its fingerprints, are what they were before the law existed.
+const std::vector<std::string>& hertz_mindlin_keys() {
+  static const std::vector<std::string> keys = {
+      "material.contact_law",         "material.youngs_modulus",
+      "material.poisson_ratio",       "material.restitution",
+      "material.wall_youngs_modulus", "material.wall_poisson_ratio",
+      "material.wall_restitution",    "material.impact_speed",
+      "material.rolling_model",       "material.cohesion_model",
+      "material.work_of_adhesion",    "material.cohesion_energy_density"};
+  return keys;
+}
+
+bool writes_hertz_mindlin(const TestConfig& c) {
+  if (uses_hertz_mindlin(c)) return true;
+  return std::any_of(hertz_mindlin_keys().begin(), hertz_mindlin_keys().end(),
+                     [&c](const std::string& key) { return c.origin.count(key) > 0; });
+}
+
 KeySpec hertz_mindlin_key(KeySpec spec) {
-  spec.written = uses_hertz_mindlin;
+  spec.written = writes_hertz_mindlin;
   return spec;
 }
 
@@ -265,6 +284,27 @@ const std::vector<KeySpec>& key_table() {
           [](TestConfig& c) -> engine::RollingModel& {
             return c.material.contact.hertz_mindlin.rolling_model;
           })),
+      hertz_mindlin_key(choice<engine::CohesionModel>(
+          "material.cohesion_model",
+          "adhesion under hertz_mindlin: \"hamaker\" (van der Waals, material.hamaker), \"jkr\" "
+          "(work_of_adhesion) or \"sjkr\" (cohesion_energy_density)",
+          {{"hamaker", engine::CohesionModel::hamaker},
+           {"jkr", engine::CohesionModel::jkr},
+           {"sjkr", engine::CohesionModel::sjkr}},
+          [](TestConfig& c) -> engine::CohesionModel& {
+            return c.material.contact.hertz_mindlin.cohesion_model;
+          })),
+      hertz_mindlin_key(number("material.work_of_adhesion", "J/m^2",
+                               "JKR's w (2 x the surface energy): pull-off 3/2 pi w R* (jkr)",
+                               [](TestConfig& c) -> double& {
+                                 return c.material.contact.hertz_mindlin.work_of_adhesion_j_m2;
+                               })),
+      hertz_mindlin_key(
+          number("material.cohesion_energy_density", "J/m^3",
+                 "k of the simplified JKR: attraction k x contact area (sjkr)",
+                 [](TestConfig& c) -> double& {
+                   return c.material.contact.hertz_mindlin.cohesion_energy_density_j_m3;
+                 })),
       modulus_form(
           number("material.effective_modulus", "Pa", "E*, kn = A E*/L (PFC deformability; Table 5)",
                  [](TestConfig& c) -> double& { return c.material.contact.effective_modulus_pa; })),
@@ -747,7 +787,9 @@ void validate(const TestConfig& c) {
       {"contact.hertz_mindlin.wall_poisson_ratio", "material.wall_poisson_ratio"},
       {"contact.hertz_mindlin.restitution", "material.restitution"},
       {"contact.hertz_mindlin.wall_restitution", "material.wall_restitution"},
-      {"contact.hertz_mindlin.impact_speed_m_s", "material.impact_speed"}};
+      {"contact.hertz_mindlin.impact_speed_m_s", "material.impact_speed"},
+      {"contact.hertz_mindlin.work_of_adhesion_j_m2", "material.work_of_adhesion"},
+      {"contact.hertz_mindlin.cohesion_energy_density_j_m3", "material.cohesion_energy_density"}};
   try {
     c.material.contact.validate();
   } catch (const engine::DefinitionError& e) {
@@ -771,6 +813,13 @@ void validate(const TestConfig& c) {
          std::string("= \"") + engine::to_string(c.material.contact.hertz_mindlin.rolling_model) +
              "\" needs material.contact_law = \"hertz_mindlin\": the linear law's rolling "
              "resistance is the paper's rrlinear");
+  }
+  if (c.material.contact.law == engine::ContactLawKind::linear &&
+      c.material.contact.hertz_mindlin.cohesion_model != engine::CohesionModel::hamaker) {
+    fail("material.cohesion_model",
+         std::string("= \"") + engine::to_string(c.material.contact.hertz_mindlin.cohesion_model) +
+             "\" needs material.contact_law = \"hertz_mindlin\": the linear law's adhesion is "
+             "the paper's Hamaker van der Waals");
   }
   if (c.material.damping.local < 0 || c.material.damping.local >= 1) {
     fail("material.local_damping", "must be in [0, 1)");
@@ -807,15 +856,16 @@ std::string toml_lines(const TestConfig& config, const std::string& heading,
 }  // namespace
 
 std::string documented_defaults() {
-  return toml_lines(TestConfig{},
-                    "# Repose test configuration: every key with its default value and unit.\n"
-                    "# Copy what you change into your own file; keys left out take these values.\n"
-                    "# The stiffness is given either as effective_modulus and stiffness_ratio or\n"
-                    "# as normal_stiffness and shear_stiffness (commented out here), not both.\n"
-                    "# The Hertz-Mindlin keys (contact_law = \"hertz_mindlin\" to youngs_modulus,\n"
-                    "# ..., impact_speed) are commented out too: they apply to that law only\n"
-                    "# (docs/contact_laws.md).\n",
-                    true);
+  return toml_lines(
+      TestConfig{},
+      "# Repose test configuration: every key with its default value and unit.\n"
+      "# Copy what you change into your own file; keys left out take these values.\n"
+      "# The stiffness is given either as effective_modulus and stiffness_ratio or\n"
+      "# as normal_stiffness and shear_stiffness (commented out here), not both.\n"
+      "# The Hertz-Mindlin keys (contact_law = \"hertz_mindlin\" and those after it,\n"
+      "# up to cohesion_energy_density) are commented out too: they apply to that law only\n"
+      "# (docs/contact_laws.md).\n",
+      true);
 }
 
 std::string to_toml(const TestConfig& config, const std::string& heading) {
