@@ -31,6 +31,7 @@ add_library(repose_study
   shear/shear_output.cpp
   # export/: the AOR test as a LAMMPS deck, and LAMMPS dumps read back
   export/lammps_granular.cpp
+  export/lammps_hertz_mindlin.cpp
   export/lammps_data.cpp
   export/lammps_deck.cpp
   export/lammps_dump.cpp

@@ -1,5 +1,5 @@
-# repose export lammps and repose measure aor --dump, without LAMMPS: van der Waals is refused
-# naming the key and nothing is written; an export with material.hamaker = 0 writes the deck, its
+# repose export lammps and repose measure aor --dump, without LAMMPS: van der Waals and
+# Hertz-Mindlin's cdt rolling model are refused naming the key and nothing is written; an export with material.hamaker = 0 writes the deck, its
 # data file (one atom line per disk) and config.toml; a dump of a 30-degree lattice heap measures
 # to 30 degrees by the contour method and writes the heap's columns; bad dumps and readings with
 # --dump exit 2. (LAMMPS running the deck: tests/lammps_deck_runs.sh.)
@@ -12,6 +12,16 @@ execute_process(COMMAND ${REPOSE} export lammps ${SOURCE}/designs/quick.toml --o
 if(NOT code EQUAL 2 OR NOT err MATCHES "quick.toml:14: material.hamaker = 6.5e-20 cannot be exported"
    OR EXISTS ${dir}/vdw)
   message(FATAL_ERROR "van der Waals must be refused with exit 2, naming the key: ${code} ${err}")
+endif()
+
+# Hertz-Mindlin's constant-torque rolling model has no LAMMPS counterpart: refused, nothing written.
+execute_process(COMMAND ${REPOSE} export lammps ${SOURCE}/designs/quick.toml --set material.hamaker=0
+                        --set material.contact_law=hertz_mindlin --set material.mass_model=sphere
+                        --set material.rolling_model=cdt --out ${dir}/cdt
+                RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT code EQUAL 2 OR NOT err MATCHES "material.rolling_model = \"cdt\" cannot be exported"
+   OR EXISTS ${dir}/cdt)
+  message(FATAL_ERROR "cdt must be refused with exit 2, naming the key: ${code} ${err}")
 endif()
 
 execute_process(COMMAND ${REPOSE} export lammps ${SOURCE}/designs/quick.toml --set material.hamaker=0

@@ -1,16 +1,25 @@
 #!/usr/bin/env bash
 # LAMMPS runs a deck of repose export lammps to a heap that repose measure aor --dump measures
-# (a smaller cylinder of bench/peers/aor_validation.toml: about 450 disks, 10-30 s). Exits 77
-# (skipped, ctest SKIP_RETURN_CODE) when lmp is not installed: CI has no LAMMPS.
+# (a smaller cylinder of bench/peers/aor_validation.toml: about 450 disks, 10-30 s). With LAW =
+# hertz_mindlin, designs/quick.toml's test in that cylinder under Hertz-Mindlin (spheres, E
+# softened to 1e5 Pa, impact speed 0.6 m/s: about 600 spheres, 10-20 s). Exits 77 (skipped, ctest
+# SKIP_RETURN_CODE) when lmp is not installed: CI has no LAMMPS.
 #
-#   tests/lammps_deck_runs.sh REPOSE SOURCE WORK
+#   tests/lammps_deck_runs.sh REPOSE SOURCE WORK [LAW]
 set -euo pipefail
-repose=$1 source=$2 work=$3/lammps_deck_runs
+repose=$1 source=$2 law=${4:-linear} work=$3/lammps_deck_runs_${4:-linear}
 command -v lmp > /dev/null || { echo "lmp not found: skipped (apt-get install lammps)"; exit 77; }
 rm -rf "$work" && mkdir -p "$work"
 small=(--set test.cylinder_diameter=8e-3 --set test.cylinder_height=14e-3
        --set test.plate_width=16e-3)
-"$repose" export lammps "$source/bench/peers/aor_validation.toml" "${small[@]}" --out "$work/deck"
+if [ "$law" = hertz_mindlin ]; then
+  "$repose" export lammps "$source/designs/quick.toml" "${small[@]}" --set material.hamaker=0 \
+    --set material.contact_law=hertz_mindlin --set material.mass_model=sphere \
+    --set material.youngs_modulus=1e5 --set material.impact_speed=0.6 --out "$work/deck"
+  grep -q "pair_model string \"hertz/material" "$work/deck/in.aor"
+else
+  "$repose" export lammps "$source/bench/peers/aor_validation.toml" "${small[@]}" --out "$work/deck"
+fi
 (cd "$work/deck" && lmp -in in.aor -log log.lammps > /dev/null)
 grep -q "lift ended" "$work/deck/log.lammps"
 out=$("$repose" measure aor --dump "$work/deck/final.dump" --config "$work/deck/config.toml")

@@ -142,6 +142,152 @@ TEST(LammpsExport, DashpotsMatchReposeAtTheMeanPair) {
   EXPECT_EQ(deck.warnings.size(), 1u) << "direct stiffnesses: only the damping is approximate";
 }
 
+// The words of the deck's `variable NAME string "..."` line.
+std::vector<std::string> model_words(const std::string& input, const std::string& name) {
+  const std::string tag = "variable " + name + " string \"";
+  const auto at = input.find(tag);
+  EXPECT_NE(at, std::string::npos) << input;
+  if (at == std::string::npos) return {};
+  const auto end = input.find('"', at + tag.size());
+  std::istringstream s(input.substr(at + tag.size(), end - at - tag.size()));
+  std::vector<std::string> words;
+  for (std::string w; s >> w;) words.push_back(w);
+  return words;
+}
+
+// LAMMPS's tsuji fit (doc/src/pair_granular.rst, 29 Sep 2021): eta_n = alpha sqrt(m* k_n),
+// k_n = 4/3 E* a.
+double tsuji_alpha(double e) {
+  return 1.2728 - 4.2783 * e + 11.087 * e * e - 22.348 * std::pow(e, 3) + 27.467 * std::pow(e, 4) -
+         18.022 * std::pow(e, 5) + 4.8218 * std::pow(e, 6);
+}
+
+// A Hertz-Mindlin configuration with walls of another material.
+study::TestConfig hertz_config(std::vector<std::pair<std::string, std::string>> more = {}) {
+  std::vector<std::pair<std::string, std::string>> keys = {
+      {"material.hamaker", "0"},
+      {"material.contact_law", "hertz_mindlin"},
+      {"material.mass_model", "sphere"},
+      {"material.youngs_modulus", "2e6"},
+      {"material.poisson_ratio", "0.25"},
+      {"material.restitution", "0.5"},
+      {"material.wall_youngs_modulus", "7e6"},
+      {"material.wall_poisson_ratio", "0.35"},
+      {"material.wall_restitution", "0.8"},
+      {"material.friction", "0.45"},
+      {"material.wall_friction", "0.3"},
+      {"material.rolling_resistance", "0.2"},
+      {"material.wall_rolling_resistance", "0.1"}};
+  keys.insert(keys.end(), more.begin(), more.end());
+  return scaled(keys);
+}
+
+// Every word of the Hertz-Mindlin pair_coeff and wall arguments, from E, nu and e computed here:
+// E* and G* of Mindlin (docs/contact_laws.md), Repose's dashpot sqrt(5) |beta| sqrt(k_n m*) =
+// LAMMPS's alpha(e_L) sqrt(k_n m*), xgammat = c_t / c_n = sqrt(S_t / S_n), the wall's nu = 0 and
+// E = 2 E* (fix wall/gran's E* = E / (2 (1 - nu))), k_roll = k_r / R*^2 = S_t at the overlap of
+// a mean sphere under its own weight.
+TEST(LammpsExport, HertzMindlinMapsToHertzMaterialMindlinAndTsuji) {
+  const study::TestConfig c = hertz_config();
+  const study::LammpsDeck deck = study::lammps_aor_deck(c);
+  const study::AorFill fill = study::generate_fill(c, c.solver.seed);
+  double r_sum = 0, m_sum = 0;
+  for (const auto& d : fill.disks) {
+    r_sum += d.radius_m;
+    m_sum += 4.0 / 3.0 * std::numbers::pi * std::pow(d.radius_m, 3) * 1000.0;
+  }
+  const double r = r_sum / static_cast<double>(fill.disks.size());
+  const double m = m_sum / static_cast<double>(fill.disks.size());
+  const double e = 2e6, nu = 0.25, ew = 7e6, nuw = 0.35;
+  struct Expected {
+    double e_star, g_star, r_star, restitution, mu, mu_r;
+  };
+  const Expected pair{
+      1 / (2 * (1 - nu * nu) / e), 1 / (4 * (2 - nu) * (1 + nu) / e), r / 2, 0.5, 0.45, 0.2};
+  const Expected wall{1 / ((1 - nu * nu) / e + (1 - nuw * nuw) / ew),
+                      1 / (2 * (2 - nu) * (1 + nu) / e + 2 * (2 - nuw) * (1 + nuw) / ew),
+                      r,
+                      0.8,
+                      0.3,
+                      0.1};
+  for (const bool is_wall : {false, true}) {
+    const Expected& x = is_wall ? wall : pair;
+    const std::vector<std::string> w =
+        model_words(deck.input, is_wall ? "wall_model" : "pair_model");
+    ASSERT_EQ(w.size(), 16u) << deck.input;
+    auto near = [](const std::string& word, double want) {
+      EXPECT_NEAR(std::stod(word), want, 1e-9 * std::abs(want)) << word;
+    };
+    EXPECT_EQ(w[0], "hertz/material");
+    if (is_wall) {
+      near(w[1], 2 * x.e_star);
+      EXPECT_EQ(w[3], "0");
+      near(w[6], 8 * x.g_star);
+    } else {
+      EXPECT_EQ(w[1], "2000000");
+      EXPECT_EQ(w[3], "0.25");
+      EXPECT_EQ(w[6], "NULL");
+    }
+    const double log_e = std::log(x.restitution);
+    const double alpha =
+        std::sqrt(5.0) * -log_e / std::sqrt(log_e * log_e + std::numbers::pi * std::numbers::pi);
+    EXPECT_NEAR(tsuji_alpha(std::stod(w[2])), alpha, 1e-8) << w[2];
+    EXPECT_EQ(w[4], "tangential");
+    EXPECT_EQ(w[5], "mindlin");
+    near(w[7], std::sqrt(8 * x.g_star / (2 * x.e_star)));
+    near(w[8], x.mu);
+    EXPECT_EQ(w[9], "rolling");
+    EXPECT_EQ(w[10], "sds");
+    const double delta = std::pow(3 * m * 9.81 / (4 * x.e_star * std::sqrt(x.r_star)), 2.0 / 3.0);
+    near(w[11], 8 * x.g_star * std::sqrt(x.r_star * delta));  // k_r / R*^2 = S_t
+    EXPECT_EQ(w[12], "0");
+    near(w[13], x.mu_r);
+    EXPECT_EQ(w[14], "damping");
+    EXPECT_EQ(w[15], "tsuji");
+  }
+  EXPECT_EQ(deck.warnings.size(), 2u);  // the constant k_roll, the limit on the total F_n
+}
+
+TEST(LammpsExport, HertzMindlinEpsdRollingStiffness) {
+  const study::TestConfig c =
+      hertz_config({{"material.rolling_model", "epsd2"}, {"material.rolling_damping", "0.3"}});
+  const std::vector<std::string> epsd2 = model_words(study::lammps_aor_deck(c).input, "pair_model");
+  const study::TestConfig d = hertz_config({{"material.rolling_model", "epsd"}});
+  const std::vector<std::string> epsd = model_words(study::lammps_aor_deck(d).input, "pair_model");
+  ASSERT_EQ(epsd.size(), 16u);
+  ASSERT_EQ(epsd2.size(), 16u);
+  // epsd's k_r = 2.25 (4/3 E* a) mu_r^2 R*^2, epsd2's S_t R*^2 = 8 G* a R*^2, at the same a.
+  const double nu = 0.25, ratio = 2.25 * 4.0 / 3.0 * 0.2 * 0.2 * (4 * (2 - nu) * (1 + nu)) /
+                                  (8 * 2 * (1 - nu * nu));
+  EXPECT_NEAR(std::stod(epsd[11]) / std::stod(epsd2[11]), ratio, 1e-8);
+  // epsd2 has no rolling dashpot, so material.rolling_damping is not refused; epsd's is.
+  EXPECT_THROW(study::lammps_aor_deck(hertz_config(
+                   {{"material.rolling_model", "epsd"}, {"material.rolling_damping", "0.3"}})),
+               study::ConfigError);
+}
+
+TEST(LammpsExport, RefusesWhatHertzMindlinCannotMapNamingTheKey) {
+  auto refusal = [](const std::vector<std::pair<std::string, std::string>>& keys) {
+    try {
+      study::lammps_aor_deck(hertz_config(keys));
+    } catch (const study::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("exported");
+  };
+  EXPECT_NE(
+      refusal({{"material.rolling_model", "cdt"}}).find("test: material.rolling_model = \"cdt\""),
+      std::string::npos);
+  // Below e = 0.114 Repose's dashpot is beyond LAMMPS's tsuji fit (alpha(0) = 1.2728).
+  EXPECT_NE(refusal({{"material.restitution", "0.1"}}).find("material.restitution = 0.1"),
+            std::string::npos);
+  EXPECT_NE(refusal({{"material.wall_restitution", "0.05"}}).find("material.wall_restitution"),
+            std::string::npos);
+  EXPECT_EQ(refusal({{"material.restitution", "0.12"}}), "exported");
+  // Disks: refused by the configuration itself (Hertz's law is that of spheres).
+  EXPECT_THROW(hertz_config({{"material.mass_model", "disk"}}), study::ConfigError);
+}
+
 // A dump of `x`, `r` with the columns in another order and the atoms shuffled, after an earlier
 // snapshot that must be skipped.
 std::string write_dump(const std::vector<Vec>& x, const std::vector<double>& r) {

@@ -55,7 +55,7 @@ Command add_export_command(CLI::App& app) {
       "lammps",
       "Write the AOR test (the same disks for the seed, the walls, the lift, the rest criterion, "
       "the contact law) as a LAMMPS input deck and data file; refuses what LAMMPS cannot run "
-      "(van der Waals: material.hamaker must be 0)");
+      "(van der Waals: material.hamaker must be 0; Hertz-Mindlin's cdt rolling model)");
   auto r = std::make_shared<ExportRequest>();
   lammps->add_option("config", r->config_path, "test configuration (TOML), e.g. designs/quick.toml")
       ->required();

@@ -10,6 +10,7 @@
 #include "study/aor/aor_test.hpp"
 #include "study/export/lammps_data.hpp"
 #include "study/export/lammps_granular.hpp"
+#include "study/export/lammps_hertz_mindlin.hpp"
 
 namespace repose::study {
 
@@ -24,11 +25,8 @@ void refuse_unmappable(const TestConfig& config) {
       << key << " = 0 to export (the LAMMPS run then lacks it)";
     throw ConfigError(s.str());
   };
-  if (c.law != engine::ContactLawKind::linear) {
-    throw ConfigError(config.where("material.contact_law") + " = \"" + engine::to_string(c.law) +
-                      "\" cannot be exported to LAMMPS yet: the deck maps the linear law only "
-                      "(hooke, sds rolling)");
-  }
+  const bool linear = c.law == engine::ContactLawKind::linear;
+  if (!linear) refuse_unmappable_hertz_mindlin(config);
   if (c.hamaker_j > 0) {
     refuse("material.hamaker", c.hamaker_j,
            "LAMMPS's granular pair style has no van der Waals (Hamaker) law (its JKR and DMT "
@@ -42,12 +40,15 @@ void refuse_unmappable(const TestConfig& config) {
     refuse("material.global_damping", config.material.damping.global_rate_per_s,
            "LAMMPS's fix viscous damps with one coefficient, not in proportion to each mass");
   }
-  if (c.rolling_damping_ratio > 0) {
+  // Hertz-Mindlin's epsd2 has no rolling dashpot: it does not read material.rolling_damping.
+  const bool rolling_dashpot =
+      linear || c.hertz_mindlin.rolling_model != engine::RollingModel::epsd2;
+  if (rolling_dashpot && c.rolling_damping_ratio > 0) {
     refuse("material.rolling_damping", c.rolling_damping_ratio,
            "the SDS rolling model's damping acts on the rolling displacement, not on eq. 14's "
            "rotation rate");
   }
-  if (c.shear_damping_ratio > 0 && c.normal_damping_ratio <= 0) {
+  if (linear && c.shear_damping_ratio > 0 && c.normal_damping_ratio <= 0) {
     refuse("material.shear_damping", c.shear_damping_ratio,
            "LAMMPS's shear dashpot is a multiple of the normal one, which material.normal_damping "
            "= 0 switches off");
@@ -87,7 +88,7 @@ LammpsGranular contact_model(const TestConfig& config, double r_mean, double m_m
   return m;
 }
 
-// What the LAMMPS run does differently from Repose's, in words.
+// What the LAMMPS run of the linear law does differently from Repose's, in words.
 std::vector<std::string> approximations(const TestConfig& config, const LammpsGranular& pair,
                                         const LammpsGranular& wall) {
   std::vector<std::string> w;
@@ -132,7 +133,8 @@ std::string number(double v) {
 // What the deck is built from: the fill, the models, the time step and the geometry.
 struct DeckPlan {
   AorFill fill;
-  LammpsGranular pair, wall;
+  std::string model_legend;            // comment lines on the models' arguments
+  std::string pair_model, wall_model;  // pair_coeff's and fix wall/gran's arguments
   double dt_s = 0;
   long steps_per_check = 1;
   double wall_thickness_m = 0;  // of the thin blocks standing for Repose's wall segments
@@ -152,9 +154,8 @@ void write_model(std::ostream& in, const TestConfig& config, const DeckPlan& pla
   } else {
     in << "# sphere mass model: m = 4/3 pi r^3 rho (read_data's density), I = 2/5 m r^2\n";
   }
-  in << "# hooke kn eta_n0 | linear_history kt (= ks) xgammat mu | sds k_roll (= ks) 0 mu_r\n"
-     << "variable pair_model string \"" << granular_arguments(plan.pair) << "\"\n"
-     << "variable wall_model string \"" << granular_arguments(plan.wall) << "\"\n"
+  in << plan.model_legend << "variable pair_model string \"" << plan.pair_model << "\"\n"
+     << "variable wall_model string \"" << plan.wall_model << "\"\n"
      << "pair_style granular\npair_coeff * * ${pair_model}\n";
 }
 
@@ -253,9 +254,22 @@ DeckPlan plan_deck(const TestConfig& config) {
   plan.r_mean_m = r_sum / static_cast<double>(plan.fill.disks.size());
   plan.wall_thickness_m = 0.01 * r_min;
   const double m_mean = mean_mass_kg(config, plan.fill);
-  plan.pair = contact_model(config, plan.r_mean_m, m_mean, false);
-  plan.wall = contact_model(config, plan.r_mean_m, m_mean, true);
-  plan.warnings = approximations(config, plan.pair, plan.wall);
+  if (config.material.contact.law == engine::ContactLawKind::linear) {
+    const LammpsGranular pair = contact_model(config, plan.r_mean_m, m_mean, false);
+    const LammpsGranular wall = contact_model(config, plan.r_mean_m, m_mean, true);
+    plan.model_legend =
+        "# hooke kn eta_n0 | linear_history kt (= ks) xgammat mu | sds k_roll (= ks) 0 mu_r\n";
+    plan.pair_model = granular_arguments(pair);
+    plan.wall_model = granular_arguments(wall);
+    plan.warnings = approximations(config, pair, wall);
+  } else {
+    const LammpsHertzMindlin pair = lammps_hertz_mindlin(config, plan.r_mean_m, m_mean, false);
+    const LammpsHertzMindlin wall = lammps_hertz_mindlin(config, plan.r_mean_m, m_mean, true);
+    plan.model_legend = hertz_mindlin_legend(pair, wall);
+    plan.pair_model = hertz_mindlin_arguments(pair);
+    plan.wall_model = hertz_mindlin_arguments(wall);
+    plan.warnings = hertz_mindlin_approximations(config, pair, wall);
+  }
   return plan;
 }
 

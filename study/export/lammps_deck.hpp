@@ -17,11 +17,14 @@
 // Disks falling below -d_max leave the box and are dropped (thermo_modify lost ignore), as Repose
 // deletes them. Each phase runs whole check intervals, as Repose's does.
 //
-// The contact law is mapped as bench/peers/README.md does (lammps_granular.hpp). What LAMMPS
-// cannot run is refused with ConfigError naming the key: van der Waals (material.hamaker > 0),
-// Cundall local damping, global damping, rolling damping. What it runs approximately is said in
-// LammpsDeck::warnings (and in the deck's comments): one normal stiffness and one damping constant
-// for every pair, where Repose's depend on the pair's sizes.
+// The contact law is mapped as bench/peers/README.md does (lammps_granular.hpp), Hertz-Mindlin
+// as lammps_hertz_mindlin.hpp does. What LAMMPS cannot run is refused with ConfigError naming the
+// key: van der Waals (material.hamaker > 0), Cundall local damping, global damping, rolling
+// damping; under Hertz-Mindlin the cdt rolling model and a restitution below 0.114. What it runs
+// approximately is said in LammpsDeck::warnings (and in the deck's comments): for the linear law
+// one normal stiffness and one damping constant for every pair, where Repose's depend on the
+// pair's sizes; for Hertz-Mindlin a constant rolling stiffness, and the Coulomb limits on the
+// total normal force.
 #pragma once
 
 #include <string>
