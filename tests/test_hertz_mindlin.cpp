@@ -168,6 +168,35 @@ TEST(HertzMindlin, RestitutionEqualsTheInputAtAnyImpactSpeed) {
   }
 }
 
+// Two equal spheres, body 2 at a chosen approach: the law evaluated directly.
+struct StaticPair {
+  engine::Particles p;
+  StaticPair() {
+    const double m = sphere_mass(kRadius);
+    for (int k = 0; k < 2; ++k) {
+      p.position.push_back(Vec(0, 0));
+      p.velocity.push_back(Vec(0, 0));
+      p.angular_velocity.push_back(0);
+      p.radius.push_back(kRadius);
+      p.mass.push_back(m);
+      p.inertia.push_back(0.4 * m * kRadius * kRadius);
+      p.inverse_mass.push_back(1 / m);
+    }
+  }
+  // Body 2 on the x axis at approach delta (n = +x).
+  void place(double overlap) { p.position[1] = Vec(2 * kRadius - overlap, 0); }
+  // The normal force on body 2 (repulsive positive) at approach delta; false: out of range.
+  bool normal_force(const engine::HertzMindlin& law, double overlap,
+                    engine::HertzMindlin::History& history, double& force) {
+    place(overlap);
+    const engine::HertzMindlin::Pair pair = law.particle_pair(p, 0, 1);
+    engine::ContactForce out;
+    const bool listed = law.particle_contact(pair, p.position[1], p, 0, 1, 1e-7, history, out);
+    force = out.force_on_2.x();
+    return listed;
+  }
+};
+
 // A contact held at a fixed overlap while body 2 slides past body 1 at a constant speed: the law
 // evaluated directly, step by step.
 TEST(HertzMindlin, TangentialForceFollowsMindlinsStiffnessUpToTheCoulombLimit) {
@@ -175,19 +204,9 @@ TEST(HertzMindlin, TangentialForceFollowsMindlinsStiffnessUpToTheCoulombLimit) {
   def.contact.friction = 0.4;
   const engine::HertzMindlin law(def);
   const double overlap = 1e-2 * kRadius, slip_speed = 1e-2, dt = 1e-6;
-  engine::Particles p;
-  for (const double x : {0.0, 2 * kRadius - overlap}) {
-    const double m = sphere_mass(kRadius);
-    p.position.push_back(Vec(x, 0));
-    p.velocity.push_back(Vec(0, 0));
-    p.angle.push_back(0);
-    p.angular_velocity.push_back(0);
-    p.radius.push_back(kRadius);
-    p.mass.push_back(m);
-    p.inertia.push_back(0.4 * m * kRadius * kRadius);
-    p.inverse_mass.push_back(1 / m);
-    p.inverse_inertia.push_back(1 / (0.4 * m * kRadius * kRadius));
-  }
+  StaticPair spheres;
+  spheres.place(overlap);
+  engine::Particles& p = spheres.p;
   const Vec n(1, 0), t = engine::perpendicular(n);
   p.velocity[1] = slip_speed * t;
   const engine::HertzMindlin::Pair pair = law.particle_pair(p, 0, 1);
@@ -219,17 +238,10 @@ TEST(HertzMindlin, TangentialDashpotIsTsujis) {
   def.contact.friction = 10;  // far from sliding
   const engine::HertzMindlin law(def);
   const double overlap = 1e-2 * kRadius, slip_speed = 1e-3, dt = 1e-7;
-  engine::Particles p;
   const double m = sphere_mass(kRadius);
-  for (const double x : {0.0, 2 * kRadius - overlap}) {
-    p.position.push_back(Vec(x, 0));
-    p.velocity.push_back(Vec(0, 0));
-    p.angular_velocity.push_back(0);
-    p.radius.push_back(kRadius);
-    p.mass.push_back(m);
-    p.inertia.push_back(0.4 * m * kRadius * kRadius);
-    p.inverse_mass.push_back(1 / m);
-  }
+  StaticPair spheres;
+  spheres.place(overlap);
+  engine::Particles& p = spheres.p;
   const Vec n(1, 0), t = engine::perpendicular(n);
   p.velocity[1] = slip_speed * t;
   const engine::HertzMindlin::Pair pair = law.particle_pair(p, 0, 1);
@@ -326,33 +338,6 @@ TEST(HertzMindlin, EachRollingModelStopsARollingSphereAfterTheAnalyticDistance) 
         << engine::to_string(model);
   }
 }
-
-// Two equal spheres at rest, body 2 at a chosen approach: the law evaluated directly.
-struct StaticPair {
-  engine::Particles p;
-  StaticPair() {
-    const double m = sphere_mass(kRadius);
-    for (int k = 0; k < 2; ++k) {
-      p.position.push_back(Vec(0, 0));
-      p.velocity.push_back(Vec(0, 0));
-      p.angular_velocity.push_back(0);
-      p.radius.push_back(kRadius);
-      p.mass.push_back(m);
-      p.inertia.push_back(0.4 * m * kRadius * kRadius);
-      p.inverse_mass.push_back(1 / m);
-    }
-  }
-  // The normal force on body 2 (repulsive positive) at approach delta; false: out of range.
-  bool normal_force(const engine::HertzMindlin& law, double overlap,
-                    engine::HertzMindlin::History& history, double& force) {
-    p.position[1] = Vec(2 * kRadius - overlap, 0);
-    const engine::HertzMindlin::Pair pair = law.particle_pair(p, 0, 1);
-    engine::ContactForce out;
-    const bool listed = law.particle_contact(pair, p.position[1], p, 0, 1, 1e-7, history, out);
-    force = out.force_on_2.x();
-    return listed;
-  }
-};
 
 engine::WorldDef jkr_world(double work_of_adhesion) {
   engine::WorldDef def = hertz_world(0.5);
