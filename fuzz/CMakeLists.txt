@@ -4,7 +4,8 @@
 set(corpus ${PROJECT_SOURCE_DIR}/tests/fuzz_corpus)
 set(seeds_config ${corpus}/config ${PROJECT_SOURCE_DIR}/designs/quick.toml
     ${PROJECT_SOURCE_DIR}/designs/pa3200_base.toml ${PROJECT_SOURCE_DIR}/designs/quickstart_base.toml
-    ${PROJECT_SOURCE_DIR}/designs/quick_calibration_base.toml ${PROJECT_SOURCE_DIR}/tests/data/tiny_base.toml)
+    ${PROJECT_SOURCE_DIR}/designs/quick_calibration_base.toml
+    ${PROJECT_SOURCE_DIR}/designs/quick_hertz_calibration_base.toml ${PROJECT_SOURCE_DIR}/tests/data/tiny_base.toml)
 set(seeds_design ${corpus}/design ${PROJECT_SOURCE_DIR}/designs/pa3200_l8.toml
     ${PROJECT_SOURCE_DIR}/designs/quickstart.toml)
 set(seeds_array_csv ${corpus}/array_csv)

@@ -21,7 +21,14 @@ case "$kind" in
     cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DREPOSE_SANITIZE=address,undefined -DREPOSE_BUILD_BENCH=OFF \
       -DREPOSE_WERROR="${REPOSE_WERROR:-OFF}" > /dev/null
-    cmake --build build-asan --parallel "$(nproc)"
+    # Only what the tests below run: the scenario-only executables (shear, calibration agreement,
+    # joint calibration) are left out, each an instrumented link-time-optimised link of minutes.
+    targets=()
+    if [ "${SANITIZE_ALL:-0}" != 1 ]; then
+      targets=(--target repose engine_tests study_tests scenario_tests fuzz_config fuzz_design
+               fuzz_array_csv fuzz_responses fuzz_checkpoint)
+    fi
+    cmake --build build-asan --parallel "$(nproc)" "${targets[@]}"
     cd build-asan
     if [ "${SANITIZE_ALL:-0}" = 1 ]; then
       ctest --output-on-failure --parallel "$(nproc)" --timeout 1800

@@ -105,6 +105,9 @@ add_test(NAME cli.shear_quick
 add_test(NAME cli.measure_and_calibrate
          COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_measure_calibrate.cmake)
+add_test(NAME cli.hertz_calibrate
+         COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
+                 -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_hertz_calibrate.cmake)
 add_test(NAME cli.inputs_directories_and_plausibility
          COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_inputs.cmake)
@@ -134,7 +137,7 @@ add_test(NAME cli.flat_heap_and_failed_run
                  -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_flat_and_failed.cmake)
 set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run cli.shear_quick cli.bad_design_exits_2
                      cli.analyze_table8 cli.labels_with_commas_quotes_and_failed
-                     cli.measure_and_calibrate cli.inputs_directories_and_plausibility
+                     cli.measure_and_calibrate cli.hertz_calibrate cli.inputs_directories_and_plausibility
                      cli.kill_and_resume cli.aor_interrupt_and_resume
                      cli.disk_errors cli.flat_heap_and_failed_run cli.lammps_export_and_measure
                      cli.lammps_deck_runs cli.lammps_hertz_deck_runs PROPERTIES LABELS cli)
