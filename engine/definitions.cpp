@@ -74,8 +74,8 @@ void require_finite(const std::string& field, const Vec& value) {
   if (!value.allFinite()) throw DefinitionError(field, "must be finite");
 }
 
-// A Poisson ratio of an isotropic solid, -1 < nu < 0.5 (0.5, incompressible, makes G* infinite
-// in Mindlin's stiffness only through 2 - nu; it is refused to keep E* finite and positive).
+// A Poisson ratio, -1 < nu < 0.5: the range of an isotropic solid (nu = -1 makes the shear
+// modulus infinite), without the incompressible limit 0.5.
 void require_poisson(const std::string& field, double value) {
   require_finite(field, value);
   if (!(value > -1 && value < 0.5)) {

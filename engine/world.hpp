@@ -195,6 +195,11 @@ class World {
   // One alternative per law of EngineLaws, in ContactLawKind order.
   using Alternatives = std::variant<BasicWorld<LinearRollingVdw>, BasicWorld<HertzMindlin>>;
   static_assert(std::variant_size_v<Alternatives> == std::tuple_size_v<EngineLaws>);
+  // law() reads the kind from the alternative's index.
+  static_assert(
+      std::is_same_v<std::variant_alternative_t<
+                         static_cast<std::size_t>(ContactLawKind::hertz_mindlin), Alternatives>,
+                     BasicWorld<HertzMindlin>>);
 
   static Alternatives make(const WorldDef& def) {
     return with_contact_law(def, [&def](const auto& law) -> Alternatives {
@@ -293,6 +298,7 @@ class World {
     return visit([](const auto& w) { return w.interaction_reach_m(); });
   }
 
+ private:
   Alternatives world_;
 };
 

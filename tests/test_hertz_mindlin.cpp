@@ -229,6 +229,13 @@ TEST(HertzMindlin, TangentialForceFollowsMindlinsStiffnessUpToTheCoulombLimit) {
     }
   }
   EXPECT_TRUE(slid) << "the test must reach the Coulomb limit";
+  // Reversed, the contact unloads from the limit at the spring's slope: the slip rescaled u_t to
+  // mu F_n / S_t (without the rescaling it would stay at the limit).
+  p.velocity[1] = -slip_speed * t;
+  engine::ContactForce out;
+  ASSERT_TRUE(law.particle_contact(pair, branch, p, 0, 1, dt, history, out));
+  const double unloaded = limit - s_t * slip_speed * dt;
+  EXPECT_NEAR(-out.force_on_2.dot(t), unloaded, 1e-9 * limit);
 }
 
 // The tangential dashpot: -2 sqrt(5/6) beta sqrt(S_t m*) v_t on the first step of a slip.
@@ -345,6 +352,60 @@ engine::WorldDef jkr_world(double work_of_adhesion) {
   def.contact.hertz_mindlin.work_of_adhesion_j_m2 = work_of_adhesion;
   def.particles = {sphere(Vec(0, 0))};
   return def;
+}
+
+// One step of each rolling model on a pair held at a fixed overlap and spun in opposite senses
+// (w1 = -w2 = w: no slip at the contact point, relative spin 2 w): the moment on body 1 against
+// each model's formula, below the limit and at it.
+TEST(HertzMindlin, EachRollingModelsMomentIsItsFormula) {
+  const double overlap = 1e-2 * kRadius, dt = 1e-6, mu_r = 0.3, eta_r = 0.4;
+  const double m = sphere_mass(kRadius), r_bar = 0.5 * kRadius;
+  const double es = e_star(kE, kNu, kE, kNu), gs = g_star(kE, kNu, kE, kNu);
+  const double a = std::sqrt(r_bar * overlap);
+  const double f_n = hertz_force(es, r_bar, overlap), limit = mu_r * r_bar * f_n;
+  const double inertia_r = 0.5 * 1.4 * m * kRadius * kRadius;  // eq. 16 for equal spheres
+  for (const engine::RollingModel model : kRollingModels) {
+    engine::WorldDef def = hertz_world(1.0);
+    def.contact.friction = 1.0;
+    def.contact.rolling_resistance = mu_r;
+    def.contact.rolling_damping_ratio = eta_r;
+    def.contact.hertz_mindlin.rolling_model = model;
+    const engine::HertzMindlin law(def);
+    const double k_r = model == engine::RollingModel::epsd
+                           ? 2.25 * (4.0 / 3.0 * es * a) * mu_r * mu_r * r_bar * r_bar
+                           : 8 * gs * a * r_bar * r_bar;
+    for (const double w : {1e-3, 1e3}) {  // far below the limit in one step, and beyond it
+      StaticPair spheres;
+      spheres.place(overlap);
+      spheres.p.angular_velocity[0] = w;
+      spheres.p.angular_velocity[1] = -w;
+      const engine::HertzMindlin::Pair pair = law.particle_pair(spheres.p, 0, 1);
+      engine::HertzMindlin::History history;
+      engine::ContactForce out;
+      ASSERT_TRUE(
+          law.particle_contact(pair, spheres.p.position[1], spheres.p, 0, 1, dt, history, out));
+      const double spring = -k_r * 2 * w * dt;
+      double expected = 0;
+      switch (model) {
+        case engine::RollingModel::rrlinear:
+          expected = std::max(spring - eta_r * std::sqrt(inertia_r * k_r) * 2 * w, -limit);
+          break;
+        case engine::RollingModel::epsd:
+          expected =
+              spring < -limit ? -limit : spring - 2 * eta_r * std::sqrt(inertia_r * k_r) * 2 * w;
+          break;
+        case engine::RollingModel::epsd2:
+          expected = std::max(spring, -limit);
+          break;
+        case engine::RollingModel::cdt:
+          expected = -limit;
+          break;
+      }
+      EXPECT_NEAR(out.torque_1, expected, 1e-9 * std::abs(expected))
+          << engine::to_string(model) << ", w " << w;
+      EXPECT_EQ(out.torque_2, -out.torque_1) << "no slip: only the rolling moment";
+    }
+  }
 }
 
 TEST(HertzMindlin, JkrContactRadiusSolvesJohnsonsApproach) {
@@ -469,27 +530,44 @@ engine::WorldDef busy_hertz_box() {
   return def;
 }
 
+// The same box with JKR adhesion and epsd rolling: bonded contacts and stretched necks carried
+// through rebuilds, renumbering, threads and checkpoints.
+engine::WorldDef busy_jkr_box() {
+  engine::WorldDef def = busy_hertz_box();
+  def.contact.hamaker_j = 0;
+  def.contact.hertz_mindlin.cohesion_model = engine::CohesionModel::jkr;
+  def.contact.hertz_mindlin.work_of_adhesion_j_m2 = 0.05;
+  def.contact.hertz_mindlin.rolling_model = engine::RollingModel::epsd;
+  return def;
+}
+
 TEST(HertzMindlin, TrajectoryIsBitIdenticalForAnyNumberOfThreads) {
-  const engine::WorldDef def = busy_hertz_box();
-  engine::World one(def), two(def);
-  EXPECT_EQ(one.law(), engine::ContactLawKind::hertz_mindlin);
-  two.set_threads(2);
-  one.run(3000);
-  two.run(3000);
-  EXPECT_GT(one.observe().contact_count, 100u);
-  expect_same(snapshot(one), snapshot(two), "2 threads");
+  for (const engine::WorldDef& def : {busy_hertz_box(), busy_jkr_box()}) {
+    engine::World one(def), two(def);
+    EXPECT_EQ(one.law(), engine::ContactLawKind::hertz_mindlin);
+    two.set_threads(2);
+    one.run(3000);
+    two.run(3000);
+    EXPECT_GT(one.observe().contact_count, 100u);
+    expect_same(
+        snapshot(one), snapshot(two),
+        std::string("2 threads, ") + engine::to_string(def.contact.hertz_mindlin.cohesion_model));
+  }
 }
 
 TEST(HertzMindlin, ARestoredWorldContinuesTheTrajectoryBitForBit) {
-  const engine::WorldDef def = busy_hertz_box();
-  engine::World straight(def);
-  straight.run(1500);
-  const std::string saved = straight.save_state();
-  straight.run(1500);
-  engine::World restored(def);
-  restored.restore_state(saved);
-  restored.run(1500);
-  expect_same(snapshot(straight), snapshot(restored), "restored");
+  for (const engine::WorldDef& def : {busy_hertz_box(), busy_jkr_box()}) {
+    engine::World straight(def);
+    straight.run(1500);
+    const std::string saved = straight.save_state();
+    straight.run(1500);
+    engine::World restored(def);
+    restored.restore_state(saved);
+    restored.run(1500);
+    expect_same(
+        snapshot(straight), snapshot(restored),
+        std::string("restored, ") + engine::to_string(def.contact.hertz_mindlin.cohesion_model));
+  }
 }
 
 }  // namespace

@@ -99,6 +99,27 @@ TEST(ShearConfig, BadKeysAreRefusedWithFileLineAndKey) {
   }
 }
 
+TEST(ShearConfig, TheAutomaticServoGainNeedsTheLinearLawOrAGivenGain) {
+  // The automatic gain comes from the linear law's wall spring: under Hertz-Mindlin it is refused,
+  // naming the key, and a given gain is used as it is.
+  const std::vector<study::Override> hertz = {{"material.contact_law", "hertz_mindlin"},
+                                              {"material.mass_model", "sphere"}};
+  const study::TestConfig automatic = study::default_test_config(hertz);
+  try {
+    study::resolve_shear_settings(automatic, 1e-7);
+    FAIL() << "the automatic gain must be refused under hertz_mindlin";
+  } catch (const study::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("shear.servo_gain (default) = 0 (automatic) needs"),
+              std::string::npos)
+        << e.what();
+  }
+  std::vector<study::Override> given = hertz;
+  given.push_back({"shear.servo_gain", "1e-6"});
+  EXPECT_EQ(
+      study::resolve_shear_settings(study::default_test_config(given), 1e-7).servo_gain_m_s_per_pa,
+      1e-6);
+}
+
 TEST(MohrCoulomb, FitMatchesAHandComputation) {
   // x = 100..400, y = 60, 110, 170, 210: Sxx = 50000, Sxy = 25500, slope 0.51, intercept 10;
   // residuals -1, -2, 7, -4: SS_res = 70, s^2 = 35; SS_tot = 13075.

@@ -121,8 +121,15 @@ double HertzMindlin::elastic_energy(const Pair& pc, double overlap_m,
       8.0 / 15.0 * pc.e_star_pa * std::sqrt(r_star) * std::pow(std::max(overlap_m, 0.0), 2.5);
   const double s_t = 8.0 * pc.g_star_pa * a;
   e += 0.5 * s_t * history.tangential_displacement_m * history.tangential_displacement_m;
-  const double k_r = s_t * r_star * r_star;
-  if (k_r > 0) e += 0.5 * history.rolling_moment_n_m * history.rolling_moment_n_m / k_r;
+  // The rolling spring of the model (cdt has none): k_r = S_t Rbar^2, or epsd's
+  // 2.25 k_n mu_r^2 Rbar^2 with k_n = 4/3 E* a.
+  const double mu_r = pc.rolling_resistance;
+  const double k_r = rolling_ == RollingModel::epsd
+                         ? 2.25 * (4.0 / 3.0) * pc.e_star_pa * a * mu_r * mu_r * r_star * r_star
+                         : s_t * r_star * r_star;
+  if (rolling_ != RollingModel::cdt && k_r > 0) {
+    e += 0.5 * history.rolling_moment_n_m * history.rolling_moment_n_m / k_r;
+  }
   return e;
 }
 
@@ -135,10 +142,15 @@ void HertzMindlin::set_adhesion(Pair& pc) const {
 double HertzMindlin::stiffest_mode_rad2_s2(double radius_m, double mass_kg, double inertia_kg_m2,
                                            bool with_walls) const {
   const double v = def_.hertz_mindlin.impact_speed_m_s;
-  // Tangent stiffnesses at the largest overlap of an impact: S = factor sqrt(R* delta_max).
+  // Tangent stiffnesses S_n = 2 E* a, S_t = 8 G* a at the contact radius of the largest overlap
+  // of an impact, a = sqrt(R* delta_max); under JKR JKR's radius at that overlap, which is larger
+  // (adhesion widens the contact; at zero approach it is (2 pi w R*^2 / E*)^(1/3)).
   const auto stiffness = [&](double e_star, double g_star, double r_star, double m_star) {
-    const double root = std::sqrt(r_star * hertz_max_overlap_m(e_star, r_star, m_star, v));
-    return std::pair{2.0 * e_star * root, 8.0 * g_star * root};
+    const double delta_max = hertz_max_overlap_m(e_star, r_star, m_star, v);
+    const double a = cohesion_ == CohesionModel::jkr
+                         ? jkr_contact_radius_m(delta_max, r_star, e_star, work_of_adhesion_)
+                         : std::sqrt(r_star * delta_max);
+    return std::pair{2.0 * e_star * a, 8.0 * g_star * a};
   };
   auto [s_n, s_t] = stiffness(e_star_pp_pa_, g_star_pp_pa_, 0.5 * radius_m, 0.5 * mass_kg);
   if (with_walls) {

@@ -5,17 +5,17 @@
 // ContactModelDef fields the linear law reads too.
 //
 // The equations (EDEM's theory reference; Tsuji, Tanaka and Ishida, Powder Technol. 71, 1992;
-// LIGGGHTS gran_model_hertz), for a contact of overlap delta:
-//   effective radius  1/R* = 1/R1 + 1/R2 (R* = R for a wall), effective mass 1/m* = 1/m1 + 1/m2
-//   effective moduli  1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2,
-//                     1/G* = 2 (2 - nu1)(1 + nu1)/E1 + 2 (2 - nu2)(1 + nu2)/E2
-//   normal            F_n = 4/3 E* sqrt(R*) delta^(3/2) = 2/3 S_n delta,  S_n = 2 E* sqrt(R* delta)
-//   normal damping    F_n^d = -2 sqrt(5/6) beta sqrt(S_n m*) v_n,  beta = ln e / sqrt(ln^2 e +
-//   pi^2) tangential        F_t = -S_t u_t,  S_t = 8 G* sqrt(R* delta), u_t the tangential
-//   displacement
-//                     accumulated over the contact (Mindlin's no-slip stiffness)
-//   tangential damping F_t^d = -2 sqrt(5/6) beta sqrt(S_t m*) v_t
-//   Coulomb limit     |F_t + F_t^d| <= mu F_n
+// LIGGGHTS gran_model_hertz), for a contact of overlap delta and contact radius a = sqrt(R* delta):
+//   effective radius and mass: 1/R* = 1/R1 + 1/R2 (R* = R for a wall), 1/m* = 1/m1 + 1/m2;
+//   effective moduli: 1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2,
+//                     1/G* = 2 (2 - nu1)(1 + nu1)/E1 + 2 (2 - nu2)(1 + nu2)/E2;
+//   normal: F_n = 4/3 E* sqrt(R*) delta^(3/2), stiffness S_n = 2 E* a;
+//   normal damping: F_n^d = -2 sqrt(5/6) beta sqrt(S_n m*) v_n, beta = ln e / sqrt(ln^2 e + pi^2);
+//   tangential: F_t = -S_t u_t, S_t = 8 G* a, u_t the tangential displacement accumulated over
+//   the contact (Mindlin's no-slip stiffness);
+//   tangential damping: F_t^d = -2 sqrt(5/6) beta sqrt(S_t m*) v_t;
+//   Coulomb limit: |F_t + F_t^d| <= mu F_n.
+// JKR adhesion (adhesion.hpp) replaces F_n and a by JKR's.
 // With this damping the restitution of a head-on impact does not depend on the impact speed and
 // equals e (the test Hertz.RestitutionEqualsTheInput measures it over e = 0.3-0.9).
 //
@@ -37,8 +37,10 @@
 // mass model with this law.
 //
 // The same choices as the linear law where codes differ: the normal force is F_n + F_n^d while the
-// bodies overlap (it may pull at the end of an impact, LIGGGHTS's limitForce off); the limits act
-// on the total tangential force and rolling moment, and a sliding contact carries exactly mu F_n.
+// bodies overlap (it may pull at the end of an impact, LIGGGHTS's limitForce off); the Coulomb
+// limit acts on the total tangential force, and a sliding contact carries exactly mu F_n; rrlinear
+// caps the total rolling moment, epsd and epsd2 their spring (LIGGGHTS), so epsd's total may
+// exceed the limit by its dashpot below full mobilisation.
 // When a contact slides, u_t is set to the displacement that gives the capped force, so that the
 // spring holds mu F_n (LIGGGHTS's rescaling of the shear history).
 #pragma once

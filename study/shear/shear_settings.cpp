@@ -8,6 +8,7 @@
 #include "engine/laws/linear_rolling_vdw.hpp"
 #include "engine/mass_model.hpp"
 #include "study/aor/psd.hpp"
+#include "study/common/config_error.hpp"
 #include "study/shear/lid_servo.hpp"
 
 namespace repose::study {
@@ -38,6 +39,14 @@ ShearSettings resolve_shear_settings(const TestConfig& config, double time_step_
   ShearSettings s = provisional_settings(config);
   if (s.servo_gain_m_s_per_pa > 0) return s;
   const MaterialConfig& m = config.material;
+  if (m.contact.law != engine::ContactLawKind::linear) {
+    // The automatic gain below is derived from the linear law's wall spring and dashpot.
+    throw ConfigError(config.where("shear.servo_gain") + " = 0 (automatic) needs material." +
+                      "contact_law = \"linear\": the automatic gain comes from the linear law's "
+                      "springs; with " +
+                      engine::to_string(m.contact.law) +
+                      " give shear.servo_gain (m/s/Pa, docs/shear.md)");
+  }
   const double r = 0.5 * s.mean_diameter_m;
   const double k_wall = engine::spring_stiffness(m.contact, m.mass_model, m.thickness_m, r,
                                                  std::numeric_limits<double>::infinity())
