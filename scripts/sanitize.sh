@@ -21,12 +21,14 @@ case "$kind" in
     cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DREPOSE_SANITIZE=address,undefined -DREPOSE_BUILD_BENCH=OFF \
       -DREPOSE_WERROR="${REPOSE_WERROR:-OFF}" > /dev/null
-    # Only what the tests below run: the scenario-only executables (shear, calibration agreement,
-    # joint calibration) are left out, each an instrumented link-time-optimised link of minutes.
+    # Only what the tests below run: the calibration agreement and joint calibration executables
+    # (labelled scenario, added by name) are left out, each an instrumented link-time-optimised
+    # link of minutes. shear_tests stays: its tests are discovered at build time, and an unbuilt
+    # one would leave a shear_tests_NOT_BUILT test that fails.
     targets=()
     if [ "${SANITIZE_ALL:-0}" != 1 ]; then
-      targets=(--target repose engine_tests study_tests scenario_tests fuzz_config fuzz_design
-               fuzz_array_csv fuzz_responses fuzz_checkpoint)
+      targets=(--target repose engine_tests study_tests scenario_tests shear_tests fuzz_config
+               fuzz_design fuzz_array_csv fuzz_responses fuzz_checkpoint)
     fi
     cmake --build build-asan --parallel "$(nproc)" "${targets[@]}"
     cd build-asan
