@@ -2,7 +2,7 @@
 # Regenerates what the documentation embeds from the program: the key table in
 # docs/configuration.md from `repose aor --defaults` (tests/docs_configuration.cmake). Builds
 # repose first if it is out of date (the build target `docs`). Run it after changing the key
-# table in study/aor/test_config.cpp; the ctest docs.configuration_matches_defaults fails until
+# table in study/aor/config_keys.cpp; the ctest docs.configuration_matches_defaults fails until
 # then. BUILD_DIR (default build) is the configured build directory.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -14,6 +14,8 @@ add_library(repose_study
   # aor/: the angle-of-repose test (configuration, size distributions, packing, the procedure,
   # the measurement, outputs, checkpoints, the blow-up guard)
   aor/test_config.cpp
+  aor/config_keys.cpp
+  aor/config_validation.cpp
   aor/plausibility.cpp
   aor/psd.cpp
   aor/packing.cpp

@@ -1,5 +1,5 @@
 # docs/configuration.md embeds the verbatim output of `repose aor --defaults` (the key table of
-# study/aor/test_config.cpp: every key, its default, unit and source) between two marker lines.
+# study/aor/config_keys.cpp: every key, its default, unit and source) between two marker lines.
 # This script compares that block with the program's output, so the page cannot drift from the
 # table: MODE=check (the ctest docs.configuration_matches_defaults) fails naming the first line
 # that differs and how to regenerate; MODE=update rewrites the block (scripts/docs.sh, or the

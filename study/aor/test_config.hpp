@@ -1,7 +1,7 @@
 // The test configuration: one TOML file with material, size distribution, test geometry, solver
 // and measurement settings (see designs/pa3200_base.toml). SI units throughout.
 //
-// Every key is listed once in the key table of test_config.cpp with its unit, default and meaning;
+// Every key is listed once in the key table of config_keys.cpp with its unit, default and meaning;
 // `repose aor --defaults` prints that table as a commented TOML file. Unknown keys, wrong types and
 // values out of range are errors that name the file, the line and the key.
 #pragma once
