@@ -19,6 +19,7 @@ add_library(repose_study
   aor/plausibility.cpp
   aor/psd.cpp
   aor/packing.cpp
+  aor/test_world.cpp
   aor/aor_test.cpp
   aor/aor_measure.cpp
   aor/aor_output.cpp

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -115,6 +116,24 @@ inline void expect_same(const Snapshot& a, const Snapshot& b, const std::string&
     EXPECT_EQ(a.wall_force[k].x(), b.wall_force[k].x()) << what << " wall " << k;
     EXPECT_EQ(a.wall_force[k].y(), b.wall_force[k].y()) << what << " wall " << k;
   }
+}
+
+// Gravity of g (m/s^2) tilted for an incline of slope tan_theta: along +x down the slope, and
+// into the plate.
+inline Vec incline_gravity(double g_m_s2, double tan_theta) {
+  const double theta = std::atan(tan_theta);
+  return Vec(g_m_s2 * std::sin(theta), -g_m_s2 * std::cos(theta));
+}
+
+// How far (m, along +x) the one particle of def, at rest on its plate, travels in duration_s with
+// ample friction (1) and the plate's rolling resistance mu_r (rolling damping 0.3).
+inline double travel_on_plate(engine::WorldDef def, double mu_r, double duration_s) {
+  def.contact.wall_friction = 1.0;
+  def.contact.wall_rolling_resistance = mu_r;
+  def.contact.rolling_damping_ratio = 0.3;
+  engine::World world(def);
+  while (world.time_s() < duration_s) world.step();
+  return world.particles().position[0].x();
 }
 
 }  // namespace repose::test

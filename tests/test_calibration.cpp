@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "calibration_test_support.hpp"
 #include "study/calibration/calibration.hpp"
 
 namespace repose::study {
@@ -18,27 +19,11 @@ namespace {
 
 const std::string kData = std::string(REPOSE_SOURCE_DIR) + "/tests/data/";
 
-// Other checkouts on the machine run these tests in the same temporary directory: a directory
-// of this process's own.
-std::string process_tag() {
-  return "_" + std::to_string(getpid());
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(Calibration, AutomaticRollingResistanceReachesTheTargetAndAgreesWithASweep) {
   const CalibrationDef c = load_calibration(kData + "calibration_auto.toml");
   const std::string dir = testing::TempDir() + "/calibration_scenario" + process_tag();
   std::filesystem::remove_all(dir);
-  CalibrationRunOptions o;
-  o.out_dir = dir + "/auto";
-  o.jobs = 2;
-  o.quiet = true;
+  CalibrationRunOptions o = quiet_run(dir + "/auto");
   const AutoOutcome a = run_automatic_calibration(c, o);
   const NoisyRootResult& r = a.root;
   ASSERT_NE(r.status, NoisyRootStatus::out_of_range) << r.message;
@@ -101,11 +86,9 @@ TEST(Calibration, UnreachableTargetIsRefusedAfterTheEnds) {
   CalibrationDef c = load_calibration(kData + "calibration_auto.toml");
   c.target.mean = 60.0;  // no rolling resistance piles this scaled powder at 60 degrees
   c.replicates = 2;
-  CalibrationRunOptions o;
-  o.out_dir = testing::TempDir() + "/calibration_unreachable" + process_tag();
+  const CalibrationRunOptions o =
+      quiet_run(testing::TempDir() + "/calibration_unreachable" + process_tag());
   std::filesystem::remove_all(o.out_dir);
-  o.jobs = 2;
-  o.quiet = true;
   const AutoOutcome a = run_automatic_calibration(c, o);
   EXPECT_EQ(a.root.status, NoisyRootStatus::out_of_range);
   EXPECT_EQ(a.root.evaluations.size(), 2u);

@@ -9,23 +9,11 @@
 #include <sstream>
 #include <string>
 
+#include "calibration_test_support.hpp"
 #include "study/calibration/calibration.hpp"
 
 namespace repose::study {
 namespace {
-
-// Other checkouts on the machine run these tests in the same temporary directory: a directory
-// of this process's own.
-std::string process_tag() {
-  return "_" + std::to_string(getpid());
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The shipped quick calibration (designs/quick_calibration.toml, rolling resistance 0.05 .. 0.8
 // against 27 degrees): above about 0.3 the scaled test's AOR is flat within its noise, so the
@@ -37,10 +25,7 @@ TEST(CalibrationAgreement, QuickCalibrationAutomaticAndSweepAgreeWithinTheirUnce
       load_calibration(std::string(REPOSE_SOURCE_DIR) + "/designs/quick_calibration.toml");
   const std::string dir = testing::TempDir() + "/calibration_quick_agreement" + process_tag();
   std::filesystem::remove_all(dir);
-  CalibrationRunOptions o;
-  o.out_dir = dir + "/auto";
-  o.jobs = 2;
-  o.quiet = true;
+  CalibrationRunOptions o = quiet_run(dir + "/auto");
   const AutoOutcome a = run_automatic_calibration(c, o);
   ASSERT_NE(a.root.status, NoisyRootStatus::out_of_range) << a.root.message;
   CalibrationRunOptions so = o;

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "study/calibration/calibration.hpp"
 #include "study/calibration/calibration_file.hpp"
@@ -58,6 +61,17 @@ std::string refusal(const std::string& text) {
   return "(accepted)";
 }
 
+// Each file text is refused with a message that holds its expected words and names the file.
+void expect_refusals(const std::vector<std::pair<std::string, std::string>>& cases) {
+  for (const auto& [text, expected] : cases) {
+    const std::string message = refusal(text);
+    EXPECT_NE(message.find(expected), std::string::npos)
+        << "expected '" << expected << "' in: " << message << "\nfor:\n"
+        << text;
+    EXPECT_NE(message.find("calibration.toml"), std::string::npos) << message;
+  }
+}
+
 const std::string kHead = "[calibration]\nbase = \"base.toml\"\ntarget = 30.0\n";
 const std::string kParameter =
     "[[parameter]]\nkey = \"material.rolling_resistance\"\nmin = 0.1\nmax = 0.8\n";
@@ -91,13 +105,7 @@ TEST(CalibrationFile, MalformedFilesAreRefused) {
       {kHead + "[[parameter]]\nmin = 0.1\nmax = 0.8\n", "needs key"},
       {kHead + "[[parameter]]\nkey = \"material.friction\"\nmax = 0.8\n", "needs min and max"},
   };
-  for (const auto& [text, expected] : cases) {
-    const std::string message = refusal(text);
-    EXPECT_NE(message.find(expected), std::string::npos)
-        << "expected '" << expected << "' in: " << message << "\nfor:\n"
-        << text;
-    EXPECT_NE(message.find("calibration.toml"), std::string::npos) << message;
-  }
+  expect_refusals(cases);
 }
 
 const std::string kTwoParameters =
@@ -150,13 +158,7 @@ TEST(CalibrationFile, MalformedTargetsAreRefused) {
       {head + kAorTarget + kAorTarget + kTwoParameters, "target name 'aor' is used twice"},
       {head + "grid = 1\n" + kAorTarget + kParameter, "calibration.grid must be an integer >= 2"},
   };
-  for (const auto& [text, expected] : cases) {
-    const std::string message = refusal(text);
-    EXPECT_NE(message.find(expected), std::string::npos)
-        << "expected '" << expected << "' in: " << message << "\nfor:\n"
-        << text;
-    EXPECT_NE(message.find("calibration.toml"), std::string::npos) << message;
-  }
+  expect_refusals(cases);
 }
 
 }  // namespace

@@ -50,15 +50,8 @@ TEST(Friction, SlidingDiskDeceleratesAtMuGThenRollsAtTwoThirdsOfItsSpeed) {
 
 // A disk on an incline of angle theta (gravity tilted instead of the plate), ample friction.
 double incline_travel(double mu_r, double tan_theta, double duration_s) {
-  const double theta = std::atan(tan_theta);
-  engine::WorldDef def =
-      disk_on_plate(Vec(kG * std::sin(theta), -kG * std::cos(theta)), Vec(0, 0), 0.0);
-  def.contact.wall_friction = 1.0;
-  def.contact.wall_rolling_resistance = mu_r;
-  def.contact.rolling_damping_ratio = 0.3;
-  engine::World world(def);
-  while (world.time_s() < duration_s) world.step();
-  return world.particles().position[0].x();
+  return travel_on_plate(disk_on_plate(incline_gravity(kG, tan_theta), Vec(0, 0), 0.0), mu_r,
+                         duration_s);
 }
 
 TEST(RollingResistance, DiskHoldsOnAnInclineBelowTheThresholdAndRollsAboveIt) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "calibration_test_support.hpp"
 #include "study/calibration/joint_calibration.hpp"
 #include "study/runner/runs_table.hpp"
 #include "study/runner/study_runner.hpp"
@@ -77,10 +78,7 @@ TEST(JointCalibration, TheAnswerHoldsTheParametersThatMadeTheTargets) {
     t.measurements.clear();
     t.tolerance = 0;
   }
-  CalibrationRunOptions o;
-  o.out_dir = dir + "/calibration";
-  o.jobs = 2;
-  o.quiet = true;
+  CalibrationRunOptions o = quiet_run(dir + "/calibration");
   const JointOutcome j = run_joint_calibration(c, o);
   const JointSolution& s = j.solution;
   for (const char* f : {"calibration.md", "evaluations.csv", "joint.svg", "solution_set.csv"})

@@ -3,6 +3,7 @@
 // results independent of the worker count, resume after a lost job, refusal of a foreign
 // directory, a clean interrupt.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -25,10 +26,25 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
+// An empty directory for a test; other checkouts on the machine run these tests too, so each
+// process has its own.
 fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "repose_runner_tests" / name;
+  const fs::path dir =
+      fs::temp_directory_path() / ("repose_runner_tests_" + std::to_string(getpid())) / name;
   fs::remove_all(dir);
   return dir;
+}
+
+// A full-factorial design NAME on the tiny test (tests/data/tiny_base.toml, copied into dir):
+// the [study] header, then `rest` (its replicates and factors). Returns the design's path.
+std::string tiny_design(const fs::path& dir, const std::string& name, const std::string& rest) {
+  fs::create_directories(dir);
+  fs::copy_file(REPOSE_SOURCE_DIR "/tests/data/tiny_base.toml", dir / "tiny_base.toml");
+  std::ofstream(dir / (name + ".toml"))
+      << "[study]\nname = \"" << name
+      << "\"\nbase = \"tiny_base.toml\"\narray = \"full_factorial\"\n"
+      << rest;
+  return (dir / (name + ".toml")).string();
 }
 
 study::StudyDesign tiny() {
@@ -167,14 +183,11 @@ namespace {
 TEST(StudyRunner, AFailedJobIsRecordedWithItsReasonAndTheStudyGoesOn) {
   // Level "coarse" measures with 5 mm columns: two columns on the 14 mm plate, no heap to fit.
   const fs::path dir = fresh("failing");
-  fs::create_directories(dir);
-  fs::copy_file(REPOSE_SOURCE_DIR "/tests/data/tiny_base.toml", dir / "tiny_base.toml");
-  std::ofstream(dir / "failing.toml")
-      << "[study]\nname = \"failing\"\nbase = \"tiny_base.toml\"\narray = \"full_factorial\"\n"
-         "[[factor]]\nname = \"columns\"\nlevels = [\n"
-         "  { label = \"auto\", set = { \"measure.column_width\" = 0.0 } },\n"
-         "  { label = \"coarse\", set = { \"measure.column_width\" = 5e-3 } },\n]\n";
-  const study::StudyDesign d = study::load_design((dir / "failing.toml").string());
+  const study::StudyDesign d = study::load_design(
+      tiny_design(dir, "failing",
+                  "[[factor]]\nname = \"columns\"\nlevels = [\n"
+                  "  { label = \"auto\", set = { \"measure.column_width\" = 0.0 } },\n"
+                  "  { label = \"coarse\", set = { \"measure.column_width\" = 5e-3 } },\n]\n"));
   const study::StudyRunSummary s = run(d, dir / "out", 2);
   EXPECT_EQ(s.finished, 2u);
   EXPECT_EQ(s.failed, 1u);
@@ -291,14 +304,11 @@ TEST(StudyRunner, ABlownUpRunFailsWithItsStepAndTheAnalysisRefusesUnlessTold) {
   // force so steep near contact that the time step, set by the springs, cannot follow it: the
   // integration blows up within the first check interval.
   const fs::path dir = fresh("blowup");
-  fs::create_directories(dir);
-  fs::copy_file(REPOSE_SOURCE_DIR "/tests/data/tiny_base.toml", dir / "tiny_base.toml");
-  std::ofstream(dir / "blowup.toml")
-      << "[study]\nname = \"blowup\"\nbase = \"tiny_base.toml\"\narray = \"full_factorial\"\n"
-         "replicates = 2\n[[factor]]\nname = \"hamaker\"\nlevels = [\n"
-         "  { label = \"PA3200\", set = { \"material.hamaker\" = 6.5e-20 } },\n"
-         "  { label = \"absurd\", set = { \"material.hamaker\" = 1e-10 } },\n]\n";
-  const study::StudyDesign d = study::load_design((dir / "blowup.toml").string());
+  const study::StudyDesign d = study::load_design(
+      tiny_design(dir, "blowup",
+                  "replicates = 2\n[[factor]]\nname = \"hamaker\"\nlevels = [\n"
+                  "  { label = \"PA3200\", set = { \"material.hamaker\" = 6.5e-20 } },\n"
+                  "  { label = \"absurd\", set = { \"material.hamaker\" = 1e-10 } },\n]\n"));
   const study::StudyRunSummary s = run(d, dir / "out", 2);
   EXPECT_EQ(s.finished, 4u);
   EXPECT_EQ(s.failed, 2u);  // both replicates of run 2
@@ -348,21 +358,18 @@ namespace {
 // finished job then resumed on 3, give the same runs.csv byte for byte.
 TEST(StudyRunner, ManyShortJobsGiveTheSameRunsCsvWhateverTheWorkersAndInterrupts) {
   const fs::path dir = fresh("short_jobs");
-  fs::create_directories(dir);
-  fs::copy_file(REPOSE_SOURCE_DIR "/tests/data/tiny_base.toml", dir / "tiny_base.toml");
-  std::ofstream(dir / "short.toml")
-      << "[study]\nname = \"short\"\nbase = \"tiny_base.toml\"\narray = \"full_factorial\"\n"
-         "replicates = 2\n[[factor]]\nname = \"mu\"\nlevels = [\n"
-         "  { label = \"0.2\", set = { \"material.friction\" = 0.2, \"test.fill_height\" = 3e-3, "
-         "\"measure.column_width\" = 0.4e-3 } },\n"
-         "  { label = \"0.4\", set = { \"material.friction\" = 0.4, \"test.fill_height\" = 3e-3, "
-         "\"measure.column_width\" = 0.4e-3 } },\n"
-         "  { label = \"0.6\", set = { \"material.friction\" = 0.6, \"test.fill_height\" = 3e-3, "
-         "\"measure.column_width\" = 0.4e-3 } },\n"
-         "  { label = \"0.8\", set = { \"material.friction\" = 0.8, \"test.fill_height\" = 3e-3, "
-         "\"measure.column_width\" = 0.4e-3 } },\n"
-         "]\n";
-  const study::StudyDesign d = study::load_design((dir / "short.toml").string());
+  const study::StudyDesign d = study::load_design(tiny_design(
+      dir, "short",
+      "replicates = 2\n[[factor]]\nname = \"mu\"\nlevels = [\n"
+      "  { label = \"0.2\", set = { \"material.friction\" = 0.2, \"test.fill_height\" = 3e-3, "
+      "\"measure.column_width\" = 0.4e-3 } },\n"
+      "  { label = \"0.4\", set = { \"material.friction\" = 0.4, \"test.fill_height\" = 3e-3, "
+      "\"measure.column_width\" = 0.4e-3 } },\n"
+      "  { label = \"0.6\", set = { \"material.friction\" = 0.6, \"test.fill_height\" = 3e-3, "
+      "\"measure.column_width\" = 0.4e-3 } },\n"
+      "  { label = \"0.8\", set = { \"material.friction\" = 0.8, \"test.fill_height\" = 3e-3, "
+      "\"measure.column_width\" = 0.4e-3 } },\n"
+      "]\n"));
   const study::StudyRunSummary one = run(d, dir / "one", 1);
   EXPECT_EQ(one.finished, 8u);
   EXPECT_EQ(one.failed, 0u);

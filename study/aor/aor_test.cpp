@@ -11,6 +11,7 @@
 #include "study/aor/aor_checkpoint.hpp"
 #include "study/aor/blowup_guard.hpp"
 #include "study/aor/packing.hpp"
+#include "study/aor/test_world.hpp"
 #include "study/common/build_fingerprint.hpp"
 
 namespace repose::study {
@@ -304,17 +305,7 @@ AorFill generate_fill(const TestConfig& config, unsigned long seed) {
 }
 
 engine::WorldDef aor_world_definition(const TestConfig& config, const AorFill& fill) {
-  const double d_max = fill.d_max_m;
-  engine::WorldDef def;
-  def.mass_model = config.material.mass_model;
-  def.thickness_m = config.material.thickness_m;
-  def.gravity = engine::Vec(0, -config.solver.gravity_m_s2);
-  def.contact = config.material.contact;
-  def.damping = config.material.damping;
-  def.time_step_s = config.solver.time_step_s;
-  def.time_step_safety = config.solver.time_step_safety;
-  def.min_steps_per_contact = config.solver.min_steps_per_contact;
-  def.deletion_height_m = -d_max;
+  engine::WorldDef def = test_world_definition(config, fill.disks, -fill.d_max_m);
   const double half_l = 0.5 * config.test.plate_width_m;
   const double half_d = 0.5 * config.test.cylinder_diameter_m;
   const double h = fill.wall_height_m;
@@ -322,13 +313,6 @@ engine::WorldDef aor_world_definition(const TestConfig& config, const AorFill& f
       {"plate", engine::Vec(-half_l, 0), engine::Vec(half_l, 0), engine::Vec(0, 0)},
       {"cylinder_left", engine::Vec(-half_d, 0), engine::Vec(-half_d, h), engine::Vec(0, 0)},
       {"cylinder_right", engine::Vec(half_d, 0), engine::Vec(half_d, h), engine::Vec(0, 0)}};
-  for (const DepositedDisk& d : fill.disks) {
-    engine::ParticleDef p;
-    p.position = d.position;
-    p.radius_m = d.radius_m;
-    p.density_kg_m3 = config.material.density_kg_m3;
-    def.particles.push_back(p);
-  }
   return def;
 }
 

@@ -341,6 +341,17 @@ struct CalibrateRequest {
   unsigned jobs = 0;
 };
 
+// The options of a calibration run; from here on Ctrl-C stops it between simulations.
+CalibrationRunOptions calibration_run_options(const CalibrateRequest& r) {
+  catch_interrupts();
+  CalibrationRunOptions o;
+  o.out_dir = r.out_dir;
+  o.jobs = r.jobs;
+  o.quiet = r.quiet;
+  o.interrupt = &g_interrupt;
+  return o;
+}
+
 int calibration_interrupted() {
   std::fprintf(stderr,
                "interrupted: every finished simulation is kept; run the same command again "
@@ -429,12 +440,7 @@ int run_calibrate(const CalibrateRequest& r) {
       std::cout << joint_calibration_plan(c);
       return kExitOk;
     }
-    catch_interrupts();
-    CalibrationRunOptions o;
-    o.out_dir = r.out_dir;
-    o.jobs = r.jobs;
-    o.quiet = r.quiet;
-    o.interrupt = &g_interrupt;
+    const CalibrationRunOptions o = calibration_run_options(r);
     if (!r.quiet) std::cerr << joint_calibration_plan(c);
     return run_joint(c, o);
   }
@@ -442,12 +448,7 @@ int run_calibrate(const CalibrateRequest& r) {
     std::cout << calibration_plan(c, r.sweep);
     return kExitOk;
   }
-  catch_interrupts();
-  CalibrationRunOptions o;
-  o.out_dir = r.out_dir;
-  o.jobs = r.jobs;
-  o.quiet = r.quiet;
-  o.interrupt = &g_interrupt;
+  const CalibrationRunOptions o = calibration_run_options(r);
   if (!r.quiet && (r.sweep || c.parameters.size() == 1)) std::cerr << calibration_plan(c, r.sweep);
   return r.sweep ? run_sweep(c, o) : run_automatic(c, o);
 }

@@ -12,6 +12,7 @@
 #include "study/aor/blowup_guard.hpp"
 #include "study/aor/packing.hpp"
 #include "study/aor/psd.hpp"
+#include "study/aor/test_world.hpp"
 #include "study/common/number_text.hpp"
 #include "study/shear/lid_servo.hpp"
 #include "study/shear/mohr_coulomb.hpp"
@@ -49,26 +50,10 @@ std::vector<DepositedDisk> fill_box(const TestConfig& config, const ShearSetting
 
 engine::WorldDef shear_world(const TestConfig& config, const ShearSettings& s,
                              const std::vector<DepositedDisk>& deposit) {
-  engine::WorldDef def;
-  def.mass_model = config.material.mass_model;
-  def.thickness_m = config.material.thickness_m;
-  def.gravity = engine::Vec(0, -config.solver.gravity_m_s2);
-  def.contact = config.material.contact;
-  def.damping = config.material.damping;
-  def.time_step_s = config.solver.time_step_s;
-  def.time_step_safety = config.solver.time_step_safety;
-  def.min_steps_per_contact = config.solver.min_steps_per_contact;
-  def.deletion_height_m = -s.d_max_m;
+  engine::WorldDef def = test_world_definition(config, deposit, -s.d_max_m);
   double top = 0;
   for (const DepositedDisk& d : deposit) top = std::max(top, d.position.y() + d.radius_m);
   def.walls = shear_box_walls(s.box, top + 0.1 * s.d_max_m);  // the lid just above the powder
-  for (const DepositedDisk& d : deposit) {
-    engine::ParticleDef p;
-    p.position = d.position;
-    p.radius_m = d.radius_m;
-    p.density_kg_m3 = config.material.density_kg_m3;
-    def.particles.push_back(p);
-  }
   return def;
 }
 
