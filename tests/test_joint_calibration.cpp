@@ -57,11 +57,9 @@ bool set_holds_truth(const JointSolution& s, const CalibrationDef& c) {
 }
 
 // Targets made by simulating (0.4, 0.3) on the quick configuration with other seeds. The answer
-// must hold the true values: a point converged on (both targets met within their uncertainty at
-// its last candidate) within two standard uncertainties of (0.4, 0.3) in each parameter, or, when
-// the replicates' noise leaves the parameters undetermined, a consistent set that holds them.
-// (The quick shear box's seed-to-seed spread of the internal friction, 0.07-0.15, makes the
-// second the usual outcome at 8 replicates: docs/calibration.md.)
+// must be a point converged on (both targets met within their uncertainty at its last
+// candidate) within two standard uncertainties of (0.4, 0.3) in each parameter; its consistent
+// set must hold (0.4, 0.3) too.
 TEST(JointCalibration, TheAnswerHoldsTheParametersThatMadeTheTargets) {
   CalibrationDef c =
       load_calibration(std::string(REPOSE_SOURCE_DIR) + "/designs/quick_joint_calibration.toml");
@@ -88,17 +86,14 @@ TEST(JointCalibration, TheAnswerHoldsTheParametersThatMadeTheTargets) {
   std::printf("%s (%s): %zu steps, %zu simulations, %.0f s\n%s", to_string(j.status),
               to_string(s.kind), j.steps.size(), j.simulations, j.wall_time_s,
               j.conclusion.c_str());
-  if (j.status == JointStatus::converged) {
-    ASSERT_EQ(s.kind, JointKind::point);
-    EXPECT_TRUE(j.met[0] && j.met[1]);
-    EXPECT_LE(std::abs(s.x[0] - kTrueFriction), 2 * s.x_se[0])
-        << "friction " << s.x[0] << " +- " << s.x_se[0];
-    EXPECT_LE(std::abs(s.x[1] - kTrueRolling), 2 * s.x_se[1])
-        << "rolling resistance " << s.x[1] << " +- " << s.x_se[1];
-  } else {
-    EXPECT_EQ(j.status, JointStatus::not_determined) << j.conclusion;
-    EXPECT_TRUE(set_holds_truth(s, c)) << j.conclusion;
-  }
+  ASSERT_EQ(j.status, JointStatus::converged) << j.conclusion;
+  ASSERT_EQ(s.kind, JointKind::point);
+  EXPECT_TRUE(j.met[0] && j.met[1]);
+  EXPECT_LE(std::abs(s.x[0] - kTrueFriction), 2 * s.x_se[0])
+      << "friction " << s.x[0] << " +- " << s.x_se[0];
+  EXPECT_LE(std::abs(s.x[1] - kTrueRolling), 2 * s.x_se[1])
+      << "rolling resistance " << s.x[1] << " +- " << s.x_se[1];
+  EXPECT_TRUE(set_holds_truth(s, c)) << j.conclusion;
 }
 
 }  // namespace
