@@ -37,6 +37,7 @@ struct ContactForce {
 // The members of a contact law L (one line each; engine/laws/linear_rolling_vdw.hpp is the
 // reference implementation):
 //  - L(const WorldDef&): the law of a world (its definition fields live in WorldDef);
+//  - L::kKind: its ContactLawKind (definitions.hpp), which the checkpoints record;
 //  - L::History: what a contact remembers from step to step, a struct of doubles;
 //    History{} is a released contact (apart);
 //    L::History::kFields: its double members in the order the checkpoints write them;
@@ -64,6 +65,7 @@ concept ContactLaw = std::constructible_from<L, const WorldDef&> &&
     requires(const L law, typename L::History& history, const typename L::Pair& pair,
              const Particles& particles, const Vec& branch, const Wall& wall, std::size_t i,
              ContactForce& out) {
+  { L::kKind } -> std::convertible_to<ContactLawKind>;
   { L::History::kFields.size() } -> std::convertible_to<std::size_t>;
   { *L::History::kFields.begin() } -> std::convertible_to<double L::History::*>;
   { history.swapped_bodies() } -> std::same_as<typename L::History>;

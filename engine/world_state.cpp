@@ -1,6 +1,7 @@
 // World checkpoints: the evolving state as bytes, and back (world.hpp, save_state).
 //
-// Layout: a magic line and a format number, then the fields in a fixed order, each array preceded
+// Layout: a magic line, a format number, a byte-order mark and the contact law (its
+// ContactLawKind), then the fields in a fixed order, each array preceded
 // by its length. Doubles are copied as stored, so a restored world continues bit for bit. A vector
 // is its kDimension components; a contact history is the law's History::kFields in order; the
 // particle arrays are those of Particles::for_each_array. What the
@@ -21,7 +22,7 @@ namespace repose::engine {
 namespace state_bytes {
 
 constexpr std::string_view kMagic = "repose world state\n";
-constexpr std::uint32_t kFormat = 1;
+constexpr std::uint32_t kFormat = 2;  // 2: the contact law after the byte-order mark
 constexpr std::uint32_t kByteOrderMark = 0x01020304;
 
 // A contact history (ContactLaw::History): written as its kFields.
@@ -163,6 +164,7 @@ std::string BasicWorld<L>::save_state() const {
   w.bytes().append(kMagic);
   w.value(kFormat);
   w.value(kByteOrderMark);
+  w.value(static_cast<std::uint32_t>(L::kKind));
   w.value(dt_);
   w.value(time_);
   w.value(steps_);
@@ -188,6 +190,14 @@ void BasicWorld<L>::restore_state(std::string_view bytes) {
   r.expect(kMagic);
   if (r.value<std::uint32_t>() != kFormat) StateReader::fail("another format version");
   if (r.value<std::uint32_t>() != kByteOrderMark) StateReader::fail("another byte order");
+  const auto law = r.value<std::uint32_t>();
+  if (law != static_cast<std::uint32_t>(L::kKind)) {
+    const bool known = law <= static_cast<std::uint32_t>(ContactLawKind::hertz_mindlin);
+    StateReader::fail(std::string("saved by a world of the ") +
+                      (known ? to_string(static_cast<ContactLawKind>(law)) : "unknown") +
+                      " contact law, this world's is " + to_string(L::kKind) +
+                      ": another definition");
+  }
   const auto dt = r.value<double>();
   if (std::memcmp(&dt, &dt_, sizeof dt) != 0) {
     StateReader::fail("saved with a time step of " + std::to_string(dt) + " s, this world steps " +

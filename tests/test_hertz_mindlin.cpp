@@ -563,5 +563,27 @@ TEST(HertzMindlin, ARestoredWorldContinuesTheTrajectoryBitForBit) {
   }
 }
 
+// A checkpoint records its contact law: the state of a Hertz-Mindlin world is refused by a world
+// of the linear law with the same particles and walls, naming both laws, and changes nothing.
+TEST(HertzMindlin, AStateOfAnotherContactLawIsRefusedNamingBothLaws) {
+  engine::WorldDef def = busy_hertz_box();
+  engine::World hertz(def);
+  hertz.run(100);
+  def.contact.law = engine::ContactLawKind::linear;
+  engine::World linear(def);
+  EXPECT_EQ(linear.law(), engine::ContactLawKind::linear);
+  const std::uint64_t before = linear.state_hash();
+  try {
+    linear.restore_state(hertz.save_state());
+    FAIL() << "restored the state of another contact law";
+  } catch (const engine::DefinitionError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("saved by a world of the hertz_mindlin contact law"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("this world's is linear"), std::string::npos) << message;
+  }
+  EXPECT_EQ(linear.state_hash(), before);
+}
+
 }  // namespace
 }  // namespace repose::test

@@ -91,6 +91,7 @@ class HertzMindlin {
  public:
   using Definition = ContactModelDef;
   using History = HertzMindlinHistory;
+  static constexpr ContactLawKind kKind = ContactLawKind::hertz_mindlin;
 
   // Per listed pair, refreshed at each neighbour-list rebuild.
   struct Pair {

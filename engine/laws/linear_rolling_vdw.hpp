@@ -156,6 +156,7 @@ class LinearRollingVdw {
  public:
   using Definition = ContactModelDef;
   using History = LinearRollingVdwHistory;
+  static constexpr ContactLawKind kKind = ContactLawKind::linear;
 
   // Per listed pair: the contact coefficients and constants of the pair (from radii and masses),
   // refreshed at each rebuild so that the time step computes none of them.
