@@ -91,7 +91,9 @@ void require_restitution(const std::string& field, double value) {
   }
 }
 
-void validate_hertz_mindlin(const HertzMindlinDef& h) {
+// The constants' ranges; with the law in use also what its cohesion model needs (a base
+// configuration of the linear law may carry the constants of a design level that switches law).
+void validate_hertz_mindlin(const HertzMindlinDef& h, bool in_use) {
   require_positive("contact.hertz_mindlin.youngs_modulus_pa", h.youngs_modulus_pa, "Pa");
   require_poisson("contact.hertz_mindlin.poisson_ratio", h.poisson_ratio);
   if (h.wall_youngs_modulus_pa) {
@@ -106,13 +108,13 @@ void validate_hertz_mindlin(const HertzMindlinDef& h) {
     require_restitution("contact.hertz_mindlin.wall_restitution", *h.wall_restitution);
   }
   require_positive("contact.hertz_mindlin.impact_speed_m_s", h.impact_speed_m_s, "m/s");
-  if (h.cohesion_model == CohesionModel::jkr) {
+  if (in_use && h.cohesion_model == CohesionModel::jkr) {
     require_positive("contact.hertz_mindlin.work_of_adhesion_j_m2", h.work_of_adhesion_j_m2,
                      "J/m^2, with the jkr cohesion model");
   } else {
     require_non_negative("contact.hertz_mindlin.work_of_adhesion_j_m2", h.work_of_adhesion_j_m2);
   }
-  if (h.cohesion_model == CohesionModel::sjkr) {
+  if (in_use && h.cohesion_model == CohesionModel::sjkr) {
     require_positive("contact.hertz_mindlin.cohesion_energy_density_j_m3",
                      h.cohesion_energy_density_j_m3, "J/m^3, with the sjkr cohesion model");
   } else {
@@ -124,8 +126,8 @@ void validate_hertz_mindlin(const HertzMindlinDef& h) {
 }  // namespace
 
 void ContactModelDef::validate() const {
+  validate_hertz_mindlin(hertz_mindlin, law == ContactLawKind::hertz_mindlin);
   if (law == ContactLawKind::hertz_mindlin) {
-    validate_hertz_mindlin(hertz_mindlin);
     if (hertz_mindlin.cohesion_model != CohesionModel::hamaker && hamaker_j > 0) {
       throw DefinitionError("contact.hamaker_j",
                             std::string("must be 0 with the ") +

@@ -99,7 +99,7 @@ struct HertzMindlinDef {
 // read.
 struct ContactModelDef {
   ContactLawKind law = ContactLawKind::linear;
-  HertzMindlinDef hertz_mindlin;  // law = hertz_mindlin only
+  HertzMindlinDef hertz_mindlin;  // used by law = hertz_mindlin only; its ranges checked always
 
   StiffnessInput stiffness_input = StiffnessInput::modulus;
   double effective_modulus_pa = 1.0e7;  // E*, Table 5

@@ -258,6 +258,12 @@ TEST(TestConfig, HertzMindlinNeedsSpheresAndValidConstants) {
   EXPECT_NE(linear_jkr.find(":2: material.cohesion_model = \"jkr\" needs material.contact_law"),
             std::string::npos)
       << linear_jkr;
+  // A linear-law base may carry the constants of a level that switches law: they are checked too.
+  const std::string linear_nu =
+      error_of(write_config("linear_nu.toml", "[material]\npoisson_ratio = 0.6\n"));
+  EXPECT_NE(linear_nu.find(":2: material.poisson_ratio must be in (-1, 0.5), got 0.6"),
+            std::string::npos)
+      << linear_nu;
   const std::string law =
       error_of(write_config("hertz_law.toml", "[material]\ncontact_law = \"hertz\"\n"));
   EXPECT_NE(law.find("must be one of linear, hertz_mindlin"), std::string::npos) << law;
