@@ -219,6 +219,10 @@ TEST(TestConfig, HertzMindlinKeysSelectTheLawAndRoundTrip) {
        {"contact_law", "youngs_modulus", "poisson_ratio", "restitution", "impact_speed"}) {
     EXPECT_EQ(linear.find(key), std::string::npos) << key;
   }
+  // Saying the default aloud changes nothing in the text.
+  const study::TestConfig explicit_linear = study::load_test_config(
+      write_config("explicit_linear.toml", "[material]\ncontact_law = \"linear\"\n"));
+  EXPECT_EQ(study::to_toml(explicit_linear, ""), linear);
 }
 
 TEST(TestConfig, HertzMindlinNeedsSpheresAndValidConstants) {

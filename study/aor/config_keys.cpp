@@ -97,10 +97,14 @@ const std::vector<std::string>& hertz_mindlin_keys() {
   return keys;
 }
 
+// contact_law = "linear" alone, the default said aloud, writes nothing: the same text and
+// fingerprints as a file without it.
 bool writes_hertz_mindlin(const TestConfig& c) {
   if (uses_hertz_mindlin(c)) return true;
   return std::any_of(hertz_mindlin_keys().begin(), hertz_mindlin_keys().end(),
-                     [&c](const std::string& key) { return c.origin.count(key) > 0; });
+                     [&c](const std::string& key) {
+                       return key != "material.contact_law" && c.origin.count(key) > 0;
+                     });
 }
 
 KeySpec hertz_mindlin_key(KeySpec spec) {
