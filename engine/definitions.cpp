@@ -126,8 +126,9 @@ void validate_hertz_mindlin(const HertzMindlinDef& h, bool in_use) {
 }  // namespace
 
 void ContactModelDef::validate() const {
-  validate_hertz_mindlin(hertz_mindlin, law == ContactLawKind::hertz_mindlin);
-  if (law == ContactLawKind::hertz_mindlin) {
+  const bool hertz = law == ContactLawKind::hertz_mindlin;
+  if (hertz) {
+    validate_hertz_mindlin(hertz_mindlin, true);
     if (hertz_mindlin.cohesion_model != CohesionModel::hamaker && hamaker_j > 0) {
       throw DefinitionError("contact.hamaker_j",
                             std::string("must be 0 with the ") +
@@ -162,6 +163,8 @@ void ContactModelDef::validate() const {
                             "must exceed min_separation_m (" + format(min_separation_m) + " m)");
     }
   }
+  // Under the linear law after its own checks, so that a file's first error is what it was.
+  if (!hertz) validate_hertz_mindlin(hertz_mindlin, false);
 }
 
 void WorldDef::validate() const {

@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # Sanitizer builds (CI stages):
-#   bash scripts/sanitize.sh address   # ASan + UBSan (build-asan/): the unit tests, the shear
-#                                      # tests, the command line's short tests and the runner's
-#                                      # scenarios
+#   bash scripts/sanitize.sh address   # ASan + UBSan (build-asan/): the unit tests, the command
+#                                      # line's short tests and the runner's scenarios
 #   bash scripts/sanitize.sh thread    # TSan (build-tsan/): the runner's thread-pool tests and
 #                                      # the engine's threads (Threads.*)
 # Any report fails (no recovery; leaks too). The sanitizers make the engine about 7 times

@@ -63,8 +63,8 @@ add_test(NAME CalibrationAgreement.QuickCalibrationAutomaticAndSweepAgreeWithinT
 set_tests_properties(CalibrationAgreement.QuickCalibrationAutomaticAndSweepAgreeWithinTheirUncertainties
                      PROPERTIES LABELS "scenario;slow" TIMEOUT 1200)
 
-# The joint calibration recovers known parameters on the quick configuration (about 100
-# simulations of two tests: 2 to 5 minutes on two cores): "slow" as well.
+# The joint calibration recovers known parameters on the quick configuration (160 simulations of
+# two tests: about 4 minutes on two cores): "slow" as well.
 add_executable(joint_calibration_tests test_joint_calibration.cpp)
 target_link_libraries(joint_calibration_tests PRIVATE repose_study GTest::gtest_main
                       repose_warnings)

@@ -3,12 +3,9 @@
 // its evaluations support (a point, or the set of consistent values), resumes, and agrees with a
 // sweep of the same file.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "calibration_test_support.hpp"

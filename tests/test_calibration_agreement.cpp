@@ -1,12 +1,9 @@
 // The shipped quick calibration end to end, both methods (several minutes on two cores: its
 // own executable, labelled "slow").
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "calibration_test_support.hpp"

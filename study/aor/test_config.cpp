@@ -1,4 +1,5 @@
-// Parsing and validation of test configurations (see test_config.hpp).
+// Reading and writing test configurations (see test_config.hpp): files, --set overrides, the
+// TOML text. The keys are config_keys.cpp, the checks of their values config_validation.cpp.
 #include "study/aor/test_config.hpp"
 
 #include <algorithm>
@@ -6,7 +7,6 @@
 #include <functional>
 #include <sstream>
 
-#include "study/aor/config_keys.hpp"
 #include "study/aor/config_keys.hpp"
 #include "study/common/nearest_name.hpp"
 #include "study/common/number_text.hpp"
