@@ -1,8 +1,9 @@
 # The study layer: test configurations, size distributions, the virtual AOR test, outputs and the
 # repose command line.
 add_library(repose_study
-  # common/: files written atomically, CSV, TOML reading, the input error, the build fingerprint
+  # common/: files written atomically, plot axes' ticks, CSV, TOML reading, the input error, the build fingerprint
   common/atomic_file.cpp
+  common/axis_ticks.cpp
   common/csv.cpp
   # stats/: the F distribution, measurements with their intervals, root finding on noisy responses
   stats/f_distribution.cpp

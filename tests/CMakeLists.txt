@@ -16,6 +16,7 @@ gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS engine)
 
 add_executable(study_tests
   test_analysis.cpp
+  test_axis_ticks.cpp
   test_aor_checkpoint.cpp
   test_aor_measure.cpp
   test_blowup_guard.cpp

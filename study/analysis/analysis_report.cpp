@@ -8,6 +8,7 @@
 
 #include "study/analysis/analysis.hpp"
 #include "study/common/atomic_file.hpp"
+#include "study/common/axis_ticks.hpp"
 #include "study/common/csv.hpp"
 #include "study/common/number_text.hpp"
 
@@ -128,28 +129,6 @@ std::string significance_sentences(const AnovaTable& t) {
   return out;
 }
 
-// Round tick values for an axis over [lo, hi]: steps of 1, 2 or 5 x 10^k, about five of them.
-struct Ticks {
-  double first = 0, step = 1;
-  int count = 0, decimals = 0;
-};
-Ticks round_ticks(double lo, double hi) {
-  const double raw = (hi - lo) / 5;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  Ticks t;
-  t.step = 10 * magnitude;
-  for (double m : {1.0, 2.0, 5.0}) {
-    if (m * magnitude >= raw) {
-      t.step = m * magnitude;
-      break;
-    }
-  }
-  t.first = std::floor(lo / t.step) * t.step;
-  t.count = static_cast<int>(std::ceil(hi / t.step - 1e-9) - std::floor(lo / t.step)) + 1;
-  t.decimals = std::max(0, -static_cast<int>(std::floor(std::log10(t.step) + 1e-9)));
-  return t;
-}
-
 std::string main_effects_svg(const std::vector<AnalysisFactor>& factors, const Analysis& a) {
   const std::size_t panels = factors.size();
   const double pw = 300, ph = 260, left = 70, top = 50;
@@ -164,9 +143,9 @@ std::string main_effects_svg(const std::vector<AnalysisFactor>& factors, const A
     }
   }
   const double pad = 0.1 * std::max(hi - lo, 1e-9);
-  const Ticks ticks = round_ticks(lo - pad, hi + pad);
+  const AxisTicks ticks = ticks_covering(lo - pad, hi + pad);
   lo = ticks.first;
-  hi = ticks.first + ticks.step * (ticks.count - 1);
+  hi = ticks.last();
   const std::string unit =
       a.response_name.size() > 4 && a.response_name.substr(a.response_name.size() - 4) == "_deg"
           ? " (deg)"
@@ -187,10 +166,10 @@ std::string main_effects_svg(const std::vector<AnalysisFactor>& factors, const A
     s << "<rect x='" << x0 << "' y='" << top << "' width='" << pw << "' height='" << ph
       << "' fill='none' stroke='#888'/>\n";
     for (int t = 0; t < ticks.count; ++t) {
-      const double v = ticks.first + ticks.step * t;
+      const double v = ticks.value(t);
       s << "<line x1='" << x0 - 4 << "' y1='" << Y(v) << "' x2='" << x0 << "' y2='" << Y(v)
         << "' stroke='#888'/>\n<text x='" << x0 - 6 << "' y='" << Y(v) + 4
-        << "' font-size='11' text-anchor='end'>" << fixed(v, ticks.decimals) << "</text>\n";
+        << "' font-size='11' text-anchor='end'>" << ticks.label(t) << "</text>\n";
     }
     s << "<line x1='" << x0 << "' y1='" << Y(a.grand_mean) << "' x2='" << x0 + pw << "' y2='"
       << Y(a.grand_mean) << "' stroke='#aaa' stroke-dasharray='4 3'/>\n<polyline fill='none' "

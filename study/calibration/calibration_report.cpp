@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "study/common/atomic_file.hpp"
+#include "study/common/axis_ticks.hpp"
 #include "study/common/csv.hpp"
 #include "study/common/number_text.hpp"
 
@@ -49,18 +50,18 @@ const char* kColors[] = {"#1f4fa8", "#c0392b", "#27ae60", "#8e44ad", "#d35400", 
 // The plot's geometry (px): panels pw x ph, the first one `left` from the edge, below the title.
 constexpr double kPanelWidth = 340, kPanelHeight = 260, kLeft = 70, kTop = 62;
 
-// One panel's axes: the response range [lo, hi] shared by every panel, the panel's parameter
-// range [xlo, xhi], and where the panel begins (x0).
+// One panel's axes: the response range [lo, hi] shared by every panel (its ticks' range), the
+// panel's parameter range [xlo, xhi] with round ticks inside, and where the panel begins (x0).
 struct PanelAxes {
   double x0, xlo, xhi, lo, hi;
+  AxisTicks yticks, xticks;
   double X(double v) const { return x0 + kPanelWidth * (v - xlo) / (xhi - xlo); }
   double Y(double v) const { return kTop + kPanelHeight * (hi - v) / (hi - lo); }
 };
 
-// The response range of every panel: the target's mean +- sd and every point's 95 % bar, 8 %
-// wider on each side.
-std::pair<double, double> response_range(const std::vector<Panel>& panels,
-                                         const SampleStats& target) {
+// The response axis of every panel: round ticks covering the target's mean +- sd and every
+// point's 95 % bar, 8 % wider on each side.
+AxisTicks response_ticks(const std::vector<Panel>& panels, const SampleStats& target) {
   double lo = target.mean - std::max(target.sd, 1e-9), hi = target.mean + std::max(target.sd, 1e-9);
   for (const Panel& p : panels) {
     for (const Series& s : p.series) {
@@ -71,11 +72,11 @@ std::pair<double, double> response_range(const std::vector<Panel>& panels,
     }
   }
   const double pad = 0.08 * (hi - lo);
-  return {lo - pad, hi + pad};
+  return ticks_covering(lo - pad, hi + pad);
 }
 
 // Panel k's axes: its parameter values, 6 % wider on each side (a unit wide about a lone value).
-PanelAxes panel_axes(const Panel& p, std::size_t k, std::pair<double, double> response) {
+PanelAxes panel_axes(const Panel& p, std::size_t k, const AxisTicks& response) {
   double xlo = 1e300, xhi = -1e300;
   for (const Series& se : p.series) {
     for (double x : se.x) {
@@ -88,11 +89,16 @@ PanelAxes panel_axes(const Panel& p, std::size_t k, std::pair<double, double> re
     xhi += 0.5;
   }
   const double xpad = 0.06 * (xhi - xlo);
-  return {kLeft + static_cast<double>(k) * (kPanelWidth + 60), xlo - xpad, xhi + xpad,
-          response.first, response.second};
+  return {kLeft + static_cast<double>(k) * (kPanelWidth + 60),
+          xlo - xpad,
+          xhi + xpad,
+          response.first,
+          response.last(),
+          response,
+          ticks_within(xlo - xpad, xhi + xpad)};
 }
 
-// The frame, the target band (mean +- sd) with its mean dashed, and five ticks on each axis.
+// The frame, the target band (mean +- sd) with its mean dashed, and round ticks on each axis.
 void draw_frame(std::ostringstream& s, const Panel& p, const PanelAxes& a,
                 const SampleStats& target) {
   const double pw = kPanelWidth, ph = kPanelHeight, top = kTop, x0 = a.x0;
@@ -105,12 +111,17 @@ void draw_frame(std::ostringstream& s, const Panel& p, const PanelAxes& a,
       << "' x2='" << x0 + pw << "' y2='" << a.Y(target.mean)
       << "' stroke='#b7950b' stroke-dasharray='5 3'/>\n";
   }
-  for (int t = 0; t <= 4; ++t) {
-    const double v = a.lo + (a.hi - a.lo) * t / 4, xv = a.xlo + (a.xhi - a.xlo) * t / 4;
-    s << "<text x='" << x0 - 6 << "' y='" << a.Y(v) + 4 << "' font-size='11' text-anchor='end'>"
-      << significant_digits_text(v, 4) << "</text>\n<text x='" << a.X(xv) << "' y='"
-      << top + ph + 16 << "' font-size='11' text-anchor='middle'>" << significant_digits_text(xv, 4)
-      << "</text>\n";
+  for (int t = 0; t < a.yticks.count; ++t) {
+    const double v = a.yticks.value(t);
+    s << "<line x1='" << x0 - 4 << "' y1='" << a.Y(v) << "' x2='" << x0 << "' y2='" << a.Y(v)
+      << "' stroke='#888'/>\n<text x='" << x0 - 6 << "' y='" << a.Y(v) + 4
+      << "' font-size='11' text-anchor='end'>" << a.yticks.label(t) << "</text>\n";
+  }
+  for (int t = 0; t < a.xticks.count; ++t) {
+    const double v = a.xticks.value(t);
+    s << "<line x1='" << a.X(v) << "' y1='" << top + ph << "' x2='" << a.X(v) << "' y2='"
+      << top + ph + 4 << "' stroke='#888'/>\n<text x='" << a.X(v) << "' y='" << top + ph + 16
+      << "' font-size='11' text-anchor='middle'>" << a.xticks.label(t) << "</text>\n";
   }
 }
 
@@ -166,7 +177,7 @@ std::string plot_svg(const std::string& title, const std::string& subtitle,
                      const SampleStats& target) {
   const double pw = kPanelWidth, ph = kPanelHeight, left = kLeft, top = kTop;
   const double width = std::max(660.0, left + static_cast<double>(panels.size()) * (pw + 60));
-  const std::pair<double, double> response = response_range(panels, target);
+  const AxisTicks response = response_ticks(panels, target);
   std::size_t legend_rows = 0;
   for (const Panel& p : panels)
     legend_rows = std::max(legend_rows, p.series.size() > 1 ? p.series.size() : 0);

@@ -10,6 +10,7 @@
 
 #include "study/calibration/calibration_report.hpp"
 #include "study/common/atomic_file.hpp"
+#include "study/common/axis_ticks.hpp"
 #include "study/common/csv.hpp"
 #include "study/common/number_text.hpp"
 
@@ -118,13 +119,21 @@ void draw_axes(std::ostringstream& s, const CalibrationDef& c, const Plane& p) {
                 "stroke=\"#333\"/>\n",
                 p.x0, p.y0, p.w, p.h);
   s << t;
-  for (int k = 0; k <= 4; ++k) {
-    const double vx = p.xlo + (p.xhi - p.xlo) * k / 4, vy = p.ylo + (p.yhi - p.ylo) * k / 4;
+  const AxisTicks xt = ticks_within(p.xlo, p.xhi), yt = ticks_within(p.ylo, p.yhi);
+  for (int k = 0; k < xt.count; ++k) {
     std::snprintf(t, sizeof t,
-                  "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" text-anchor=\"middle\">%s</text>\n"
+                  "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#333\"/>\n"
+                  "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" text-anchor=\"middle\">%s</text>\n",
+                  p.X(xt.value(k)), p.y0 + p.h, p.X(xt.value(k)), p.y0 + p.h + 4, p.X(xt.value(k)),
+                  p.y0 + p.h + 16, xt.label(k).c_str());
+    s << t;
+  }
+  for (int k = 0; k < yt.count; ++k) {
+    std::snprintf(t, sizeof t,
+                  "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#333\"/>\n"
                   "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" text-anchor=\"end\">%s</text>\n",
-                  p.X(vx), p.y0 + p.h + 16, num(vx, 3).c_str(), p.x0 - 6, p.Y(vy) + 4,
-                  num(vy, 3).c_str());
+                  p.x0 - 4, p.Y(yt.value(k)), p.x0, p.Y(yt.value(k)), p.x0 - 6,
+                  p.Y(yt.value(k)) + 4, yt.label(k).c_str());
     s << t;
   }
   std::snprintf(t, sizeof t,

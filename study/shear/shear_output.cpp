@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "study/common/atomic_file.hpp"
+#include "study/common/axis_ticks.hpp"
 #include "study/common/number_text.hpp"
 
 namespace repose::study {
@@ -27,8 +28,8 @@ std::string csv_of(const std::vector<std::pair<std::string, std::string>>& field
   return header + "\n" + row + "\n";
 }
 
-// A plot area of 640 x 400 px at (80, 50) mapping [x0, x1] x [y0, y1], with axes, five ticks a
-// side and labels.
+// A plot area of 640 x 400 px at (80, 50) mapping [x0, x1] x [y0, y1], with axes, round ticks
+// and labels.
 class Chart {
  public:
   Chart(double x0, double x1, double y0, double y1) : x0_(x0), x1_(x1), y0_(y0), y1_(y1) {}
@@ -42,11 +43,17 @@ class Chart {
       << "font-family='sans-serif' font-size='13'>\n<rect width='100%' height='100%' "
          "fill='white'/>\n"
       << "<rect x='80' y='50' width='640' height='400' fill='none' stroke='black'/>\n";
-    for (int k = 0; k <= 4; ++k) {
-      const double x = x0_ + (x1_ - x0_) * k / 4, y = y0_ + (y1_ - y0_) * k / 4;
-      s << "<text x='" << ten_digits(X(x)) << "' y='468' text-anchor='middle'>"
-        << significant_digits_text(x, 3) << "</text>\n<text x='74' y='" << ten_digits(Y(y) + 4)
-        << "' text-anchor='end'>" << significant_digits_text(y, 3) << "</text>\n";
+    const AxisTicks xt = ticks_within(x0_, x1_), yt = ticks_within(y0_, y1_);
+    for (int k = 0; k < xt.count; ++k) {
+      s << "<line x1='" << ten_digits(X(xt.value(k))) << "' y1='450' x2='"
+        << ten_digits(X(xt.value(k))) << "' y2='454' stroke='black'/>\n<text x='"
+        << ten_digits(X(xt.value(k))) << "' y='468' text-anchor='middle'>" << xt.label(k)
+        << "</text>\n";
+    }
+    for (int k = 0; k < yt.count; ++k) {
+      s << "<line x1='76' y1='" << ten_digits(Y(yt.value(k))) << "' x2='80' y2='"
+        << ten_digits(Y(yt.value(k))) << "' stroke='black'/>\n<text x='74' y='"
+        << ten_digits(Y(yt.value(k)) + 4) << "' text-anchor='end'>" << yt.label(k) << "</text>\n";
     }
     s << "<text x='400' y='30' text-anchor='middle' font-size='14'>" << title << "</text>\n"
       << "<text x='400' y='500' text-anchor='middle'>" << x_label << "</text>\n"
