@@ -27,9 +27,12 @@ if(REPOSE_SANITIZE)
     add_compile_options(-fno-sanitize-address-use-after-scope)
   endif()
 endif()
-if(NOT REPOSE_FUZZ)
-  # Link-time optimisation lets the contact law inline into the force loop (also under the
-  # sanitizers, where it keeps the suite's time within CI's).
+# Off by default: the force loop and its contact law are one translation unit (engine/world.cpp),
+# so link-time optimisation does not make the engine faster (peer_lift: the same time and state
+# hash with and without it, 2026-12-17), and it makes every executable's link minutes long. The
+# sanitizer builds turn it on (scripts/sanitize.sh), where it was measured to build faster.
+option(REPOSE_LTO "Link-time optimisation of every target" OFF)
+if(NOT REPOSE_FUZZ AND REPOSE_LTO)
   include(CheckIPOSupported)
   check_ipo_supported(RESULT repose_ipo_supported OUTPUT repose_ipo_output)
   if(repose_ipo_supported)
@@ -60,6 +63,11 @@ option(REPOSE_MPI "Build MPI execution of studies (mpirun -n N repose run DESIGN
 add_library(repose_warnings INTERFACE)
 target_compile_options(repose_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                  -Wno-sign-conversion)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 at -O3 warns of overlapping copies inside std::string's operator+ (GCC bug 105329),
+  # false positives in the library's own code.
+  target_compile_options(repose_warnings INTERFACE -Wno-restrict)
+endif()
 if(REPOSE_WERROR)
   target_compile_options(repose_warnings INTERFACE -Werror)
 endif()

@@ -23,7 +23,7 @@ export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
 case "$kind" in
   address)
     cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DREPOSE_SANITIZE=address,undefined -DREPOSE_BUILD_BENCH=OFF \
+      -DREPOSE_LTO=ON -DREPOSE_SANITIZE=address,undefined -DREPOSE_BUILD_BENCH=OFF \
       -DREPOSE_WERROR="${REPOSE_WERROR:-OFF}" > /dev/null
     # Only what the tests below run: the calibration agreement and joint calibration executables
     # and the fuzz replayers are left out, each an instrumented link-time-optimised link of
@@ -45,7 +45,7 @@ case "$kind" in
     ;;
   thread)
     cmake -S . -B build-tsan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DREPOSE_SANITIZE=thread -DREPOSE_BUILD_BENCH=OFF \
+      -DREPOSE_LTO=ON -DREPOSE_SANITIZE=thread -DREPOSE_BUILD_BENCH=OFF \
       -DREPOSE_WERROR="${REPOSE_WERROR:-OFF}" > /dev/null
     cmake --build build-tsan --parallel "$(nproc)" --target scenario_tests engine_tests
     build-tsan/tests/engine_tests --gtest_filter='Threads.*'

@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cd build
 if [ "${REPOSE_SLOW:-0}" = 1 ]; then
+  cmake --build . --parallel "$(nproc)" --target slow_tests
   ctest --output-on-failure --parallel "$(nproc)" --timeout 1200
 else
   ctest --output-on-failure --parallel "$(nproc)" --timeout 600 -LE slow

@@ -51,9 +51,13 @@ add_executable(shear_tests test_shear_scenario.cpp)
 target_link_libraries(shear_tests PRIVATE repose_study GTest::gtest_main repose_warnings)
 gtest_discover_tests(shear_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT 300)
 
+# The tests labelled "slow" (ctest -LE slow leaves them out) have executables of their own, built
+# only on request: cmake --build build --target slow_tests (scripts/test.sh with REPOSE_SLOW=1, and
+# CI's slow stage, do it), so that the README's test command does not build what it does not run.
+#
 # The shipped quick calibration, automatic and sweep, agree (about 100 simulations: 2 to 8 minutes
-# on two cores): labelled "slow" as well (ctest -LE slow leaves it out).
-add_executable(calibration_agreement_tests test_calibration_agreement.cpp)
+# on two cores).
+add_executable(calibration_agreement_tests EXCLUDE_FROM_ALL test_calibration_agreement.cpp)
 target_link_libraries(calibration_agreement_tests PRIVATE repose_study GTest::gtest_main
                       repose_warnings)
 target_compile_definitions(calibration_agreement_tests PRIVATE
@@ -65,8 +69,8 @@ set_tests_properties(CalibrationAgreement.QuickCalibrationAutomaticAndSweepAgree
                      PROPERTIES LABELS "scenario;slow" TIMEOUT 1200)
 
 # The joint calibration recovers known parameters on the quick configuration (160 simulations of
-# two tests: about 4 minutes on two cores): "slow" as well.
-add_executable(joint_calibration_tests test_joint_calibration.cpp)
+# two tests: about 4 minutes on two cores).
+add_executable(joint_calibration_tests EXCLUDE_FROM_ALL test_joint_calibration.cpp)
 target_link_libraries(joint_calibration_tests PRIVATE repose_study GTest::gtest_main
                       repose_warnings)
 target_compile_definitions(joint_calibration_tests PRIVATE
@@ -75,6 +79,7 @@ add_test(NAME JointCalibration.TheAnswerHoldsTheParametersThatMadeTheTargets
          COMMAND joint_calibration_tests)
 set_tests_properties(JointCalibration.TheAnswerHoldsTheParametersThatMadeTheTargets
                      PROPERTIES LABELS "scenario;slow" TIMEOUT 1200)
+add_custom_target(slow_tests DEPENDS calibration_agreement_tests joint_calibration_tests)
 
 # The layers of the source: engine/ never includes study/, study's sub-folders depend one way
 # (tests/layering.cmake names each include that breaks it).

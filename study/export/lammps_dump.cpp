@@ -103,18 +103,25 @@ DumpSnapshot read_atoms(DumpReader& reader, const std::string& header, std::int6
 DumpSnapshot read_last_dump_snapshot(const std::string& path) {
   DumpReader reader(path);
   std::optional<DumpSnapshot> last;
-  std::optional<std::int64_t> timestep;
-  std::optional<std::size_t> count;
+  // The current snapshot's header so far (plain values and flags: GCC 12 warns, falsely, that an
+  // optional's value may be read uninitialised here).
+  std::int64_t timestep = 0;
+  std::size_t count = 0;
+  bool have_timestep = false, have_count = false;
   for (std::string line; reader.next(line);) {
     if (line.rfind("ITEM: TIMESTEP", 0) == 0) {
       timestep = reader.number<std::int64_t>(reader.next_or_fail("the timestep"), "a timestep");
-      count.reset();
+      have_timestep = true;
+      have_count = false;
     } else if (line.rfind("ITEM: NUMBER OF ATOMS", 0) == 0) {
       count = reader.number<std::size_t>(reader.next_or_fail("the atom count"), "an atom count");
+      have_count = true;
     } else if (line.rfind("ITEM: ATOMS", 0) == 0) {
-      if (!timestep || !count) reader.fail("ITEM: ATOMS before ITEM: TIMESTEP and NUMBER OF ATOMS");
-      last = read_atoms(reader, line, *timestep, *count);
-      timestep.reset();
+      if (!have_timestep || !have_count) {
+        reader.fail("ITEM: ATOMS before ITEM: TIMESTEP and NUMBER OF ATOMS");
+      }
+      last = read_atoms(reader, line, timestep, count);
+      have_timestep = false;
     }
   }
   if (!last) {
