@@ -45,9 +45,12 @@ ReportHeading report_heading(const StudyDesign& d, const RunsTable& runs) {
   }
   if (flat > 0) {
     h.notes.push_back("**Flat heaps.** " + std::to_string(flat) + " job(s) (run/replicate " + jobs +
-                      ") left particles on the plate without flanks long enough to fit "
-                      "(`heap = flat` in runs.csv): their angle is what the contour gives, a few "
-                      "degrees at most, and is analysed as a result, not a failure.");
+                      ") left particles on the plate with fewer than 3 contour columns on a "
+                      "flank between the fit's bounds (`heap = flat` in runs.csv): each flank "
+                      "is then fitted over all its occupied columns, and the angle is analysed "
+                      "as a result, not a failure. A layer of free-flowing disks reads a few "
+                      "degrees; a cohesive pile with short, ragged flanks can read much more "
+                      "(see the job's pile.svg).");
   }
   return h;
 }
