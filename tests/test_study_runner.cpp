@@ -78,6 +78,13 @@ TEST(StudyRunner, RunsCsvIsTheSameForOneAndTwoWorkers) {
   for (const char* f : {"design.toml", "base.toml", "plan.txt", "fingerprint.txt", "timing.csv"}) {
     EXPECT_TRUE(fs::exists(one / f)) << f;
   }
+  // Each job's final pile, the same picture whichever worker ran it.
+  for (const char* job : {"run_0001_rep_01", "run_0004_rep_02"}) {
+    const std::string pile = read(one / "runs" / (std::string(job) + ".pile.svg"));
+    EXPECT_EQ(pile.rfind("<svg", 0), 0u) << job;
+    EXPECT_NE(pile.find("<circle"), std::string::npos) << job;
+    EXPECT_EQ(pile, read(two / "runs" / (std::string(job) + ".pile.svg"))) << job;
+  }
 }
 
 TEST(StudyRunner, ResumesAndRefusesAnotherStudysDirectory) {

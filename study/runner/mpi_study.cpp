@@ -155,19 +155,24 @@ class Ranks final : public RemoteWorkers {
     std::size_t index = 0;
     int cancelled = 0, restarted = 0;
     JobOutcome outcome;
+    std::size_t pile_bytes = 0;
     const std::size_t eol = text.find('\n');
     if (eol == std::string::npos ||
-        std::sscanf(text.c_str(), "%zu %lf %d %d", &index, &outcome.wall_time_s, &cancelled,
-                    &restarted) != 4) {
+        std::sscanf(text.c_str(), "%zu %lf %d %d %zu", &index, &outcome.wall_time_s, &cancelled,
+                    &restarted, &pile_bytes) != 5 ||
+        pile_bytes > text.size() - eol - 1) {
       throw std::runtime_error("MPI: a malformed result from rank " +
                                std::to_string(st.MPI_SOURCE));
     }
     outcome.cancelled = cancelled != 0;
     outcome.restarted = restarted != 0;
     if (!outcome.cancelled) {
+      // The head line, the runs.csv row, then the pile's bytes.
+      const std::size_t row_bytes = text.size() - eol - 1 - pile_bytes;
       outcome.row =
-          parse_runs_row(text.substr(eol + 1),
+          parse_runs_row(text.substr(eol + 1, row_bytes),
                          "MPI: the result from rank " + std::to_string(st.MPI_SOURCE), test_);
+      outcome.pile_svg = text.substr(eol + 1 + row_bytes);
     }
     queue.finish(index, outcome, st.MPI_SOURCE);
   }
@@ -317,11 +322,15 @@ class Worker {
   }
 
   void send_result(const Slot& slot) {
-    char head[96];
-    std::snprintf(head, sizeof head, "%ld %.6f %d %d\n", slot.index, slot.outcome.wall_time_s,
-                  slot.outcome.cancelled ? 1 : 0, slot.outcome.restarted ? 1 : 0);
-    send_bytes(head + (slot.outcome.cancelled ? std::string() : runs_csv_row(slot.outcome.row)), 0,
-               kResult);
+    // The head line (index, wall time, flags, the pile's size), the runs.csv row, the pile.
+    const bool cancelled = slot.outcome.cancelled;
+    const std::size_t pile_bytes = cancelled ? 0 : slot.outcome.pile_svg.size();
+    char head[128];
+    std::snprintf(head, sizeof head, "%ld %.6f %d %d %zu\n", slot.index, slot.outcome.wall_time_s,
+                  cancelled ? 1 : 0, slot.outcome.restarted ? 1 : 0, pile_bytes);
+    send_bytes(
+        head + (cancelled ? std::string() : runs_csv_row(slot.outcome.row) + slot.outcome.pile_svg),
+        0, kResult);
   }
 
   int me_;

@@ -107,6 +107,7 @@ void StudyJobs::record_files(const Job& job, const JobOutcome& outcome) const {
   char text[64];
   std::snprintf(text, sizeof text, "%.3f\n", outcome.wall_time_s);
   write_file_atomically(base + ".time", text);
+  if (!outcome.pile_svg.empty()) write_file_atomically(base + ".pile.svg", outcome.pile_svg);
   RunsTable one;
   for (const FactorDef& f : design_.factors) one.factors.push_back(f.name);
   one.result_columns = recorded_result_columns(design_.test);

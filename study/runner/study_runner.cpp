@@ -261,6 +261,7 @@ JobOutcome run_job(const StudyDesign& d, std::size_t run, std::size_t replicate,
         run_aor_resuming(config, aor, job_name(run, replicate) + "'s checkpoint");
     if (!result.heap.ok) failure = "the heap could not be measured: " + result.heap.problem;
     fields = result_fields(result, config);
+    outcome.pile_svg = pile_svg(result, config, failure);
   } catch (const RunCancelled&) {
     outcome.cancelled = true;
     outcome.restarted = checkpoints.resume && !aor.resume;
@@ -390,7 +391,8 @@ StudyRunSummary merge_shards(const StudyDesign& d, const std::vector<std::string
   for (std::size_t r = 0; r < d.array.runs(); ++r) {
     for (std::size_t q = 0; q < d.replicates; ++q) {
       const fs::path from = fs::path(dir_of[shard[r * d.replicates + q]]) / "runs";
-      for (const char* ext : {".time", ".csv"}) {  // .csv last: it marks the job finished
+      for (const char* ext :
+           {".time", ".pile.svg", ".csv"}) {  // .csv last: it marks the job finished
         const std::string name = job_name(r, q) + ext;
         if (fs::exists(from / name))
           write_file_atomically((out / "runs" / name).string(), read_text_file(from / name));

@@ -26,6 +26,7 @@ namespace repose::study {
 // checkpoint it resumed from).
 struct JobOutcome {
   RunsRow row;
+  std::string pile_svg;  // an AOR job's final pile (aor_output.hpp), empty for a shear job
   double wall_time_s = 0;
   bool cancelled = false;  // stopped by the interrupt: nothing to record
   bool restarted = false;  // its checkpoint did not fit (another build): it started again
