@@ -32,13 +32,15 @@ case "$kind" in
     targets=()
     if [ "${SANITIZE_ALL:-0}" != 1 ]; then
       targets=(--target repose engine_tests study_tests scenario_tests shear_tests)
+    else
+      targets=(--target all slow_tests)
     fi
     cmake --build build-asan --parallel "$(nproc)" "${targets[@]}"
     cd build-asan
     if [ "${SANITIZE_ALL:-0}" = 1 ]; then
       ctest --output-on-failure --parallel "$(nproc)" --timeout 1800
     else
-      ctest --output-on-failure --parallel "$(nproc)" --timeout 900 -LE 'scenario|docs|fuzz' \
+      ctest --output-on-failure --parallel "$(nproc)" --timeout 900 -LE 'scenario|docs|fuzz|slow' \
         -E '^cli[.](hertz_calibrate|kill_and_resume|aor_interrupt_and_resume)$'
       tests/scenario_tests --gtest_filter='StudyRunner.ManyShortJobs*:StudyRunner.ResumesAndRefusesAnotherStudysDirectory:StudyRunner.AFailedJob*:StudyRunner.ABlownUp*'
     fi

@@ -66,7 +66,7 @@ target_compile_definitions(calibration_agreement_tests PRIVATE
 add_test(NAME CalibrationAgreement.QuickCalibrationAutomaticAndSweepAgreeWithinTheirUncertainties
          COMMAND calibration_agreement_tests)
 set_tests_properties(CalibrationAgreement.QuickCalibrationAutomaticAndSweepAgreeWithinTheirUncertainties
-                     PROPERTIES LABELS "scenario;slow" TIMEOUT 1200)
+                     PROPERTIES LABELS slow TIMEOUT 1200)
 
 # The joint calibration recovers known parameters on the quick configuration (160 simulations of
 # two tests: about 4 minutes on two cores).
@@ -78,7 +78,7 @@ target_compile_definitions(joint_calibration_tests PRIVATE
 add_test(NAME JointCalibration.TheAnswerHoldsTheParametersThatMadeTheTargets
          COMMAND joint_calibration_tests)
 set_tests_properties(JointCalibration.TheAnswerHoldsTheParametersThatMadeTheTargets
-                     PROPERTIES LABELS "scenario;slow" TIMEOUT 1200)
+                     PROPERTIES LABELS slow TIMEOUT 1200)
 add_custom_target(slow_tests DEPENDS calibration_agreement_tests joint_calibration_tests)
 
 # The layers of the source: engine/ never includes study/, study's sub-folders depend one way

@@ -56,6 +56,13 @@ TEST(AxisTicks, ZeroIsLabelledZeroNotMinusZero) {
             (std::vector<std::string>{"-0.4", "-0.2", "0.0", "0.2", "0.4", "0.6", "0.8"}));
 }
 
+TEST(AxisTicks, VerySmallOrLargeValuesAreLabelledWithSignificantDigits) {
+  EXPECT_EQ(labels(ticks_within(0.9e-20, 5.1e-20)),
+            (std::vector<std::string>{"1e-20", "2e-20", "3e-20", "4e-20", "5e-20"}));
+  EXPECT_EQ(labels(ticks_within(0.0, 4.2e6)),
+            (std::vector<std::string>{"0", "1e+06", "2e+06", "3e+06", "4e+06"}));
+}
+
 TEST(AxisTicks, AnEmptyOrUndefinedRangeHasNoTicks) {
   EXPECT_EQ(ticks_within(1.0, 1.0).count, 0);
   EXPECT_EQ(ticks_within(2.0, 1.0).count, 0);

@@ -324,6 +324,9 @@ TEST(StudyRunner, ABlownUpRunFailsWithItsStepAndTheAnalysisRefusesUnlessTold) {
   EXPECT_NE(csv.find("\n2,2,"), std::string::npos);
   EXPECT_NE(csv.find("numerical blow-up in the settle phase at step "), std::string::npos) << csv;
   EXPECT_NE(csv.find("above solver.blowup_speed"), std::string::npos) << csv;
+  // The blown-up job's picture shows the pile as it blew up, marked as failed.
+  const std::string pile = read(dir / "out" / "runs" / "run_0002_rep_01.pile.svg");
+  EXPECT_NE(pile.find("FAILED run, no result: numerical blow-up"), std::string::npos);
   // The failed rows carry no response value.
   std::istringstream rows(csv);
   std::string line;

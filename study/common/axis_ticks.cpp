@@ -36,7 +36,13 @@ double AxisTicks::value(int k) const {
 }
 
 std::string AxisTicks::label(int k) const {
-  return decimals_text(value(k), decimals);
+  // Fixed decimals read best; for very small or large values (a Hamaker constant of 1e-20 J)
+  // they would be long, so those get 4 significant digits ("2e-20").
+  const double v = value(k);
+  if (decimals > 6 || std::abs(first) >= 1e6 || std::abs(last()) >= 1e6) {
+    return significant_digits_text(v, 4);
+  }
+  return decimals_text(v, decimals);
 }
 
 AxisTicks ticks_covering(double lo, double hi) {

@@ -15,7 +15,9 @@ struct AxisTicks {
 
   double value(int k) const;  // the k-th tick (0 at a tick that is zero up to rounding)
   double last() const { return value(count - 1); }
-  std::string label(int k) const;  // "%.*f" with `decimals`
+  // "%.*f" with `decimals`; 4 significant digits when that would need more than 6 decimals or
+  // the ticks reach 1e6.
+  std::string label(int k) const;
 };
 
 // Ticks that cover [lo, hi]: the first at or below lo, the last at or above hi, for an axis

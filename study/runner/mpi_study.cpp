@@ -157,10 +157,12 @@ class Ranks final : public RemoteWorkers {
     JobOutcome outcome;
     std::size_t pile_bytes = 0;
     const std::size_t eol = text.find('\n');
+    const std::string head = eol == std::string::npos ? std::string() : text.substr(0, eol);
+    int used = 0;  // the head line must be read whole: five fields and nothing after them
     if (eol == std::string::npos ||
-        std::sscanf(text.c_str(), "%zu %lf %d %d %zu", &index, &outcome.wall_time_s, &cancelled,
-                    &restarted, &pile_bytes) != 5 ||
-        pile_bytes > text.size() - eol - 1) {
+        std::sscanf(head.c_str(), "%zu %lf %d %d %zu%n", &index, &outcome.wall_time_s, &cancelled,
+                    &restarted, &pile_bytes, &used) != 5 ||
+        static_cast<std::size_t>(used) != head.size() || pile_bytes > text.size() - eol - 1) {
       throw std::runtime_error("MPI: a malformed result from rank " +
                                std::to_string(st.MPI_SOURCE));
     }

@@ -107,7 +107,14 @@ void StudyJobs::record_files(const Job& job, const JobOutcome& outcome) const {
   char text[64];
   std::snprintf(text, sizeof text, "%.3f\n", outcome.wall_time_s);
   write_file_atomically(base + ".time", text);
-  if (!outcome.pile_svg.empty()) write_file_atomically(base + ".pile.svg", outcome.pile_svg);
+  if (!outcome.pile_svg.empty()) {
+    // The picture is not a result: a failed write (a full disk) warns, and the job is recorded.
+    try {
+      write_file_atomically(base + ".pile.svg", outcome.pile_svg);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "warning: %s; the job's result is kept without its picture\n", e.what());
+    }
+  }
   RunsTable one;
   for (const FactorDef& f : design_.factors) one.factors.push_back(f.name);
   one.result_columns = recorded_result_columns(design_.test);

@@ -266,6 +266,9 @@ JobOutcome run_job(const StudyDesign& d, std::size_t run, std::size_t replicate,
     outcome.cancelled = true;
     outcome.restarted = checkpoints.resume && !aor.resume;
     return outcome;
+  } catch (const AorBlowUp& e) {  // the pile as it blew up, marked FAILED
+    failure = e.what();
+    if (e.at_failure) outcome.pile_svg = pile_svg(*e.at_failure, config, failure);
   } catch (const std::exception& e) {
     failure = e.what();
   }
