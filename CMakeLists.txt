@@ -40,12 +40,13 @@ if(NOT REPOSE_FUZZ AND REPOSE_LTO)
   endif()
 endif()
 
-# Off by default: a portable x86-64 build moves the disks bit-identically on every machine. On,
-# the compiler may use this CPU's instructions, fused multiply-adds among them, which round
-# differently: results are still bit-identical for any thread count on that build, but differ in
-# the last bits from a portable build (and AORs by the run-to-run spread). 14-16 % faster in two
-# runs, no faster in a third (README, Cost).
-option(REPOSE_NATIVE "Build for this machine's CPU (-march=native): faster, rounds differently" OFF)
+# Off by default: a portable x86-64 build moves the disks bit-identically on every machine, and
+# uses the CPU's vector units anyway, chosen at run time (engine/vector_path.hpp). On, the
+# compiler may use this CPU's instructions everywhere. The engine is compiled without fused
+# multiply-adds either way (engine/CMakeLists.txt), so a world steps as in a portable build; the
+# study layer (the generated fill, the measurement) may use them and round differently in the
+# last bits, so runs differ from a portable build's by the run-to-run spread.
+option(REPOSE_NATIVE "Build for this machine's CPU (-march=native)" OFF)
 if(REPOSE_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native repose_has_march_native)

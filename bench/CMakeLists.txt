@@ -8,6 +8,11 @@ target_link_libraries(bench_scenarios PRIVATE repose_engine repose_study benchma
                       repose_warnings)
 target_compile_definitions(bench_scenarios PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The vector paths side by side (issue 23): speed and state hash of each.
+add_executable(bench_paths bench_paths.cpp)
+target_link_libraries(bench_paths PRIVATE repose_engine repose_study repose_warnings)
+target_compile_definitions(bench_paths PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The LAMMPS comparison's Repose side and input generator (bench/peers/lammps_lift.sh).
 add_executable(peer_lift peers/peer_lift.cpp)
 target_link_libraries(peer_lift PRIVATE repose_engine repose_study repose_warnings)
@@ -24,6 +29,9 @@ if(REPOSE_BUILD_TESTS)
            COMMAND bench_scenarios --benchmark_filter=AorLift_20_100um --benchmark_min_time=0.05)
   set_tests_properties(bench.scenarios_smoke PROPERTIES LABELS bench
                        PASS_REGULAR_EXPRESSION "Mparticle_steps_per_s=[0-9]")
+  add_test(NAME bench.paths_smoke COMMAND bench_paths 1)
+  set_tests_properties(bench.paths_smoke PROPERTIES LABELS bench
+                       PASS_REGULAR_EXPRESSION "box 100000 +scalar")
   add_test(NAME bench.peer_lift_smoke COMMAND peer_lift ${CMAKE_CURRENT_BINARY_DIR} 20)
   set_tests_properties(bench.peer_lift_smoke PROPERTIES LABELS bench
                        PASS_REGULAR_EXPRESSION "repose: 3027 disks, 20 steps")

@@ -19,10 +19,13 @@
 #include <array>
 #include <concepts>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "engine/definitions.hpp"
 #include "engine/particles.hpp"
 #include "engine/space.hpp"
+#include "engine/vector_path.hpp"
 #include "engine/wall.hpp"
 
 namespace repose::engine {
@@ -58,6 +61,45 @@ struct ContactForce {
 //  - stiffest_mode_rad2_s2(radius, mass, inertia, with_walls): the largest squared angular
 //    frequency of the contacts a particle can have, for the stability limit (time_step.hpp);
 //  - shortest_duration_s(radius, mass, with_walls): the shortest duration of its contacts.
+// A batch of consecutive list entries for a law that evaluates many pairs at once (a
+// BatchedContactLaw): the caller fills count, body_1, body_2 and skip, the law the outputs.
+struct ContactLanes {
+  static constexpr std::uint32_t kSize = 64;  // entries per batch
+  std::uint32_t count = 0;
+  std::uint32_t body_1[kSize];  // lane k: the row's particle
+  std::uint32_t body_2[kSize];  // lane k: the partner (the row's particle where skip[k])
+  std::uint8_t skip[kSize];     // lane k was evaluated elsewhere: leave its history alone
+  // What lane k adds to its bodies: -0.0 (x + -0.0 is x for every x) for a pair out of range.
+  double force_x[kSize];    // N, on body 2
+  double force_y[kSize];    // N, on body 2
+  double force_1_x[kSize];  // N, on body 1 (-force_x where in range)
+  double force_1_y[kSize];  // N, on body 1
+  double torque_1[kSize];   // N m
+  double torque_2[kSize];   // N m
+};
+
+// The per-pair coefficients of a list as the world stores them: Law::PairTable where the law has
+// one (resize, set, operator[] by entry), else an array of Law::Pair.
+template <class Pair>
+struct PairArray {
+  std::vector<Pair> pairs;
+  std::size_t size() const { return pairs.size(); }
+  void resize(std::size_t n) { pairs.resize(n); }
+  void set(std::size_t e, const Pair& pair) { pairs[e] = pair; }
+  const Pair& operator[](std::size_t e) const { return pairs[e]; }
+};
+template <class L>
+struct PairTableOf {
+  using type = PairArray<typename L::Pair>;
+};
+template <class L>
+requires requires {
+  typename L::PairTable;
+}
+struct PairTableOf<L> {
+  using type = typename L::PairTable;
+};
+
 template <class L>
 concept ContactLaw = std::constructible_from<L, const WorldDef&> &&
     std::default_initializable<typename L::History> &&
@@ -78,6 +120,15 @@ concept ContactLaw = std::constructible_from<L, const WorldDef&> &&
   { law.elastic_energy(pair, 0.0, history) } -> std::same_as<double>;
   { law.stiffest_mode_rad2_s2(0.0, 0.0, 0.0, true) } -> std::same_as<double>;
   { law.shortest_duration_s(0.0, 0.0, true) } -> std::same_as<double>;
+};
+
+// A law that also evaluates a batch of consecutive list entries at once, on a vector path
+// (vector_path.hpp), with the bits of particle_contact.
+template <class L>
+concept BatchedContactLaw = ContactLaw<L> &&
+    requires(const L law, const typename PairTableOf<L>::type& table, const Particles& particles,
+             typename L::History* history, ContactLanes& lanes) {
+  law.particle_contacts(table, std::uint32_t{}, particles, 0.0, history, VectorPath::sse2, lanes);
 };
 
 }  // namespace repose::engine

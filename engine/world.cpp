@@ -30,6 +30,7 @@ BasicWorld<L>::BasicWorld(const WorldDef& def)
       deletion_height_m_(def.deletion_height_m),
       search_(0, 0) {
   def.validate();
+  set_vector_path(default_vector_path());
 
   stability_limit_ = stability_limit(law_, def).time_step_s;
   dt_ = checked_time_step(law_, def);
@@ -87,6 +88,15 @@ void BasicWorld<L>::set_threads(int threads) {
   if (threads == this->threads()) return;
   team_ = threads > 1 ? std::make_unique<ThreadTeam>(threads) : nullptr;
   prepare_thread_buffers();
+}
+
+template <ContactLaw L>
+void BasicWorld<L>::set_vector_path(VectorPath path) {
+  if (!vector_path_supported(path)) {
+    throw DefinitionError(
+        "vector_path", std::string(to_string(path)) + ": this CPU (or this build) cannot run it");
+  }
+  path_ = BatchedContactLaw<L> ? path : VectorPath::scalar;
 }
 
 template <ContactLaw L>
@@ -236,7 +246,14 @@ void BasicWorld<L>::refresh_pair_constants() {
   pair_k_.resize(pairs_.partner.size());
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint32_t e = pairs_.offsets[i]; e < pairs_.offsets[i + 1]; ++e) {
-      pair_k_[e] = law_.particle_pair(p_, i, pairs_.partner[e]);
+      pair_k_.set(e, law_.particle_pair(p_, i, pairs_.partner[e]));
+    }
+  }
+  if constexpr (BatchedContactLaw<L>) {  // each entry's row, for the batches
+    pair_rows_.resize(pairs_.partner.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      std::fill(pair_rows_.begin() + pairs_.offsets[i], pair_rows_.begin() + pairs_.offsets[i + 1],
+                static_cast<std::uint32_t>(i));
     }
   }
   wall_k_.resize(wall_pairs_.partner.size());
@@ -358,6 +375,12 @@ void BasicWorld<L>::cross_pairs(int member, double dt_s) {
 // no later row reads.
 template <ContactLaw L>
 void BasicWorld<L>::force_range(std::size_t begin, std::size_t end, double dt_s, bool kick) {
+  if constexpr (BatchedContactLaw<L>) {
+    if (path_ != VectorPath::scalar) {
+      force_range_in_lanes(begin, end, dt_s, kick);
+      return;
+    }
+  }
   for (std::size_t i = begin; i < end; ++i) {
     p_.contact_force[i].setZero();
     p_.torque[i] = 0;
@@ -391,6 +414,90 @@ void BasicWorld<L>::force_range(std::size_t begin, std::size_t end, double dt_s,
     }
     wall_forces_of(i, dt_s, f_i, torque_i);
     finish_particle(i, f_i, torque_i, dt_s, kick);
+  }
+}
+
+// force_range with the particle pairs evaluated in batches of consecutive list entries (the law's
+// particle_contacts) and summed in list order, entry after entry across the rows: each entry adds
+// its force to its partner and to its row's particle. Particle i's sums are then the same, in the
+// same order, as force_range makes them: first what the earlier ranges gave (cross_in_), then the
+// entries where it is the partner (rows before i, so earlier in the list), then its own row's
+// entries, then (once its row is summed) its walls; and a batch reads only the mid-step motion of
+// particles whose rows are not yet summed, which no finished particle changes. A particle is
+// finished (walls, body forces, second half kick) as soon as the batches have passed its row.
+template <ContactLaw L>
+void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, double dt_s,
+                                         bool kick) {
+  if constexpr (!BatchedContactLaw<L>) {
+    (void)begin, (void)end, (void)dt_s, (void)kick;  // never called: the path is scalar
+  } else {
+    for (std::size_t i = begin; i < end; ++i) {
+      p_.contact_force[i].setZero();
+      p_.torque[i] = 0;
+    }
+    if (!cross_in_entry_.empty()) {
+      for (std::size_t j = begin; j < end; ++j) {
+        for (std::uint32_t k = cross_in_offsets_[j]; k < cross_in_offsets_[j + 1]; ++k) {
+          const PairOutput& o = pair_out_[cross_in_entry_[k]];
+          if (!o.active) continue;
+          p_.contact_force[j] += o.force.force_on_2;
+          p_.torque[j] += o.force.torque_2;
+        }
+      }
+    }
+    // The arrays through plain pointers: reached through the World, they would be reloaded after
+    // every store.
+    const std::uint32_t* const offsets = pairs_.offsets.data();
+    const std::uint32_t* const partner = pairs_.partner.data();
+    const std::uint32_t* const row_of = pair_rows_.data();
+    double* const force_xy = p_.contact_force.data()->data();  // x, y of particle 0, then 1, ...
+    double* const torque = p_.torque.data();
+    const auto finish = [&](std::size_t i) {
+      Vec f_i(force_xy[2 * i], force_xy[2 * i + 1]);
+      double torque_i = torque[i];
+      wall_forces_of(i, dt_s, f_i, torque_i);
+      finish_particle(i, f_i, torque_i, dt_s, kick);
+    };
+    ContactLanes lanes;
+    std::size_t next = begin;  // the first particle not yet finished
+    const std::uint32_t last = offsets[end];
+    for (std::uint32_t first = offsets[begin]; first < last; first += lanes.count) {
+      lanes.count = std::min<std::uint32_t>(last - first, ContactLanes::kSize);
+      for (std::uint32_t k = 0; k < lanes.count; ++k) {
+        const std::uint32_t e = first + k;
+        const std::uint32_t r = row_of[e];
+        const std::uint32_t j = partner[e];
+        const bool skip = j >= end;  // evaluated by cross_pairs; read nothing of another range
+        lanes.body_1[k] = r;
+        lanes.body_2[k] = skip ? r : j;
+        lanes.skip[k] = skip ? 1 : 0;
+      }
+      law_.particle_contacts(pair_k_, first, p_, dt_s, pairs_.history.data(), path_, lanes);
+      if (!cross_in_entry_.empty()) {  // the skipped lanes add what cross_pairs found
+        for (std::uint32_t k = 0; k < lanes.count; ++k) {
+          if (!lanes.skip[k]) continue;
+          const PairOutput& o = pair_out_[first + k];
+          lanes.force_x[k] = lanes.force_y[k] = lanes.torque_2[k] = -0.0;  // onto the row itself
+          lanes.force_1_x[k] = o.active ? -o.force.force_on_2.x() : -0.0;
+          lanes.force_1_y[k] = o.active ? -o.force.force_on_2.y() : -0.0;
+          lanes.torque_1[k] = o.active ? o.force.torque_1 : -0.0;
+        }
+      }
+      // Out of range, the lanes hold -0.0, which adds nothing (x + -0.0 is x).
+      for (std::uint32_t k = 0; k < lanes.count; ++k) {
+        const std::uint32_t r = lanes.body_1[k];
+        const std::uint32_t j = lanes.body_2[k];
+        force_xy[2 * j] += lanes.force_x[k];
+        force_xy[2 * j + 1] += lanes.force_y[k];
+        torque[j] += lanes.torque_2[k];
+        force_xy[2 * r] += lanes.force_1_x[k];
+        force_xy[2 * r + 1] += lanes.force_1_y[k];
+        torque[r] += lanes.torque_1[k];
+      }
+      const std::uint32_t summed = first + lanes.count;
+      while (next < end && offsets[next + 1] <= summed) finish(next++);
+    }
+    while (next < end) finish(next++);
   }
 }
 

@@ -45,6 +45,7 @@
 #include "engine/neighbor_list.hpp"
 #include "engine/particles.hpp"
 #include "engine/thread_team.hpp"
+#include "engine/vector_path.hpp"
 #include "engine/wall.hpp"
 
 namespace repose::engine {
@@ -84,6 +85,13 @@ class BasicWorld {
   // may be changed between steps.
   void set_threads(int threads);
   int threads() const { return team_ ? team_->size() : 1; }
+
+  // The code that evaluates the contact law (vector_path.hpp): by default default_vector_path().
+  // Changes nothing in the results; may be changed between steps. A law without a batch loop
+  // takes the scalar path whatever is asked; vector_path() tells the one in use. Throws
+  // DefinitionError for a path the CPU lacks.
+  void set_vector_path(VectorPath path);
+  VectorPath vector_path() const { return path_; }
 
   void step();
   void run(std::int64_t steps) {
@@ -143,6 +151,7 @@ class BasicWorld {
   void compute_forces(double dt_s, bool kick);
   void cross_pairs(int member, double dt_s);
   void force_range(std::size_t begin, std::size_t end, double dt_s, bool kick);
+  void force_range_in_lanes(std::size_t begin, std::size_t end, double dt_s, bool kick);
   void finish_particle(std::size_t i, Vec contact_force, double torque, double dt_s, bool kick);
   bool pair_force(std::size_t i, std::uint32_t e, double dt_s, ContactForce& out);
   void wall_forces_of(std::size_t i, double dt_s, Vec& force, double& torque);
@@ -167,8 +176,10 @@ class BasicWorld {
   NeighborSearch search_;
   List pairs_;
   List wall_pairs_;
-  std::vector<PairConstants> pair_k_, wall_k_;  // aligned with the lists' entries
-  std::vector<ContactForce> wall_out_;          // per wall entry, for the walls' ordered sums
+  typename PairTableOf<Law>::type pair_k_;  // aligned with the particle pairs' entries
+  std::vector<PairConstants> wall_k_;       // aligned with the wall pairs' entries
+  std::vector<std::uint32_t> pair_rows_;    // each particle pair's row (batched laws only)
+  std::vector<ContactForce> wall_out_;      // per wall entry, for the walls' ordered sums
   std::vector<std::uint8_t> wall_active_;
   // Threads: member m takes particles range_begin_[m] .. range_begin_[m+1]; cross_[m] lists its
   // pairs (row, entry) whose partner is in a later range, evaluated into pair_out_ first;
@@ -181,6 +192,7 @@ class BasicWorld {
   std::vector<double> member_move_sq_;  // per member, in the drift: max |dx|^2 since the rebuild
   std::vector<char> member_fell_;       // per member, in the drift: a particle fell below
 
+  VectorPath path_ = VectorPath::scalar;
   double dt_ = 0;
   double stability_limit_ = 0;
   double time_ = 0;
@@ -236,6 +248,12 @@ class World {
   }
   int threads() const {
     return visit([](const auto& w) { return w.threads(); });
+  }
+  void set_vector_path(VectorPath path) {
+    visit([path](auto& w) { w.set_vector_path(path); });
+  }
+  VectorPath vector_path() const {
+    return visit([](const auto& w) { return w.vector_path(); });
   }
   void step() {
     visit([](auto& w) { w.step(); });

@@ -5,7 +5,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <string>
+#include <vector>
 
+#include "engine/vector_path.hpp"
 #include "scaled_aor_config.hpp"
 #include "study/aor/aor_checkpoint.hpp"
 #include "study/aor/aor_test.hpp"
@@ -123,6 +128,62 @@ void expect_same_run(const study::AorResult& a, const study::AorResult& b,
   EXPECT_EQ(a.particles_generated, b.particles_generated) << what;
   EXPECT_EQ(a.particles_retained, b.particles_retained) << what;
   EXPECT_EQ(a.sampled.d50_m, b.sampled.d50_m) << what;
+}
+
+// Forces a vector path (engine/vector_path.hpp) for the worlds created while it lives.
+class ForcedVectorPath {
+ public:
+  explicit ForcedVectorPath(engine::VectorPath path) {
+    if (const char* before = std::getenv("REPOSE_VECTOR_PATH")) saved_ = before;
+    ::setenv("REPOSE_VECTOR_PATH", engine::to_string(path), 1);
+  }
+  ~ForcedVectorPath() {
+    if (saved_) {
+      ::setenv("REPOSE_VECTOR_PATH", saved_->c_str(), 1);
+    } else {
+      ::unsetenv("REPOSE_VECTOR_PATH");
+    }
+  }
+  ForcedVectorPath(const ForcedVectorPath&) = delete;
+  ForcedVectorPath& operator=(const ForcedVectorPath&) = delete;
+
+ private:
+  std::optional<std::string> saved_;
+};
+
+// Every vector path runs the whole test (fill, settling, lift, rest) to the same bits as the
+// scalar path, and a checkpoint taken on one path resumes on another.
+TEST(AorScenario, EveryVectorPathRunsTheSameTestAndResumesTheOthersCheckpoints) {
+  const study::TestConfig c = scaled({{"solver.seed", "5"}, {"solver.rest_time_limit", "0.2"}});
+  study::AorResult reference;
+  {
+    const ForcedVectorPath scalar(engine::VectorPath::scalar);
+    reference = study::run_aor_test(c);
+  }
+  ASSERT_TRUE(reference.heap.ok) << reference.heap.problem;
+  for (engine::VectorPath path : engine::kVectorPaths) {
+    if (path == engine::VectorPath::scalar || !engine::vector_path_supported(path)) continue;
+    const ForcedVectorPath forced(path);
+    expect_same_run(reference, study::run_aor_test(c), engine::to_string(path));
+  }
+  // Checkpoints taken in the lift on the fastest path, the run resumed on the scalar one.
+  std::vector<std::string> lift_checkpoints;
+  {
+    const ForcedVectorPath best(engine::best_vector_path());
+    study::AorOptions o;
+    o.checkpoint_every_s = 1e-9;
+    o.checkpoint = [&](const study::AorCheckpoint& k) {
+      if (k.phase == study::AorPhase::lift) lift_checkpoints.push_back(study::checkpoint_bytes(k));
+    };
+    o.cancelled = [&] { return lift_checkpoints.size() >= 3; };
+    EXPECT_THROW(study::run_aor_test(c, o), study::RunCancelled);
+  }
+  ASSERT_GE(lift_checkpoints.size(), 3u);
+  const ForcedVectorPath scalar(engine::VectorPath::scalar);
+  const study::AorCheckpoint checkpoint = study::parse_checkpoint(lift_checkpoints[2]);
+  study::AorOptions o;
+  o.resume = &checkpoint;
+  expect_same_run(reference, study::run_aor_test(c, o), "resumed on the scalar path");
 }
 
 // A run stopped by Ctrl-C leaves a checkpoint; resumed from it (through its bytes, as a file

@@ -117,6 +117,8 @@ inline engine::World run_and_report(const engine::WorldDef& def, long steps) {
   std::printf("repose: %zu disks, %ld steps of %.4g s in %.3f s: %.4g particle-steps/s, %.1f ns\n",
               world.particle_count(), steps, def.time_step_s, seconds, particle_steps / seconds,
               seconds * 1e9 / particle_steps);
+  // Which code evaluated the contacts (REPOSE_VECTOR_PATH forces one: engine/vector_path.hpp).
+  std::fprintf(stderr, "vector path %s\n", engine::to_string(world.vector_path()));
   return world;
 }
 

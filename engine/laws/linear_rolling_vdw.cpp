@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 
 namespace repose::engine {
 
@@ -70,6 +71,114 @@ LinearRollingVdw::Pair LinearRollingVdw::wall_pair(const Particles& p, std::size
   pc.vdw_n_m2 = van_der_waals_prefactor(c, 2 * ri, kInfinity);
   pc.vdw_touching_n = van_der_waals_force_at(c, pc.vdw_n_m2, 0.0);
   return pc;
+}
+
+void LinearPairTable::resize(std::size_t n) {
+  for (std::vector<double>* field :
+       {&kn_, &ks_, &kr_, &normal_dashpot_, &shear_dashpot_, &rolling_dashpot_, &friction_,
+        &rolling_resistance_, &radius_sum_, &range_sq_, &effective_radius_, &vdw_,
+        &vdw_touching_}) {
+    field->resize(n);
+  }
+}
+
+void LinearPairTable::set(std::size_t e, const LinearRollingVdwPair& pair) {
+  kn_[e] = pair.k.kn;
+  ks_[e] = pair.k.ks;
+  kr_[e] = pair.k.kr;
+  normal_dashpot_[e] = pair.k.normal_dashpot;
+  shear_dashpot_[e] = pair.k.shear_dashpot;
+  rolling_dashpot_[e] = pair.k.rolling_dashpot;
+  friction_[e] = pair.k.friction;
+  rolling_resistance_[e] = pair.k.rolling_resistance;
+  radius_sum_[e] = pair.radius_sum_m;
+  range_sq_[e] = pair.range_sq_m2;
+  effective_radius_[e] = pair.effective_radius_m;
+  vdw_[e] = pair.vdw_n_m2;
+  vdw_touching_[e] = pair.vdw_touching_n;
+}
+
+LinearRollingVdwPair LinearPairTable::operator[](std::size_t e) const {
+  LinearRollingVdwPair pair;
+  pair.k.kn = kn_[e];
+  pair.k.ks = ks_[e];
+  pair.k.kr = kr_[e];
+  pair.k.normal_dashpot = normal_dashpot_[e];
+  pair.k.shear_dashpot = shear_dashpot_[e];
+  pair.k.rolling_dashpot = rolling_dashpot_[e];
+  pair.k.friction = friction_[e];
+  pair.k.rolling_resistance = rolling_resistance_[e];
+  pair.radius_sum_m = radius_sum_[e];
+  pair.range_sq_m2 = range_sq_[e];
+  pair.effective_radius_m = effective_radius_[e];
+  pair.vdw_n_m2 = vdw_[e];
+  pair.vdw_touching_n = vdw_touching_[e];
+  return pair;
+}
+
+lanes::LinearPairFields LinearPairTable::fields() const {
+  return {kn_.data(),
+          ks_.data(),
+          kr_.data(),
+          normal_dashpot_.data(),
+          shear_dashpot_.data(),
+          rolling_dashpot_.data(),
+          friction_.data(),
+          rolling_resistance_.data(),
+          radius_sum_.data(),
+          range_sq_.data(),
+          effective_radius_.data(),
+          vdw_.data(),
+          vdw_touching_.data()};
+}
+
+// The batch loop reads the particles' vectors and the histories as arrays of doubles.
+static_assert(sizeof(Vec) == 2 * sizeof(double));
+static_assert(sizeof(LinearRollingVdwHistory) == 2 * sizeof(double) &&
+              std::is_standard_layout_v<LinearRollingVdwHistory>);
+
+void LinearRollingVdw::particle_contacts(const LinearPairTable& pairs, std::uint32_t first,
+                                         const Particles& p, double dt_s, History* history,
+                                         VectorPath path, ContactLanes& out) const {
+  lanes::LinearPairBatch b;
+  b.pair = pairs.fields();
+  b.first = first;
+  b.count = out.count;
+  b.body_1 = out.body_1;
+  b.body_2 = out.body_2;
+  b.skip = out.skip;
+  b.position = p.position.data()->data();
+  b.velocity = p.velocity.data()->data();
+  b.angular_velocity = p.angular_velocity.data();
+  b.radius = p.radius.data();
+  b.history = reinterpret_cast<double*>(history);  // shear, rolling of entry 0, then of 1, ...
+  b.dt_s = dt_s;
+  b.vdw_cutoff_m = def_.vdw_cutoff_m;
+  b.min_separation_m = def_.min_separation_m;
+  b.force_x = out.force_x;
+  b.force_y = out.force_y;
+  b.force_1_x = out.force_1_x;
+  b.force_1_y = out.force_1_y;
+  b.torque_1 = out.torque_1;
+  b.torque_2 = out.torque_2;
+#if REPOSE_X86_LANES
+  switch (path) {
+    case VectorPath::avx512:
+      lanes::linear_pairs_avx512(b);
+      return;
+    case VectorPath::avx2:
+      lanes::linear_pairs_avx2(b);
+      return;
+    case VectorPath::sse2:
+    case VectorPath::scalar:
+      break;
+  }
+  lanes::linear_pairs_sse2(b);
+#else
+  (void)path;
+  (void)b;
+  throw DefinitionError("REPOSE_VECTOR_PATH", "this build has no vector path");
+#endif
 }
 
 double LinearRollingVdw::stiffest_mode_rad2_s2(double radius_m, double mass_kg,

@@ -25,11 +25,15 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "engine/contact_law.hpp"
 #include "engine/definitions.hpp"
 #include "engine/laws/contact_parts.hpp"
+#include "engine/laws/linear_lanes.hpp"
 #include "engine/space.hpp"
+#include "engine/vector_path.hpp"
 
 namespace repose::engine {
 
@@ -151,6 +155,33 @@ inline double contact_elastic_energy(double overlap_m, const ContactCoefficients
   return e;
 }
 
+// Per listed pair: the contact coefficients and constants of the pair (from radii and masses),
+// refreshed at each rebuild so that the time step computes none of them.
+struct LinearRollingVdwPair {
+  ContactCoefficients k;          // valid when touching
+  double radius_sum_m = 0;        // R1 + R2 (R for a wall)
+  double range_sq_m2 = 0;         // (R1 + R2 + reach)^2: the pair interacts when closer
+  double effective_radius_m = 0;  // Rbar, eq. 11 (R for a wall)
+  double vdw_n_m2 = 0;            // Q d1 d2 / (12 (d1 + d2)) (eq. 6), Q d / 12 for a wall (eq. 7)
+  double vdw_touching_n = 0;      // N: the same at Z = Z0, the force of every touching contact
+};
+
+// The pairs of a whole particle-particle list, field by field (structure of arrays, indexed by
+// list entry), so that the batched force pass (linear_lanes.hpp) loads consecutive entries with
+// plain vector loads; the same numbers as an array of LinearRollingVdwPair.
+class LinearPairTable {
+ public:
+  std::size_t size() const { return kn_.size(); }
+  void resize(std::size_t n);
+  void set(std::size_t e, const LinearRollingVdwPair& pair);
+  LinearRollingVdwPair operator[](std::size_t e) const;
+  lanes::LinearPairFields fields() const;
+
+ private:
+  std::vector<double> kn_, ks_, kr_, normal_dashpot_, shear_dashpot_, rolling_dashpot_, friction_,
+      rolling_resistance_, radius_sum_, range_sq_, effective_radius_, vdw_, vdw_touching_;
+};
+
 // The law itself, as the world calls it (the members are described in contact_law.hpp).
 class LinearRollingVdw {
  public:
@@ -158,16 +189,8 @@ class LinearRollingVdw {
   using History = LinearRollingVdwHistory;
   static constexpr ContactLawKind kKind = ContactLawKind::linear;
 
-  // Per listed pair: the contact coefficients and constants of the pair (from radii and masses),
-  // refreshed at each rebuild so that the time step computes none of them.
-  struct Pair {
-    ContactCoefficients k;          // valid when touching
-    double radius_sum_m = 0;        // R1 + R2 (R for a wall)
-    double range_sq_m2 = 0;         // (R1 + R2 + reach)^2: the pair interacts when closer
-    double effective_radius_m = 0;  // Rbar, eq. 11 (R for a wall)
-    double vdw_n_m2 = 0;            // Q d1 d2 / (12 (d1 + d2)) (eq. 6), Q d / 12 for a wall (eq. 7)
-    double vdw_touching_n = 0;      // N: the same at Z = Z0, the force of every touching contact
-  };
+  using Pair = LinearRollingVdwPair;
+  using PairTable = LinearPairTable;
 
   explicit LinearRollingVdw(const WorldDef& def)
       : def_(def.contact),
@@ -237,6 +260,13 @@ class LinearRollingVdw {
     out.force_on_2 -= van_der_waals_force_at(def_, pc.vdw_n_m2, -overlap) * n;
     return true;
   }
+
+  // The particle pairs of list entries first .. first + lanes.count at once, as particle_contact
+  // gives them one by one (the same bits; linear_lanes.hpp): lane k joins body_1[k] and
+  // body_2[k], and a lane with skip[k] set is left alone (its history kept, its outputs
+  // meaningless). path: sse2, avx2 or avx512, which the CPU must have.
+  void particle_contacts(const LinearPairTable& pairs, std::uint32_t first, const Particles& p,
+                         double dt_s, History* history, VectorPath path, ContactLanes& lanes) const;
 
   double elastic_energy(const Pair& pc, double overlap_m, const History& history) const {
     return contact_elastic_energy(overlap_m, pc.k, history);

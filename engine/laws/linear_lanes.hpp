@@ -1,0 +1,77 @@
+// The linear rolling van der Waals law over many pairs at once (issue 23): the same equations as
+// LinearRollingVdw::particle_contact (linear_rolling_vdw.hpp), written as one loop without branches
+// over a batch of consecutive list entries, so that the compiler evaluates 2, 4 or 8 pairs in the
+// lanes of one vector register.
+//
+// The loop (linear_lanes_kernel.inc) is compiled three times, in translation units of their own:
+// for the baseline x86-64 (SSE2), for AVX2 and for AVX-512 (F, DQ, VL); engine/vector_path.hpp
+// picks one at run time from what the CPU has. Every unit is compiled with -ffp-contract=off (no
+// fused multiply-add: AVX2 and AVX-512 have it, and it rounds once where the scalar code rounds
+// twice) and -fno-math-errno (so that sqrt is the instruction, correctly rounded in every lane).
+// Each lane performs the scalar code's IEEE operations in the scalar code's order, and the branches
+// become selects of values computed either way, so every path gives the scalar path's bits.
+//
+// This header is the units' whole interface, plain pointers and doubles: the units include no
+// Eigen and no standard containers, so that no inline function compiled for AVX can be chosen by
+// the linker for the baseline code (one definition rule).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace repose::engine::lanes {
+
+// The pair coefficients of a whole list, one array per field (structure of arrays), indexed by
+// list entry; the fields of LinearRollingVdw::Pair (linear_rolling_vdw.hpp).
+struct LinearPairFields {
+  const double* kn;                  // N/m
+  const double* ks;                  // N/m
+  const double* kr;                  // N m/rad
+  const double* normal_dashpot;      // N s/m
+  const double* shear_dashpot;       // N s/m
+  const double* rolling_dashpot;     // N m s/rad
+  const double* friction;            // mu
+  const double* rolling_resistance;  // mu_r
+  const double* radius_sum_m;
+  const double* range_sq_m2;
+  const double* effective_radius_m;
+  const double* vdw_n_m2;
+  const double* vdw_touching_n;
+};
+
+// One batch: list entries first .. first + count, lane k = entry first + k.
+struct LinearPairBatch {
+  LinearPairFields pair;
+  std::uint32_t first = 0;
+  std::uint32_t count = 0;
+  const std::uint32_t* body_1 = nullptr;  // per lane: the row's particle
+  const std::uint32_t* body_2 = nullptr;  // per lane: the partner (the row's particle if skipped)
+  const std::uint8_t* skip = nullptr;     // per lane: evaluated elsewhere, history left as it is
+  // The particles: positions and velocities as x, y pairs (m, m/s), spins (rad/s), radii (m).
+  const double* position = nullptr;
+  const double* velocity = nullptr;
+  const double* angular_velocity = nullptr;
+  const double* radius = nullptr;
+  // The list's contact histories, two doubles per entry (shear force N, rolling moment N m),
+  // read and written.
+  double* history = nullptr;
+  double dt_s = 0;
+  double vdw_cutoff_m = 0;      // van der Waals acts across gaps below it
+  double min_separation_m = 0;  // Z0
+  // Per lane, what the pair adds to its bodies: the force on body 2 and on body 1 (N; the
+  // latter its negation), the torques on bodies 1 and 2 (N m); -0.0 for a pair out of range, so
+  // that adding them unconditionally is the same as skipping the pair.
+  double* force_x = nullptr;
+  double* force_y = nullptr;
+  double* force_1_x = nullptr;
+  double* force_1_y = nullptr;
+  double* torque_1 = nullptr;
+  double* torque_2 = nullptr;
+};
+
+// The same loop for each instruction set; the CPU must have the set of the one called.
+void linear_pairs_sse2(const LinearPairBatch& batch);
+void linear_pairs_avx2(const LinearPairBatch& batch);
+void linear_pairs_avx512(const LinearPairBatch& batch);
+
+}  // namespace repose::engine::lanes

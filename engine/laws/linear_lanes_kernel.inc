@@ -1,0 +1,220 @@
+// The loop of linear_lanes.hpp, included by one translation unit per instruction set, which
+// defines REPOSE_LANES_FUNCTION (its function's name) and REPOSE_LANES_WIDTH (doubles per vector
+// register: 2 for SSE2, 4 for AVX2, 8 for AVX-512).
+//
+// Written with GCC's vector types (one value per lane, the arithmetic lane by lane, comparisons
+// giving masks of all ones or zeros, `mask ? a : b` a select), so that the lanes are exactly what
+// is written. Each line mirrors a line of LinearRollingVdw::particle_contact and
+// touching_contact (linear_rolling_vdw.hpp), with the same operations in the same order; a branch
+// there is a select here, of values computed in every lane. std::max(a, b) is written
+// a < b ? b : a and std::min(a, b) b < a ? b : a, as the standard library defines them, and |x|
+// clears the sign bit, so that they agree for every input (not a number included).
+//
+// No #include beyond linear_lanes.hpp: see there why.
+#include "engine/laws/linear_lanes.hpp"
+
+#if !defined(REPOSE_LANES_FUNCTION) || !defined(REPOSE_LANES_WIDTH)
+#error \
+    "define REPOSE_LANES_FUNCTION and REPOSE_LANES_WIDTH before including linear_lanes_kernel.inc"
+#endif
+
+namespace repose::engine::lanes {
+
+namespace {
+
+constexpr int kWidth = REPOSE_LANES_WIDTH;
+typedef double Lanes __attribute__((vector_size(kWidth * sizeof(double))));
+typedef long Mask __attribute__((vector_size(kWidth * sizeof(double))));
+
+inline Lanes splat(double a) {
+  Lanes r;
+  for (int k = 0; k < kWidth; ++k) r[k] = a;
+  return r;
+}
+// kWidth consecutive doubles (any alignment).
+inline Lanes load(const double* p) {
+  Lanes r;
+  __builtin_memcpy(&r, p, sizeof r);
+  return r;
+}
+inline void store(double* p, Lanes v) {
+  __builtin_memcpy(p, &v, sizeof v);
+}
+// p[index[k]] in lane k.
+inline Lanes gather(const double* p, const std::size_t* index) {
+  Lanes r;
+  for (int k = 0; k < kWidth; ++k) r[k] = p[index[k]];
+  return r;
+}
+// The pairs p[2 index[k]], p[2 index[k] + 1] (a position's x and y, a history's two springs) as
+// lanes of the first and of the second: one 16-byte load per lane, then shuffles.
+typedef double Pair __attribute__((vector_size(2 * sizeof(double))));
+inline Pair load_pair(const double* p) {
+  Pair r;
+  __builtin_memcpy(&r, p, sizeof r);
+  return r;
+}
+inline void gather_pairs(const double* p, const std::size_t* index, Lanes& first, Lanes& second) {
+  Pair q[kWidth];
+  for (int k = 0; k < kWidth; ++k) q[k] = load_pair(p + 2 * index[k]);
+#if REPOSE_LANES_WIDTH == 2
+  first = __builtin_shufflevector(q[0], q[1], 0, 2);
+  second = __builtin_shufflevector(q[0], q[1], 1, 3);
+#elif REPOSE_LANES_WIDTH == 4
+  typedef double Four __attribute__((vector_size(4 * sizeof(double))));
+  const Four a = __builtin_shufflevector(q[0], q[1], 0, 1, 2, 3);
+  const Four c = __builtin_shufflevector(q[2], q[3], 0, 1, 2, 3);
+  first = __builtin_shufflevector(a, c, 0, 2, 4, 6);
+  second = __builtin_shufflevector(a, c, 1, 3, 5, 7);
+#elif REPOSE_LANES_WIDTH == 8
+  typedef double Four __attribute__((vector_size(4 * sizeof(double))));
+  const Four a0 = __builtin_shufflevector(q[0], q[1], 0, 1, 2, 3);
+  const Four a1 = __builtin_shufflevector(q[2], q[3], 0, 1, 2, 3);
+  const Four a2 = __builtin_shufflevector(q[4], q[5], 0, 1, 2, 3);
+  const Four a3 = __builtin_shufflevector(q[6], q[7], 0, 1, 2, 3);
+  const Lanes a = __builtin_shufflevector(a0, a1, 0, 1, 2, 3, 4, 5, 6, 7);
+  const Lanes c = __builtin_shufflevector(a2, a3, 0, 1, 2, 3, 4, 5, 6, 7);
+  first = __builtin_shufflevector(a, c, 0, 2, 4, 6, 8, 10, 12, 14);
+  second = __builtin_shufflevector(a, c, 1, 3, 5, 7, 9, 11, 13, 15);
+#else
+#error "REPOSE_LANES_WIDTH must be 2, 4 or 8"
+#endif
+}
+inline Lanes sqrt_lanes(Lanes a) {
+  Lanes r;
+  for (int k = 0; k < kWidth; ++k) r[k] = __builtin_sqrt(a[k]);  // correctly rounded
+  return r;
+}
+inline Lanes abs_lanes(Lanes a) {
+  Mask magnitude;
+  for (int k = 0; k < kWidth; ++k) magnitude[k] = 0x7fffffffffffffffL;
+  return (Lanes)((Mask)a & magnitude);
+}
+// Limits x to [-limit, limit] as std::min(std::max(x, -limit), limit); sets capped where
+// !(|x| <= limit) (detail::cap_magnitude).
+inline Lanes cap(Lanes x, Lanes limit, Mask& capped) {
+  capped = ~(abs_lanes(x) <= limit);
+  const Lanes minus_limit = -limit;
+  const Lanes floor = x < minus_limit ? minus_limit : x;
+  return limit < floor ? limit : floor;
+}
+
+}  // namespace
+
+void REPOSE_LANES_FUNCTION(const LinearPairBatch& b) {
+  const double dt = b.dt_s;
+  const Lanes zero = splat(0.0);
+  const Lanes minus_zero = splat(-0.0);
+  const Lanes half = splat(0.5);
+  const Lanes cutoff = splat(b.vdw_cutoff_m);
+  const Lanes z0 = splat(b.min_separation_m);
+  const LinearPairFields& f = b.pair;
+  for (std::uint32_t lane = 0; lane < b.count; lane += kWidth) {
+    // The lanes of this vector: entries e[k], bodies i[k] and j[k]. Past the batch's end the last
+    // entry is repeated (and nothing of it is written back).
+    std::size_t e[kWidth], i[kWidth], j[kWidth];
+    for (int k = 0; k < kWidth; ++k) {
+      const std::uint32_t l = lane + static_cast<std::uint32_t>(k) < b.count
+                                  ? lane + static_cast<std::uint32_t>(k)
+                                  : b.count - 1;
+      e[k] = b.first + l;
+      i[k] = b.body_1[l];
+      j[k] = b.body_2[l];
+    }
+    const bool whole = lane + kWidth <= b.count;
+    const auto field = [&](const double* p) { return whole ? load(p + e[0]) : gather(p, e); };
+
+    // Geometry: branch x_j - x_i, its length, the unit normal n (x if the centres coincide).
+    Lanes xi, yi, xj, yj;
+    gather_pairs(b.position, i, xi, yi);
+    gather_pairs(b.position, j, xj, yj);
+    const Lanes bx = xj - xi;
+    const Lanes by = yj - yi;
+    const Lanes dist_sq = bx * bx + by * by;
+    const Mask in_range = dist_sq < field(f.range_sq_m2);
+    const Lanes dist = sqrt_lanes(dist_sq);
+    const Mask has_normal = dist > zero;
+    const Lanes nx = has_normal ? bx / dist : splat(1.0);
+    const Lanes ny = has_normal ? by / dist : zero;
+    const Lanes overlap = field(f.radius_sum_m) - dist;
+    const Mask touching = overlap > zero;
+
+    // Touching: the contact point midway through the overlap; t = perpendicular(n).
+    const Lanes lever_1 = gather(b.radius, i) - half * overlap;
+    const Lanes lever_2 = gather(b.radius, j) - half * overlap;
+    const Lanes tx = -ny;
+    const Lanes ty = nx;
+    Lanes vxi, vyi, vxj, vyj;
+    gather_pairs(b.velocity, i, vxi, vyi);
+    gather_pairs(b.velocity, j, vxj, vyj);
+    const Lanes rvx = vxj - vxi;
+    const Lanes rvy = vyj - vyi;
+    const Lanes w1 = gather(b.angular_velocity, i);
+    const Lanes w2 = gather(b.angular_velocity, j);
+    const Lanes normal_velocity = rvx * nx + rvy * ny;
+    const Lanes slip_velocity = (rvx * tx + rvy * ty) - (w1 * lever_1 + w2 * lever_2);
+
+    // 1. Normal spring and dashpot.
+    const Lanes normal_spring = field(f.kn) * overlap;
+    const Lanes normal_dashpot = -field(f.normal_dashpot) * normal_velocity;
+
+    // 2. Shear spring, dashpot and Coulomb limit.
+    Lanes old_shear, old_rolling;
+    gather_pairs(b.history, e, old_shear, old_rolling);
+    Lanes shear_spring = old_shear - field(f.ks) * slip_velocity * dt;
+    Mask sliding;
+    const Lanes shear_total = cap(shear_spring - field(f.shear_dashpot) * slip_velocity,
+                                  field(f.friction) * normal_spring, sliding);
+    shear_spring = sliding ? shear_total : shear_spring;
+
+    // 3. Rolling spring, dashpot and limit mu_r Rbar F_n (eqs. 9-14).
+    const Lanes relative_omega = w1 - w2;
+    Lanes rolling_spring = old_rolling - field(f.kr) * relative_omega * dt;
+    Mask rolling;
+    const Lanes rolling_total =
+        cap(rolling_spring - field(f.rolling_dashpot) * relative_omega,
+            field(f.rolling_resistance) * field(f.effective_radius_m) * normal_spring, rolling);
+    rolling_spring = rolling ? rolling_total : rolling_spring;
+
+    const Lanes normal_total = normal_spring + normal_dashpot;
+    const Lanes touch_fx = normal_total * nx + shear_total * tx;
+    const Lanes touch_fy = normal_total * ny + shear_total * ty;
+    const Lanes touch_t1 = -lever_1 * shear_total + rolling_total;
+    const Lanes touch_t2 = -lever_2 * shear_total - rolling_total;
+
+    // van der Waals: touching, eq. 6 at Z = Z0 (from the rebuild); apart, at the gap, zero at or
+    // beyond the cutoff (van_der_waals_force_at).
+    const Lanes vdw = field(f.vdw_n_m2);
+    const Mask attracts = vdw > zero;
+    const Lanes vdw_touching = field(f.vdw_touching_n);
+    const Lanes gap = -overlap;
+    const Lanes z = gap < z0 ? z0 : gap;
+    const Lanes vdw_gap = gap >= cutoff ? zero : vdw / (z * z);
+    const Lanes apart_fx = attracts ? zero - vdw_gap * nx : zero;
+    const Lanes apart_fy = attracts ? zero - vdw_gap * ny : zero;
+    const Lanes fx = attracts ? touch_fx - vdw_touching * nx : touch_fx;
+    const Lanes fy = attracts ? touch_fy - vdw_touching * ny : touch_fy;
+
+    // The outputs as the caller adds them: -0.0 (which added to any x gives x) where the pair is
+    // out of range, the force on body 1 as the negated force on body 2 (x - y is x + (-y)). The
+    // batch's outputs have room for whole vectors (ContactLanes::kSize is a multiple of 8).
+    const Lanes force_x = touching ? fx : apart_fx;
+    const Lanes force_y = touching ? fy : apart_fy;
+    store(b.force_x + lane, in_range ? force_x : minus_zero);
+    store(b.force_y + lane, in_range ? force_y : minus_zero);
+    store(b.force_1_x + lane, in_range ? -force_x : minus_zero);
+    store(b.force_1_y + lane, in_range ? -force_y : minus_zero);
+    store(b.torque_1 + lane, in_range ? (touching ? touch_t1 : zero) : minus_zero);
+    store(b.torque_2 + lane, in_range ? (touching ? touch_t2 : zero) : minus_zero);
+    // The springs: kept while touching, released otherwise; a skipped lane's left as it is.
+    const Lanes new_shear = touching ? shear_spring : zero;
+    const Lanes new_rolling = touching ? rolling_spring : zero;
+    for (int k = 0; k < kWidth && lane + static_cast<std::uint32_t>(k) < b.count; ++k) {
+      if (b.skip[lane + k]) continue;
+      b.history[2 * e[k]] = new_shear[k];
+      b.history[2 * e[k] + 1] = new_rolling[k];
+    }
+  }
+}
+
+}  // namespace repose::engine::lanes

@@ -1,0 +1,5 @@
+// The linear law over many pairs at once, compiled for sse2: 2 doubles per vector (see
+// linear_lanes.hpp).
+#define REPOSE_LANES_FUNCTION linear_pairs_sse2
+#define REPOSE_LANES_WIDTH 2
+#include "engine/laws/linear_lanes_kernel.inc"

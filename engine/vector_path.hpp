@@ -1,0 +1,36 @@
+// Which code evaluates the contact law in the force pass: the CPU's vector units, chosen at run
+// time (issue 23).
+//
+// Paths: `scalar` evaluates one pair after another (the law's particle_contact); `sse2`, `avx2`
+// and `avx512` evaluate consecutive list entries in batches, in the lanes of the instruction set
+// (engine/laws/linear_lanes.hpp), where the law has such a loop (the linear rolling van der Waals
+// law does; the others always take the scalar path). Every path gives the same bits: the same
+// state hash, trajectories and checkpoints, so the choice is about speed alone.
+//
+// The default is the fastest path the CPU has; the environment variable REPOSE_VECTOR_PATH
+// (scalar | sse2 | avx2 | avx512) forces one, for tests and benchmarks, and a path the CPU lacks
+// is refused with an error naming the variable.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+namespace repose::engine {
+
+enum class VectorPath { scalar, sse2, avx2, avx512 };
+
+inline constexpr VectorPath kVectorPaths[] = {VectorPath::scalar, VectorPath::sse2,
+                                              VectorPath::avx2, VectorPath::avx512};
+
+const char* to_string(VectorPath path);
+std::optional<VectorPath> parse_vector_path(std::string_view name);
+
+// Whether this CPU (and this build) can run the path.
+bool vector_path_supported(VectorPath path);
+// The fastest supported path.
+VectorPath best_vector_path();
+// REPOSE_VECTOR_PATH if set (throws DefinitionError("REPOSE_VECTOR_PATH", ...) for an unknown
+// name or a path the CPU lacks), else best_vector_path(). Read at each call.
+VectorPath default_vector_path();
+
+}  // namespace repose::engine

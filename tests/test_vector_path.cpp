@@ -1,0 +1,254 @@
+// The vector paths (engine/vector_path.hpp, issue 23): the batched contact law gives, lane for
+// lane, the bits of the one-pair law, and a world gives the same trajectory on every path, for any
+// number of threads, also when the path changes during a run.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/laws/linear_rolling_vdw.hpp"
+#include "engine/vector_path.hpp"
+#include "engine/world.hpp"
+#include "engine_scenes.hpp"
+
+namespace repose::test {
+namespace {
+
+using engine::VectorPath;
+
+std::vector<VectorPath> supported_paths() {
+  std::vector<VectorPath> out;
+  for (VectorPath p : engine::kVectorPaths) {
+    if (engine::vector_path_supported(p)) out.push_back(p);
+  }
+  return out;
+}
+
+// Equal as bits (so that -0.0 differs from 0.0 and a not-a-number equals itself).
+void expect_bits(double expected, double actual, const std::string& what) {
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(expected), std::bit_cast<std::uint64_t>(actual))
+      << what << ": expected " << expected << ", got " << actual;
+}
+
+TEST(VectorPath, NamesParseAndTheBestIsSupported) {
+  for (VectorPath p : engine::kVectorPaths) {
+    EXPECT_EQ(engine::parse_vector_path(engine::to_string(p)), p);
+  }
+  EXPECT_FALSE(engine::parse_vector_path("avx"));
+  EXPECT_TRUE(engine::vector_path_supported(VectorPath::scalar));
+  EXPECT_TRUE(engine::vector_path_supported(engine::best_vector_path()));
+}
+
+// Pairs of every kind, in one list: far apart (out of range), within the van der Waals cutoff,
+// exactly touching, overlapping and sliding or rolling at the limits, centres coinciding, and a
+// position that is not a number. Each path's batch must give what particle_contact gives.
+TEST(VectorPath, BatchGivesTheBitsOfOnePairAtATime) {
+  engine::WorldDef def = bare_world();
+  def.contact.friction = 0.3;
+  def.contact.rolling_resistance = 0.2;
+  def.contact.normal_damping_ratio = 0.3;
+  def.contact.shear_damping_ratio = 0.2;
+  def.contact.rolling_damping_ratio = 0.4;
+  def.contact.hamaker_j = 6.5e-20;
+  def.contact.vdw_cutoff_m = 2e-5;
+  def.contact.effective_modulus_pa = 1e6;
+  def.thickness_m = 1.0;
+  const engine::LinearRollingVdw law(def);
+
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  engine::Particles p;
+  const auto add = [&](Vec x, double r) {
+    p.position.push_back(x);
+    p.velocity.push_back(Vec(0.05 * unit(rng), 0.05 * unit(rng)));
+    p.angle.push_back(0);
+    p.angular_velocity.push_back(50 * unit(rng));
+    p.radius.push_back(r);
+    const double m = 1000 * 3.141592653589793 * r * r;
+    p.mass.push_back(m);
+    p.inertia.push_back(0.5 * m * r * r);
+    p.inverse_mass.push_back(1 / m);
+    p.inverse_inertia.push_back(1 / (0.5 * m * r * r));
+    p.id.push_back(static_cast<std::uint32_t>(p.id.size()));
+  };
+  // Particle 0 at the origin; its partners at chosen gaps (metres, negative: overlap).
+  const double r = 1e-4;
+  add(Vec(0, 0), r);
+  const std::vector<double> gaps = {1e-3, 3e-5, 1.5e-5, 1e-9, 0.0, -1e-7, -2e-6, -5e-6, -1e-5};
+  for (double gap : gaps) {
+    const double angle = 3.141592653589793 * unit(rng);
+    add((2 * r + gap) * Vec(std::cos(angle), std::sin(angle)), r);
+  }
+  add(Vec(0, 0), r);  // centres coincide with particle 0
+  add(Vec(std::numeric_limits<double>::quiet_NaN(), 0), r);
+  // Random pairs among a cluster, to fill batches of every length.
+  for (int k = 0; k < 40; ++k)
+    add(Vec(3e-4 * unit(rng), 3e-4 * unit(rng)), r * (1 + 0.5 * unit(rng)));
+
+  std::vector<std::uint32_t> row, partner;
+  const auto n = static_cast<std::uint32_t>(p.position.size());
+  for (std::uint32_t j = 1; j < n; ++j) row.push_back(0), partner.push_back(j);
+  for (std::uint32_t i = 12; i < n && row.size() < 200; ++i) {
+    for (std::uint32_t j = i + 1; j < n && row.size() < 200; j += 3)
+      row.push_back(i), partner.push_back(j);
+  }
+  const std::size_t entries = row.size();
+  engine::LinearPairTable table;
+  table.resize(entries);
+  std::vector<engine::LinearRollingVdwHistory> start(entries);
+  for (std::size_t e = 0; e < entries; ++e) {
+    table.set(e, law.particle_pair(p, row[e], partner[e]));
+    // Springs beyond their limits too, so that the caps act.
+    start[e] = {1e-3 * unit(rng), 1e-7 * unit(rng)};
+  }
+  const double dt = 1e-6;
+
+  // The reference: one pair at a time.
+  std::vector<engine::ContactForce> expected(entries);
+  std::vector<bool> active(entries);
+  std::vector<engine::LinearRollingVdwHistory> expected_history = start;
+  for (std::size_t e = 0; e < entries; ++e) {
+    const Vec branch = p.position[partner[e]] - p.position[row[e]];
+    active[e] = law.particle_contact(table[e], branch, p, row[e], partner[e], dt,
+                                     expected_history[e], expected[e]);
+  }
+  ASSERT_GT(std::count(active.begin(), active.end(), true), 20);
+  ASSERT_GT(std::count(active.begin(), active.end(), false), 5);
+
+  for (VectorPath path : supported_paths()) {
+    if (path == VectorPath::scalar) continue;
+    // Batches of lengths 1, 2, ..., 64 (tails of every width), one after another.
+    std::vector<engine::LinearRollingVdwHistory> history = start;
+    std::uint32_t first = 0;
+    for (std::uint32_t length = 1; first < entries; length = length % 64 + 1) {
+      engine::ContactLanes lanes;
+      lanes.count = std::min<std::uint32_t>(length, static_cast<std::uint32_t>(entries) - first);
+      for (std::uint32_t k = 0; k < lanes.count; ++k) {
+        lanes.body_1[k] = row[first + k];
+        lanes.body_2[k] = partner[first + k];
+        lanes.skip[k] = 0;
+      }
+      law.particle_contacts(table, first, p, dt, history.data(), path, lanes);
+      for (std::uint32_t k = 0; k < lanes.count; ++k) {
+        const std::size_t e = first + k;
+        const std::string what =
+            std::string(engine::to_string(path)) + " entry " + std::to_string(e);
+        const engine::ContactForce& x = expected[e];
+        if (active[e]) {
+          expect_bits(x.force_on_2.x(), lanes.force_x[k], what + " force x");
+          expect_bits(x.force_on_2.y(), lanes.force_y[k], what + " force y");
+          expect_bits(-x.force_on_2.x(), lanes.force_1_x[k], what + " force on 1 x");
+          expect_bits(-x.force_on_2.y(), lanes.force_1_y[k], what + " force on 1 y");
+          expect_bits(x.torque_1, lanes.torque_1[k], what + " torque 1");
+          expect_bits(x.torque_2, lanes.torque_2[k], what + " torque 2");
+        } else {
+          for (double v : {lanes.force_x[k], lanes.force_y[k], lanes.force_1_x[k],
+                           lanes.force_1_y[k], lanes.torque_1[k], lanes.torque_2[k]}) {
+            expect_bits(-0.0, v, what + " (out of range)");
+          }
+        }
+        expect_bits(expected_history[e].shear_force_n, history[e].shear_force_n, what + " shear");
+        expect_bits(expected_history[e].rolling_moment_n_m, history[e].rolling_moment_n_m,
+                    what + " rolling");
+      }
+      first += lanes.count;
+    }
+    // A skipped lane keeps its history.
+    std::vector<engine::LinearRollingVdwHistory> kept = start;
+    engine::ContactLanes lanes;
+    lanes.count = 5;
+    for (std::uint32_t k = 0; k < lanes.count; ++k) {
+      lanes.body_1[k] = lanes.body_2[k] = row[k];
+      lanes.skip[k] = 1;
+    }
+    law.particle_contacts(table, 0, p, dt, kept.data(), path, lanes);
+    for (std::uint32_t k = 0; k < lanes.count; ++k) {
+      EXPECT_EQ(kept[k].shear_force_n, start[k].shear_force_n);
+      EXPECT_EQ(kept[k].rolling_moment_n_m, start[k].rolling_moment_n_m);
+    }
+  }
+}
+
+// The settling box (rebuilds, renumbering, deletions, walls, van der Waals, rolling): the same
+// trajectory on every path, with one thread and with three.
+TEST(VectorPath, EveryPathGivesTheSameTrajectory) {
+  const engine::WorldDef def = busy_box();
+  constexpr std::int64_t kSteps = 1500;
+  engine::World reference_world(def);
+  reference_world.set_vector_path(VectorPath::scalar);
+  EXPECT_EQ(reference_world.vector_path(), VectorPath::scalar);
+  reference_world.run(kSteps);
+  const Snapshot reference = snapshot(reference_world);
+  ASSERT_GT(reference_world.neighbor_rebuilds(), 5);
+  ASSERT_GT(reference.contacts, 300u);
+  for (VectorPath path : supported_paths()) {
+    for (int threads : {1, 3}) {
+      engine::World w(def);
+      w.set_vector_path(path);
+      EXPECT_EQ(w.vector_path(), path);
+      w.set_threads(threads);
+      w.run(kSteps);
+      expect_same(
+          reference, snapshot(w),
+          std::string(engine::to_string(path)) + ", " + std::to_string(threads) + " threads");
+    }
+  }
+  // Changing the path between steps changes nothing either.
+  engine::World changing(def);
+  const std::vector<VectorPath> paths = supported_paths();
+  for (std::int64_t s = 0; s < kSteps; s += 100) {
+    changing.set_vector_path(paths[static_cast<std::size_t>(s / 100) % paths.size()]);
+    changing.run(100);
+  }
+  expect_same(reference, snapshot(changing), "path changing every 100 steps");
+}
+
+TEST(VectorPath, AForcedPathIsReadFromTheEnvironmentAndCheckedAgainstTheCpu) {
+  const char* before = std::getenv("REPOSE_VECTOR_PATH");
+  const std::string saved = before ? before : "";
+  ::setenv("REPOSE_VECTOR_PATH", "scalar", 1);
+  EXPECT_EQ(engine::default_vector_path(), VectorPath::scalar);
+  EXPECT_EQ(engine::World(busy_box()).vector_path(), VectorPath::scalar);
+  ::setenv("REPOSE_VECTOR_PATH", "avx", 1);
+  try {
+    engine::default_vector_path();
+    ADD_FAILURE() << "an unknown path was accepted";
+  } catch (const engine::DefinitionError& e) {
+    EXPECT_EQ(e.field(), "REPOSE_VECTOR_PATH");
+    EXPECT_NE(std::string(e.what()).find("scalar, sse2, avx2 or avx512"), std::string::npos);
+  }
+  ::unsetenv("REPOSE_VECTOR_PATH");
+  EXPECT_EQ(engine::default_vector_path(), engine::best_vector_path());
+  for (VectorPath p : engine::kVectorPaths) {
+    if (engine::vector_path_supported(p)) continue;
+    engine::World w(busy_box());
+    EXPECT_THROW(w.set_vector_path(p), engine::DefinitionError) << engine::to_string(p);
+  }
+  if (before) ::setenv("REPOSE_VECTOR_PATH", saved.c_str(), 1);
+}
+
+// A law without a batch loop takes the scalar path whatever is asked.
+TEST(VectorPath, HertzMindlinStaysScalar) {
+  engine::WorldDef def = busy_box();
+  def.mass_model = engine::MassModel::sphere;
+  def.contact.law = engine::ContactLawKind::hertz_mindlin;
+  def.contact.hamaker_j = 0;
+  engine::HertzMindlinDef& h = def.contact.hertz_mindlin;
+  h.youngs_modulus_pa = 1e6;
+  h.poisson_ratio = 0.3;
+  h.wall_youngs_modulus_pa = 1e6;
+  h.wall_poisson_ratio = 0.3;
+  h.restitution = 0.5;
+  engine::World w(def);
+  w.set_vector_path(engine::best_vector_path());
+  EXPECT_EQ(w.vector_path(), VectorPath::scalar);
+}
+
+}  // namespace
+}  // namespace repose::test
