@@ -15,13 +15,14 @@ find_package(Threads REQUIRED)
 target_link_libraries(repose_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE repose_warnings)
 # No fused multiply-add anywhere in the engine: it rounds once where a * b + c rounds twice, so
 # the vector paths below (and -DREPOSE_NATIVE=ON builds) give the bits of the portable build.
-target_compile_options(repose_engine PRIVATE -ffp-contract=off)
+# PUBLIC: the engine's inline code (the laws' headers) is compiled into its users too.
+target_compile_options(repose_engine PUBLIC -ffp-contract=off)
 
 # The contact law over many pairs at once (engine/laws/linear_lanes.hpp): one loop compiled for
 # each x86-64 instruction set, chosen at run time (engine/vector_path.hpp), with sqrt as the
-# instruction (-fno-math-errno: correctly rounded, errno never set), so that every path rounds as
-# the scalar code does. On other processors only the scalar path.
-set(repose_lanes_flags -fno-math-errno)
+# instruction (-fno-math-errno: correctly rounded, errno never set) and no contraction (said again
+# here, where -mfma makes it possible), so that every path rounds as the scalar code does. On other processors only the scalar path.
+set(repose_lanes_flags -fno-math-errno -ffp-contract=off)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   target_sources(repose_engine PRIVATE laws/linear_lanes_sse2.cpp laws/linear_lanes_avx2.cpp
                                        laws/linear_lanes_avx512.cpp)

@@ -69,13 +69,16 @@ struct ContactLanes {
   std::uint32_t body_1[kSize];  // lane k: the row's particle
   std::uint32_t body_2[kSize];  // lane k: the partner (the row's particle where skip[k])
   std::uint8_t skip[kSize];     // lane k was evaluated elsewhere: leave its history alone
-  // What lane k adds to its bodies: -0.0 (x + -0.0 is x for every x) for a pair out of range.
-  double force_x[kSize];    // N, on body 2
-  double force_y[kSize];    // N, on body 2
-  double force_1_x[kSize];  // N, on body 1 (-force_x where in range)
-  double force_1_y[kSize];  // N, on body 1
-  double torque_1[kSize];   // N m
-  double torque_2[kSize];   // N m
+  // What lane k gives its bodies, summed unconditionally: force_* and torque_* are added (-0.0
+  // for a pair out of range: x + -0.0 is x for every x), minus_force_1_* subtracted from body 1
+  // as the scalar sum does (+0.0 out of range: x - +0.0 is x; x - y and x + (-y) differ in the
+  // sign of a not-a-number y, so the force on body 1 is not stored negated).
+  double force_x[kSize];          // N, on body 2
+  double force_y[kSize];          // N, on body 2
+  double minus_force_1_x[kSize];  // N, minus the force on body 1 (force_x where in range)
+  double minus_force_1_y[kSize];  // N
+  double torque_1[kSize];         // N m
+  double torque_2[kSize];         // N m
 };
 
 // The per-pair coefficients of a list as the world stores them: Law::PairTable where the law has

@@ -478,20 +478,20 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
           if (!lanes.skip[k]) continue;
           const PairOutput& o = pair_out_[first + k];
           lanes.force_x[k] = lanes.force_y[k] = lanes.torque_2[k] = -0.0;  // onto the row itself
-          lanes.force_1_x[k] = o.active ? -o.force.force_on_2.x() : -0.0;
-          lanes.force_1_y[k] = o.active ? -o.force.force_on_2.y() : -0.0;
+          lanes.minus_force_1_x[k] = o.active ? o.force.force_on_2.x() : 0.0;
+          lanes.minus_force_1_y[k] = o.active ? o.force.force_on_2.y() : 0.0;
           lanes.torque_1[k] = o.active ? o.force.torque_1 : -0.0;
         }
       }
-      // Out of range, the lanes hold -0.0, which adds nothing (x + -0.0 is x).
+      // Out of range, the lanes hold what changes nothing (ContactLanes).
       for (std::uint32_t k = 0; k < lanes.count; ++k) {
         const std::uint32_t r = lanes.body_1[k];
         const std::uint32_t j = lanes.body_2[k];
         force_xy[2 * j] += lanes.force_x[k];
         force_xy[2 * j + 1] += lanes.force_y[k];
         torque[j] += lanes.torque_2[k];
-        force_xy[2 * r] += lanes.force_1_x[k];
-        force_xy[2 * r + 1] += lanes.force_1_y[k];
+        force_xy[2 * r] -= lanes.minus_force_1_x[k];
+        force_xy[2 * r + 1] -= lanes.minus_force_1_y[k];
         torque[r] += lanes.torque_1[k];
       }
       const std::uint32_t summed = first + lanes.count;

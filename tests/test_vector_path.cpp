@@ -3,12 +3,14 @@
 // number of threads, also when the path changes during a run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <limits>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -86,18 +88,28 @@ TEST(VectorPath, BatchGivesTheBitsOfOnePairAtATime) {
     add((2 * r + gap) * Vec(std::cos(angle), std::sin(angle)), r);
   }
   add(Vec(0, 0), r);  // centres coincide with particle 0
-  add(Vec(std::numeric_limits<double>::quiet_NaN(), 0), r);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  add(Vec(nan, 0), r);
+  // Touching particle 0 with a spin and a velocity that are not numbers, of either sign: the
+  // forces are not a number, and their signs must be those of the scalar sums (x - y, not
+  // x + (-y)).
+  add(Vec(2 * r - 1e-6, 0), r);
+  p.angular_velocity.back() = nan;
+  add(Vec(0, 2 * r - 1e-6), r);
+  p.velocity.back() = Vec(-nan, 0);
   // Random pairs among a cluster, to fill batches of every length.
-  for (int k = 0; k < 40; ++k)
-    add(Vec(3e-4 * unit(rng), 3e-4 * unit(rng)), r * (1 + 0.5 * unit(rng)));
+  for (int k = 0; k < 120; ++k)
+    add(Vec(6e-4 * unit(rng), 6e-4 * unit(rng)), r * (1 + 0.5 * unit(rng)));
 
   std::vector<std::uint32_t> row, partner;
   const auto n = static_cast<std::uint32_t>(p.position.size());
   for (std::uint32_t j = 1; j < n; ++j) row.push_back(0), partner.push_back(j);
-  for (std::uint32_t i = 12; i < n && row.size() < 200; ++i) {
-    for (std::uint32_t j = i + 1; j < n && row.size() < 200; j += 3)
+  // Enough entries for batches of every length, 1 + 2 + ... + 64 = 2080.
+  for (std::uint32_t i = 14; i < n && row.size() < 2100; ++i) {
+    for (std::uint32_t j = i + 1; j < n && row.size() < 2100; ++j)
       row.push_back(i), partner.push_back(j);
   }
+  ASSERT_GE(row.size(), 2080u);
   const std::size_t entries = row.size();
   engine::LinearPairTable table;
   table.resize(entries);
@@ -119,6 +131,13 @@ TEST(VectorPath, BatchGivesTheBitsOfOnePairAtATime) {
                                      expected_history[e], expected[e]);
   }
   ASSERT_GT(std::count(active.begin(), active.end(), true), 20);
+  std::set<std::uint64_t> nan_signs;  // the sign bits of the active not-a-number forces
+  for (std::size_t e = 0; e < entries; ++e) {
+    for (double v : {expected[e].force_on_2.x(), expected[e].force_on_2.y()}) {
+      if (active[e] && std::isnan(v)) nan_signs.insert(std::bit_cast<std::uint64_t>(v) >> 63);
+    }
+  }
+  ASSERT_EQ(nan_signs.size(), 2u) << "not-a-number forces of both signs";
   ASSERT_GT(std::count(active.begin(), active.end(), false), 5);
 
   for (VectorPath path : supported_paths()) {
@@ -143,15 +162,17 @@ TEST(VectorPath, BatchGivesTheBitsOfOnePairAtATime) {
         if (active[e]) {
           expect_bits(x.force_on_2.x(), lanes.force_x[k], what + " force x");
           expect_bits(x.force_on_2.y(), lanes.force_y[k], what + " force y");
-          expect_bits(-x.force_on_2.x(), lanes.force_1_x[k], what + " force on 1 x");
-          expect_bits(-x.force_on_2.y(), lanes.force_1_y[k], what + " force on 1 y");
+          expect_bits(x.force_on_2.x(), lanes.minus_force_1_x[k], what + " minus force on 1 x");
+          expect_bits(x.force_on_2.y(), lanes.minus_force_1_y[k], what + " minus force on 1 y");
           expect_bits(x.torque_1, lanes.torque_1[k], what + " torque 1");
           expect_bits(x.torque_2, lanes.torque_2[k], what + " torque 2");
         } else {
-          for (double v : {lanes.force_x[k], lanes.force_y[k], lanes.force_1_x[k],
-                           lanes.force_1_y[k], lanes.torque_1[k], lanes.torque_2[k]}) {
-            expect_bits(-0.0, v, what + " (out of range)");
+          for (double v :
+               {lanes.force_x[k], lanes.force_y[k], lanes.torque_1[k], lanes.torque_2[k]}) {
+            expect_bits(-0.0, v, what + " (out of range, added)");
           }
+          expect_bits(0.0, lanes.minus_force_1_x[k], what + " (out of range, subtracted)");
+          expect_bits(0.0, lanes.minus_force_1_y[k], what + " (out of range, subtracted)");
         }
         expect_bits(expected_history[e].shear_force_n, history[e].shear_force_n, what + " shear");
         expect_bits(expected_history[e].rolling_moment_n_m, history[e].rolling_moment_n_m,

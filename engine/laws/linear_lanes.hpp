@@ -58,13 +58,14 @@ struct LinearPairBatch {
   double dt_s = 0;
   double vdw_cutoff_m = 0;      // van der Waals acts across gaps below it
   double min_separation_m = 0;  // Z0
-  // Per lane, what the pair adds to its bodies: the force on body 2 and on body 1 (N; the
-  // latter its negation), the torques on bodies 1 and 2 (N m); -0.0 for a pair out of range, so
-  // that adding them unconditionally is the same as skipping the pair.
+  // Per lane, what the pair gives its bodies (ContactLanes): the force on body 2 (N), added to
+  // body 2 (-0.0 for a pair out of range) and subtracted from body 1 (+0.0 out of range), the
+  // torques on bodies 1 and 2 (N m, added; -0.0 out of range), so that summing them
+  // unconditionally is the same as skipping the pair.
   double* force_x = nullptr;
   double* force_y = nullptr;
-  double* force_1_x = nullptr;
-  double* force_1_y = nullptr;
+  double* minus_force_1_x = nullptr;
+  double* minus_force_1_y = nullptr;
   double* torque_1 = nullptr;
   double* torque_2 = nullptr;
 };

@@ -24,7 +24,7 @@ namespace {
 
 constexpr int kWidth = REPOSE_LANES_WIDTH;
 typedef double Lanes __attribute__((vector_size(kWidth * sizeof(double))));
-typedef long Mask __attribute__((vector_size(kWidth * sizeof(double))));
+typedef std::int64_t Mask __attribute__((vector_size(kWidth * sizeof(double))));
 
 inline Lanes splat(double a) {
   Lanes r;
@@ -195,20 +195,22 @@ void REPOSE_LANES_FUNCTION(const LinearPairBatch& b) {
     const Lanes fx = attracts ? touch_fx - vdw_touching * nx : touch_fx;
     const Lanes fy = attracts ? touch_fy - vdw_touching * ny : touch_fy;
 
-    // The outputs as the caller adds them: -0.0 (which added to any x gives x) where the pair is
-    // out of range, the force on body 1 as the negated force on body 2 (x - y is x + (-y)). The
+    // The outputs as the caller sums them: added to body 2, -0.0 where the pair is out of range
+    // (x + -0.0 is x for every x); subtracted from body 1 (as the scalar path subtracts: x - y and
+    // x + (-y) differ in the sign of a not-a-number y), +0.0 out of range (x - +0.0 is x). The
     // batch's outputs have room for whole vectors (ContactLanes::kSize is a multiple of 8).
     const Lanes force_x = touching ? fx : apart_fx;
     const Lanes force_y = touching ? fy : apart_fy;
     store(b.force_x + lane, in_range ? force_x : minus_zero);
     store(b.force_y + lane, in_range ? force_y : minus_zero);
-    store(b.force_1_x + lane, in_range ? -force_x : minus_zero);
-    store(b.force_1_y + lane, in_range ? -force_y : minus_zero);
+    store(b.minus_force_1_x + lane, in_range ? force_x : zero);
+    store(b.minus_force_1_y + lane, in_range ? force_y : zero);
     store(b.torque_1 + lane, in_range ? (touching ? touch_t1 : zero) : minus_zero);
     store(b.torque_2 + lane, in_range ? (touching ? touch_t2 : zero) : minus_zero);
     // The springs: kept while touching, released otherwise; a skipped lane's left as it is.
-    const Lanes new_shear = touching ? shear_spring : zero;
-    const Lanes new_rolling = touching ? rolling_spring : zero;
+    const Mask kept = in_range & touching;
+    const Lanes new_shear = kept ? shear_spring : zero;
+    const Lanes new_rolling = kept ? rolling_spring : zero;
     for (int k = 0; k < kWidth && lane + static_cast<std::uint32_t>(k) < b.count; ++k) {
       if (b.skip[lane + k]) continue;
       b.history[2 * e[k]] = new_shear[k];

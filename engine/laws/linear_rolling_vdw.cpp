@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 #include <type_traits>
 
 namespace repose::engine {
@@ -140,6 +141,7 @@ static_assert(sizeof(LinearRollingVdwHistory) == 2 * sizeof(double) &&
 void LinearRollingVdw::particle_contacts(const LinearPairTable& pairs, std::uint32_t first,
                                          const Particles& p, double dt_s, History* history,
                                          VectorPath path, ContactLanes& out) const {
+  if (out.count > ContactLanes::kSize) throw std::logic_error("particle_contacts: batch too long");
   lanes::LinearPairBatch b;
   b.pair = pairs.fields();
   b.first = first;
@@ -157,8 +159,8 @@ void LinearRollingVdw::particle_contacts(const LinearPairTable& pairs, std::uint
   b.min_separation_m = def_.min_separation_m;
   b.force_x = out.force_x;
   b.force_y = out.force_y;
-  b.force_1_x = out.force_1_x;
-  b.force_1_y = out.force_1_y;
+  b.minus_force_1_x = out.minus_force_1_x;
+  b.minus_force_1_y = out.minus_force_1_y;
   b.torque_1 = out.torque_1;
   b.torque_2 = out.torque_2;
 #if REPOSE_X86_LANES
