@@ -25,6 +25,7 @@ add_executable(study_tests
   test_plausibility.cpp
   test_aor_directory.cpp
   test_csv.cpp
+  test_cost_estimate.cpp
   test_design.cpp
   test_heap_places.cpp
   test_lammps_export.cpp

@@ -70,11 +70,22 @@ TEST(AorScenario, RollingResistanceRaisesTheAngleAndBothFlanksAgree) {
   // it was 1.7 of them, and a change of summation order alone (cell sorting) once gave 8.7 deg.
   double low_sum = 0, high_sum = 0, left_sum = 0, right_sum = 0;
   int runs = 0;
+  const double estimated_steps =
+      study::estimate_cost(scaled({{"material.rolling_resistance", "0.1"}})).steps;
+  double total_steps = 0;
   for (const char* seed : {"1", "2", "3", "4", "5", "6", "7", "8", "9"}) {
     const study::AorResult low = study::run_aor_test(
         scaled({{"material.rolling_resistance", "0.1"}, {"solver.seed", seed}}));
     const study::AorResult high = study::run_aor_test(
         scaled({{"material.rolling_resistance", "0.6"}, {"solver.seed", seed}}));
+    // The cost estimate (`repose run --dry-run`): each run within a factor of 2 of its steps (the
+    // run-out's length varies from seed to seed), the 18 runs within 30 % (below).
+    for (const study::AorResult* r : {&low, &high}) {
+      const auto steps = static_cast<double>(r->steps);
+      EXPECT_GT(steps, 0.5 * estimated_steps) << "seed " << seed;
+      EXPECT_LT(steps, 2.0 * estimated_steps) << "seed " << seed;
+      total_steps += steps;
+    }
     ASSERT_TRUE(low.heap.ok) << low.heap.problem;
     ASSERT_TRUE(high.heap.ok) << high.heap.problem;
     std::printf("seed %s: mu_r 0.1 -> %.2f deg (%.2f / %.2f), mu_r 0.6 -> %.2f deg (%.2f / %.2f)\n",
@@ -91,6 +102,9 @@ TEST(AorScenario, RollingResistanceRaisesTheAngleAndBothFlanksAgree) {
     }
   }
   EXPECT_GT(high_sum / 3, low_sum / 3 + 3.0) << "mean over three seeds";
+  EXPECT_NEAR(total_steps, runs * estimated_steps, 0.3 * total_steps)
+      << "the steps of " << runs << " runs, estimated " << estimated_steps << " each";
+  std::printf("steps: %.0f per run (estimated %.0f)\n", total_steps / runs, estimated_steps);
   EXPECT_NEAR(left_sum / runs, right_sum / runs, 5.0) << "mean left and right flank angles";
 }
 

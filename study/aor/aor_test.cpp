@@ -326,18 +326,44 @@ AorCostEstimate estimate_cost(const TestConfig& config) {
     count += w;
     square += w * d * d;
   }
-  const double mean_area = 0.25 * std::numbers::pi * square / count;
-  e.particles = 0.8 * config.test.cylinder_diameter_m * config.test.fill_height() / mean_area;
+  const double mean_area_m2 = 0.25 * std::numbers::pi * square / count;
+  const TestGeometry& t = config.test;
+  const double h_m = t.fill_height();
+  const double g = config.solver.gravity_m_s2;
+  const bool porosity_fill = t.fill == FillMethod::porosity;
+  // The fill: (1 - n) of the cylinder's fill area at the porosity, or a packing fraction of 0.8
+  // for the dense fill; what stays is a heap over the plate at the nominal angle, at 0.8.
+  const double fill_area_m2 = t.cylinder_diameter_m * h_m;
+  e.particles = (porosity_fill ? 1 - t.porosity : 0.8) * fill_area_m2 / mean_area_m2;
+  // The heap: a triangle at the nominal angle over the plate, or smaller where the fill (settled
+  // at 0.8) does not fill it.
+  const double tan_heap = std::tan(kNominalHeapAngleDeg * std::numbers::pi / 180);
+  const double settled_area_m2 = e.particles * mean_area_m2 / 0.8;
+  const double heap_height_m =
+      std::min(0.5 * t.plate_width_m * tan_heap, std::sqrt(settled_area_m2 * tan_heap));
+  e.particles_retained = 0.8 * heap_height_m * heap_height_m / tan_heap / mean_area_m2;
   const engine::WorldDef def = smallest_disk_on_a_plate(config);
   const double limit = engine::stability_limit(def).time_step_s;
   e.stability_limit_s = limit;
   e.time_step_s = config.solver.time_step_s > 0 ? config.solver.time_step_s
                                                 : config.solver.time_step_safety * limit;
-  const double h_over_v = config.test.fill_height() / config.test.lift_speed_m_s;
-  e.simulated_time_s =
-      0.01 + 0.6 * h_over_v + std::min(config.solver.rest_time_limit_s, 0.8 * h_over_v);
+  // The phases (simulated seconds), as measured (docs/performance.md): the fill settles in about
+  // the time of a fall through its height (a quarter of it when dense); the walls rise until they
+  // clear the heap, about 1.35 times its height (at most 1.1 H); the run-out comes to rest in
+  // about 7 sqrt(L / g).
+  e.settle_time_s = std::min(config.solver.settle_time_limit_s,
+                             (porosity_fill ? 1.0 : 0.25) * std::sqrt(2 * h_m / g));
+  e.lift_time_s = std::min(1.35 * heap_height_m, 1.1 * h_m) / t.lift_speed_m_s;
+  e.rest_time_s = std::min(config.solver.rest_time_limit_s, 7.0 * std::sqrt(t.plate_width_m / g));
+  e.simulated_time_s = e.settle_time_s + e.lift_time_s + e.rest_time_s;
   e.steps = e.simulated_time_s / e.time_step_s;
-  e.wall_time_s = e.particles * e.steps / 2.0e7;
+  // Every particle until the lift ends, then (during the run-out) the mean of the fill and the
+  // heap.
+  const double moving_steps = (e.settle_time_s + e.lift_time_s) / e.time_step_s;
+  const double rest_steps = e.rest_time_s / e.time_step_s;
+  e.particle_steps =
+      e.particles * moving_steps + 0.5 * (e.particles + e.particles_retained) * rest_steps;
+  e.wall_time_s = e.particle_steps / kEstimatedParticleStepsPerSecond;
   return e;
 }
 

@@ -118,17 +118,25 @@ struct AorResult {
 // The Bond number (eq. 8 at contact over the weight, under the mass model) for a diameter.
 double bond_number(const MaterialConfig& material, double gravity_m_s2, double diameter_m);
 
-// A rough cost of a run before it starts: the particle count of the fill (packing fraction 0.8),
-// the time step, and the simulated time scaled from the quick test's phases (settle 0.01 s, lift
-// 0.6 H/V, rest up to its limit or 0.8 H/V); wall time at 2.0e7 particle-steps per second, the
-// measured rate of one thread on the paper's 20-40 um lift (README, "Cost").
+// A rough cost of a run before it starts (estimate_cost in aor_test.cpp: each phase's simulated
+// time from the geometry, as measured on the quick test and the paper's L8, docs/performance.md):
+// the particle count of the fill (at the porosity, or a packing fraction of 0.8 for the dense
+// fill) and of the heap that stays (a heap at kNominalHeapAngleDeg over the plate), the time
+// step, the phases, and the wall time of one thread at kEstimatedParticleStepsPerSecond.
+inline constexpr double kNominalHeapAngleDeg = 35;
+// Particle-steps per second of one thread over a whole run (settle to rest), measured on
+// designs/quick.toml and the paper's L8 on the development machine (docs/performance.md).
+inline constexpr double kEstimatedParticleStepsPerSecond = 2.5e7;
 struct AorCostEstimate {
-  double particles;
+  double particles;           // generated
+  double particles_retained;  // on the plate at the end
   double time_step_s;
   double stability_limit_s;
+  double settle_time_s, lift_time_s, rest_time_s;  // simulated, s
   double simulated_time_s;
   double steps;
-  double wall_time_s;
+  double particle_steps;  // the sum over steps of the particles present
+  double wall_time_s;     // one thread
 };
 AorCostEstimate estimate_cost(const TestConfig& config);
 

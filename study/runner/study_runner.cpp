@@ -443,8 +443,8 @@ std::string dry_run_table(const StudyDesign& d) {
   }
   char line[160];
   std::snprintf(line, sizeof line,
-                "estimated total: %.0f s of one core for %zu jobs (estimates scale the quick "
-                "test's phases; see docs/performance.md)\n",
+                "estimated total: %.0f s of one core for %zu jobs (phases and rate as measured on "
+                "the quick test and the paper's L8; see docs/performance.md)\n",
                 total, d.array.runs() * d.replicates);
   out << line;
   return out.str();
