@@ -101,7 +101,7 @@ TEST(AorScenario, RollingResistanceRaisesTheAngleAndBothFlanksAgree) {
       EXPECT_LT(std::abs(r->heap.left.angle_deg - r->heap.right.angle_deg), 25.0);
     }
   }
-  EXPECT_GT(high_sum / 3, low_sum / 3 + 3.0) << "mean over three seeds";
+  EXPECT_GT(high_sum / 9, low_sum / 9 + 3.0) << "mean over nine seeds";
   EXPECT_NEAR(total_steps, runs * estimated_steps, 0.3 * total_steps)
       << "the steps of " << runs << " runs, estimated " << estimated_steps << " each";
   std::printf("steps: %.0f per run (estimated %.0f)\n", total_steps / runs, estimated_steps);

@@ -1,8 +1,9 @@
 // The cost estimate of an AOR run (estimate_cost, aor_test.hpp; `repose run --dry-run`) against
 // the runs it estimates: the paper's L8 at the paper's fidelity, as published in
 // results/pa3200_l8/runs.csv (disks generated, time steps, simulated time of each finished run).
-// Those counts do not depend on the machine; the wall time is the steps at a measured rate
-// (kEstimatedParticleStepsPerSecond, docs/performance.md), which a benchmark, not a test, checks.
+// Those counts do not depend on the machine; the wall time is the particle-steps at a rate
+// measured on whole runs (kEstimatedParticleStepsPerSecond, docs/performance.md), which no test
+// can check.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,7 +24,8 @@ TEST(CostEstimate, ThePapersL8RunsTakeTheEstimatedStepsWithinThirtyPercent) {
   ASSERT_GT(records.size(), 1u);
   std::map<std::string, std::size_t> column;
   for (std::size_t k = 0; k < records[0].fields.size(); ++k) column[records[0].fields[k]] = k;
-  for (const char* name : {"run", "status", "particles_generated", "steps", "simulated_time_s"})
+  for (const char* name :
+       {"run", "status", "particles_generated", "steps", "simulated_time_s", "lift_time_s"})
     ASSERT_TRUE(column.count(name)) << name;
   int checked = 0;
   for (std::size_t i = 1; i < records.size(); ++i) {
@@ -34,14 +36,17 @@ TEST(CostEstimate, ThePapersL8RunsTakeTheEstimatedStepsWithinThirtyPercent) {
     const double disks = std::stod(f[column["particles_generated"]]);
     const double steps = std::stod(f[column["steps"]]);
     const double simulated = std::stod(f[column["simulated_time_s"]]);
+    const double lift = std::stod(f[column["lift_time_s"]]);
     const std::string what = "run " + std::to_string(run);
     // The porosity fill's count is (1 - n) A / mean area, up to the sampled sizes.
     EXPECT_NEAR(e.particles, disks, 0.05 * disks) << what;
     EXPECT_NEAR(e.simulated_time_s, simulated, 0.3 * simulated) << what;
     EXPECT_NEAR(e.steps, steps, 0.3 * steps) << what;
-    EXPECT_NEAR(e.settle_time_s + e.lift_time_s + e.rest_time_s, e.simulated_time_s,
-                1e-12 * e.simulated_time_s)
-        << what;
+    // The lift, the longest phase (the settle and the run-out vary more: 0.02-0.04 s and
+    // 0.10-0.19 s in these runs, estimated 0.035 and 0.14 s).
+    EXPECT_NEAR(e.lift_time_s, lift, 0.3 * lift) << what;
+    // The fill is much more than the plate holds, so the run-out ends with fewer particles.
+    EXPECT_LT(e.particles_retained, 0.5 * e.particles) << what;
     EXPECT_GT(e.particle_steps, e.particles_retained * e.steps) << what;
     EXPECT_LT(e.particle_steps, e.particles * e.steps) << what;
     ++checked;

@@ -335,8 +335,8 @@ AorCostEstimate estimate_cost(const TestConfig& config) {
   // for the dense fill; what stays is a heap over the plate at the nominal angle, at 0.8.
   const double fill_area_m2 = t.cylinder_diameter_m * h_m;
   e.particles = (porosity_fill ? 1 - t.porosity : 0.8) * fill_area_m2 / mean_area_m2;
-  // The heap: a triangle at the nominal angle over the plate, or smaller where the fill (settled
-  // at 0.8) does not fill it.
+  // The heap: a triangle at the nominal angle over the plate (area h^2 / tan), or smaller where
+  // the fill (settled at 0.8) does not fill it.
   const double tan_heap = std::tan(kNominalHeapAngleDeg * std::numbers::pi / 180);
   const double settled_area_m2 = e.particles * mean_area_m2 / 0.8;
   const double heap_height_m =
@@ -349,20 +349,24 @@ AorCostEstimate estimate_cost(const TestConfig& config) {
                                                 : config.solver.time_step_safety * limit;
   // The phases (simulated seconds), as measured (docs/performance.md): the fill settles in about
   // the time of a fall through its height (a quarter of it when dense); the walls rise until they
-  // clear the heap, about 1.35 times its height (at most 1.1 H); the run-out comes to rest in
-  // about 7 sqrt(L / g).
+  // clear the heap, about 1.35 times its height (at most 1.1 fill heights, and the lift's time
+  // limit); the run-out comes to rest in about 7 sqrt(L / g).
   e.settle_time_s = std::min(config.solver.settle_time_limit_s,
                              (porosity_fill ? 1.0 : 0.25) * std::sqrt(2 * h_m / g));
-  e.lift_time_s = std::min(1.35 * heap_height_m, 1.1 * h_m) / t.lift_speed_m_s;
+  const double lift_limit_s = config.solver.lift_time_limit_s > 0
+                                  ? config.solver.lift_time_limit_s
+                                  : 2 * t.cylinder_height_m / t.lift_speed_m_s;
+  e.lift_time_s =
+      std::min(std::min(1.35 * heap_height_m, 1.1 * h_m) / t.lift_speed_m_s, lift_limit_s);
   e.rest_time_s = std::min(config.solver.rest_time_limit_s, 7.0 * std::sqrt(t.plate_width_m / g));
   e.simulated_time_s = e.settle_time_s + e.lift_time_s + e.rest_time_s;
   e.steps = e.simulated_time_s / e.time_step_s;
-  // Every particle until the lift ends, then (during the run-out) the mean of the fill and the
-  // heap.
-  const double moving_steps = (e.settle_time_s + e.lift_time_s) / e.time_step_s;
+  // Every particle until the lift ends (the dense deposit, 1.1 fill heights, while it settles),
+  // then during the run-out the mean of the fill and the heap.
+  const double deposited = porosity_fill ? e.particles : kDepositOverfill * e.particles;
   const double rest_steps = e.rest_time_s / e.time_step_s;
-  e.particle_steps =
-      e.particles * moving_steps + 0.5 * (e.particles + e.particles_retained) * rest_steps;
+  e.particle_steps = (deposited * e.settle_time_s + e.particles * e.lift_time_s) / e.time_step_s +
+                     0.5 * (e.particles + e.particles_retained) * rest_steps;
   e.wall_time_s = e.particle_steps / kEstimatedParticleStepsPerSecond;
   return e;
 }

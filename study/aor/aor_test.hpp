@@ -128,7 +128,7 @@ inline constexpr double kNominalHeapAngleDeg = 35;
 // designs/quick.toml and the paper's L8 on the development machine (docs/performance.md).
 inline constexpr double kEstimatedParticleStepsPerSecond = 2.5e7;
 struct AorCostEstimate {
-  double particles;           // generated
+  double particles;           // in the fill (the dense fill's once trimmed to the fill height)
   double particles_retained;  // on the plate at the end
   double time_step_s;
   double stability_limit_s;
