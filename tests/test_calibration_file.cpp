@@ -2,11 +2,13 @@
 // file, line and key.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "calibration_test_support.hpp"
 #include "study/calibration/calibration.hpp"
 #include "study/calibration/calibration_file.hpp"
 
@@ -49,9 +51,17 @@ TEST(CalibrationFile, TiedKeysAreSetTogether) {
   EXPECT_DOUBLE_EQ(t.material.contact.wall_rolling_resistance, 0.35);
 }
 
+// A directory of this process's own (ctest runs each test in a process, several at once, and they
+// would overwrite each other's files in a shared one), with a base configuration in it.
+std::string scratch_dir() {
+  const std::string dir = testing::TempDir() + "/calibration_file" + process_tag();
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/base.toml") << "[psd]\nmin = 0.4e-3\nmax = 0.6e-3\n";
+  return dir;
+}
+
 std::string refusal(const std::string& text) {
-  const std::string path = testing::TempDir() + "/calibration.toml";
-  std::ofstream(testing::TempDir() + "/base.toml") << "[psd]\nmin = 0.4e-3\nmax = 0.6e-3\n";
+  const std::string path = scratch_dir() + "/calibration.toml";
   std::ofstream(path) << text;
   try {
     load_calibration(path);
@@ -116,8 +126,7 @@ const std::string kShearTarget =
     "[[target]]\ntest = \"shear\"\ntarget = 0.5\ntarget_sd = 0.05\ntarget_n = 4\n";
 
 TEST(CalibrationFile, TargetBlocksMakeAJointCalibration) {
-  const std::string path = testing::TempDir() + "/joint.toml";
-  std::ofstream(testing::TempDir() + "/base.toml") << "[psd]\nmin = 0.4e-3\nmax = 0.6e-3\n";
+  const std::string path = scratch_dir() + "/joint.toml";
   std::ofstream(path) << "[calibration]\nbase = \"base.toml\"\ngrid = 4\n" + kAorTarget +
                              kShearTarget + kTwoParameters;
   const CalibrationDef c = load_calibration(path);
