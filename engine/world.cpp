@@ -368,19 +368,10 @@ void BasicWorld<L>::cross_pairs(int member, double dt_s) {
   }
 }
 
-// The force pass over particles begin..end (one thread's range; the whole world on one thread).
-// Each particle's force is summed in list order: the pairs where it is the partner (first those
-// of earlier ranges, evaluated by cross_pairs, then those of its own range as they come), then its
-// own pairs, then its walls; then it is finished (body forces, damping, second half kick), which
-// no later row reads.
+// The start of each particle's sums in a thread's range: zero, plus what the earlier ranges'
+// pairs gave it (cross_pairs), in entry order.
 template <ContactLaw L>
-void BasicWorld<L>::force_range(std::size_t begin, std::size_t end, double dt_s, bool kick) {
-  if constexpr (BatchedContactLaw<L>) {
-    if (path_ != VectorPath::scalar) {
-      force_range_in_lanes(begin, end, dt_s, kick);
-      return;
-    }
-  }
+void BasicWorld<L>::start_range_sums(std::size_t begin, std::size_t end) {
   for (std::size_t i = begin; i < end; ++i) {
     p_.contact_force[i].setZero();
     p_.torque[i] = 0;
@@ -395,6 +386,22 @@ void BasicWorld<L>::force_range(std::size_t begin, std::size_t end, double dt_s,
       }
     }
   }
+}
+
+// The force pass over particles begin..end (one thread's range; the whole world on one thread).
+// Each particle's force is summed in list order: the pairs where it is the partner (first those
+// of earlier ranges, evaluated by cross_pairs, then those of its own range as they come), then its
+// own pairs, then its walls; then it is finished (body forces, damping, second half kick), which
+// no later row reads.
+template <ContactLaw L>
+void BasicWorld<L>::force_range(std::size_t begin, std::size_t end, double dt_s, bool kick) {
+  if constexpr (BatchedContactLaw<L>) {
+    if (path_ != VectorPath::scalar) {
+      force_range_in_lanes(begin, end, dt_s, kick);
+      return;
+    }
+  }
+  start_range_sums(begin, end);
   for (std::size_t i = begin; i < end; ++i) {
     Vec f_i = p_.contact_force[i];
     double torque_i = p_.torque[i];
@@ -431,20 +438,7 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
   if constexpr (!BatchedContactLaw<L>) {
     (void)begin, (void)end, (void)dt_s, (void)kick;  // never called: the path is scalar
   } else {
-    for (std::size_t i = begin; i < end; ++i) {
-      p_.contact_force[i].setZero();
-      p_.torque[i] = 0;
-    }
-    if (!cross_in_entry_.empty()) {
-      for (std::size_t j = begin; j < end; ++j) {
-        for (std::uint32_t k = cross_in_offsets_[j]; k < cross_in_offsets_[j + 1]; ++k) {
-          const PairOutput& o = pair_out_[cross_in_entry_[k]];
-          if (!o.active) continue;
-          p_.contact_force[j] += o.force.force_on_2;
-          p_.torque[j] += o.force.torque_2;
-        }
-      }
-    }
+    start_range_sums(begin, end);
     // The arrays through plain pointers: reached through the World, they would be reloaded after
     // every store.
     const std::uint32_t* const offsets = pairs_.offsets.data();

@@ -150,6 +150,7 @@ class BasicWorld {
   void kick_and_drift(std::size_t begin, std::size_t end, double& max_move_sq, bool& fell);
   void compute_forces(double dt_s, bool kick);
   void cross_pairs(int member, double dt_s);
+  void start_range_sums(std::size_t begin, std::size_t end);
   void force_range(std::size_t begin, std::size_t end, double dt_s, bool kick);
   void force_range_in_lanes(std::size_t begin, std::size_t end, double dt_s, bool kick);
   void finish_particle(std::size_t i, Vec contact_force, double torque, double dt_s, bool kick);
