@@ -11,6 +11,7 @@ namespace repose::engine {
 
 template <class S>
 struct BasicParticles {
+  using Space = S;
   using Vec = typename S::Vec;
   using Rotation = typename S::Rotation;
 

@@ -216,6 +216,12 @@ using World3 = BasicWorld<LinearRollingVdw3>;
 // (ContactModelDef::law, law_choice.hpp), picked once at creation. Each call is forwarded to that
 // world; the time step runs entirely inside it, so the law still inlines into the force loop.
 class World {
+ public:
+  // The plane's, as every law it holds has them (BasicWorld's aliases).
+  using Space = Plane;
+  using WorldDef = engine::WorldDef;
+  using Particles = engine::Particles;
+
  private:
   // One alternative per law of EngineLaws, in ContactLawKind order.
   using Alternatives = std::variant<BasicWorld<LinearRollingVdw>, BasicWorld<HertzMindlin>>;

@@ -23,6 +23,8 @@ add_library(repose_study
   aor/test_world.cpp
   aor/aor_test.cpp
   aor/aor_measure.cpp
+  aor/cone_measure.cpp
+  aor/sphere_packing.cpp
   aor/aor_output.cpp
   aor/aor_checkpoint.cpp
   aor/blowup_guard.cpp

@@ -24,6 +24,7 @@ add_executable(study_tests
   test_aor_measure.cpp
   test_blowup_guard.cpp
   test_config.cpp
+  test_cone_measure.cpp
   test_plausibility.cpp
   test_aor_directory.cpp
   test_csv.cpp
@@ -40,12 +41,13 @@ add_executable(study_tests
   test_orthogonal_array.cpp
   test_packing.cpp
   test_psd.cpp
-  test_shear.cpp)
+  test_shear.cpp
+  test_sphere_packing.cpp)
 target_link_libraries(study_tests PRIVATE repose_study GTest::gtest_main repose_warnings)
 target_compile_definitions(study_tests PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(study_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS study)
 
-add_executable(scenario_tests test_aor_cohesive.cpp test_aor_scenario.cpp test_calibration.cpp test_study_runner.cpp)
+add_executable(scenario_tests test_aor3d.cpp test_aor_cohesive.cpp test_aor_scenario.cpp test_calibration.cpp test_study_runner.cpp)
 target_link_libraries(scenario_tests PRIVATE repose_study GTest::gtest_main repose_warnings)
 target_compile_definitions(scenario_tests PRIVATE REPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario TIMEOUT 300)

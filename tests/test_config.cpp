@@ -126,13 +126,15 @@ TEST(TestConfig, DocumentedDefaultsListEveryKeyAndLoadBack) {
     const std::string name = key.substr(key.find('.') + 1);
     // The direct stiffness keys, the alternative to the modulus form, and the porosity fill's keys
     // (written only when test.fill = "porosity") and the shear test's (written only when one is
-    // set) are listed commented out, and so are the Hertz-Mindlin law's (written only under it).
+    // set) are listed commented out, and so are the Hertz-Mindlin law's (written only under it)
+    // and those of the test in space (written only when test.dimensions = 3).
     const std::set<std::string> hertz_mindlin = {
         "contact_law",         "youngs_modulus",     "poisson_ratio",    "restitution",
         "wall_youngs_modulus", "wall_poisson_ratio", "wall_restitution", "impact_speed",
         "rolling_model",       "cohesion_model",     "work_of_adhesion", "cohesion_energy_density"};
     const bool alternative = name == "normal_stiffness" || name == "shear_stiffness" ||
                              name == "fill" || name == "porosity" || key.rfind("shear.", 0) == 0 ||
+                             name == "dimensions" || name == "directions" ||
                              hertz_mindlin.count(name) > 0;
     EXPECT_NE(text.find("\n" + std::string(alternative ? "# " : "") + name + " = "),
               std::string::npos)
@@ -346,6 +348,57 @@ TEST(TestConfig, DirectStiffnessEqualToTheModulusFormGivesTheSameRun) {
   // The hash tells a 1 % stiffer spring apart (the comparison above is not vacuous).
   const std::uint64_t stiffer = equal_disk_run(direct_config(1.01 * kn), radius_m, &dt_stiffer);
   EXPECT_NE(a, stiffer);
+}
+
+}  // namespace
+}  // namespace repose::test
+
+namespace repose::test {
+namespace {
+
+TEST(TestConfig, TheTestInSpaceNeedsSpheresAndThePorosityFill) {
+  const std::string base = "[test]\ndimensions = 3\n";
+  const std::string no_spheres =
+      error_of(write_config("d3_disk.toml", base + "fill = \"porosity\"\n"));
+  EXPECT_NE(no_spheres.find("d3_disk.toml:2: test.dimensions"), std::string::npos) << no_spheres;
+  EXPECT_NE(no_spheres.find("mass_model = \"sphere\""), std::string::npos) << no_spheres;
+  const std::string dense =
+      error_of(write_config("d3_dense.toml", base + "[material]\nmass_model = \"sphere\"\n"));
+  EXPECT_NE(dense.find("test.fill = \"porosity\""), std::string::npos) << dense;
+  const std::string four = error_of(write_config("d4.toml", "[test]\ndimensions = 4\n"));
+  EXPECT_NE(four.find("d4.toml:2: test.dimensions must be 2"), std::string::npos) << four;
+  const std::string fraction = error_of(write_config("d25.toml", "[test]\ndimensions = 2.5\n"));
+  EXPECT_NE(fraction.find("must be an integer"), std::string::npos) << fraction;
+  // measure.directions is ignored in 2D (a design's level may switch a 3D base to 2D), and not
+  // written there.
+  const study::TestConfig plane =
+      study::load_test_config(write_config("d2dir.toml", "[measure]\ndirections = 3\n"));
+  EXPECT_EQ(study::to_toml(plane, "").find("directions"), std::string::npos);
+  const std::string none = error_of(
+      write_config("d3dir.toml", base + "fill = \"porosity\"\n[material]\nmass_model = \"sphere\"\n"
+                                        "[measure]\ndirections = 0\n"));
+  EXPECT_NE(none.find("measure.directions must be from 1 to 36"), std::string::npos) << none;
+  const std::string hertz = error_of(
+      write_config("d3hm.toml", base + "fill = \"porosity\"\n[material]\nmass_model = \"sphere\"\n"
+                                       "contact_law = \"hertz_mindlin\"\n"));
+  EXPECT_NE(hertz.find("not yet available with test.dimensions = 3"), std::string::npos) << hertz;
+}
+
+TEST(TestConfig, TheShippedDesignInSpaceLoadsAndRoundTripsWhileThePlaneTextIsUnchanged) {
+  const study::TestConfig c = study::load_test_config(REPOSE_SOURCE_DIR "/designs/quick3d.toml");
+  EXPECT_EQ(c.test.dimensions, 3);
+  EXPECT_EQ(c.measure.directions, 3);
+  const std::string text = study::to_toml(c, "");
+  EXPECT_NE(text.find("dimensions = 3"), std::string::npos);
+  EXPECT_NE(text.find("directions = 3"), std::string::npos);
+  const study::TestConfig back = study::load_test_config(write_config("quick3d_back.toml", text));
+  EXPECT_EQ(study::to_toml(back, ""), text);
+  // A 2D configuration does not mention the keys of space, so its text and fingerprints are what
+  // they were before they existed.
+  const std::string plane =
+      study::to_toml(study::load_test_config(REPOSE_SOURCE_DIR "/designs/quick.toml"), "");
+  EXPECT_EQ(plane.find("dimensions"), std::string::npos);
+  EXPECT_EQ(plane.find("directions"), std::string::npos);
 }
 
 }  // namespace

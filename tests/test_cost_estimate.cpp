@@ -56,3 +56,26 @@ TEST(CostEstimate, ThePapersL8RunsTakeTheEstimatedStepsWithinThirtyPercent) {
 
 }  // namespace
 }  // namespace repose::test
+
+namespace repose::test {
+namespace {
+
+// In 3D the fill's count is the porosity's by volume: the estimate holds the generated count of
+// designs/quick3d.toml within 2 %, and its time step the run's within 0.1 %; the rate is the 3D
+// one.
+TEST(CostEstimate, InSpaceTheSphereCountAndTheTimeStepAreTheRunsOwn) {
+  const study::TestConfig c = study::load_test_config(REPOSE_SOURCE_DIR "/designs/quick3d.toml");
+  const study::AorCostEstimate e = study::estimate_cost(c);
+  const study::AorFill fill = study::generate_fill(c, 1);
+  const double generated = static_cast<double>(fill.spheres.size());
+  EXPECT_NEAR(e.particles, generated, 0.02 * generated);
+  const engine::World3 world(study::aor_world_definition3(c, fill));
+  // (The estimate's is psd.min's; the smallest sphere drawn is a little larger.)
+  EXPECT_NEAR(e.time_step_s, world.time_step_s(), 1e-3 * world.time_step_s());
+  EXPECT_DOUBLE_EQ(e.particle_steps_per_second, study::kEstimatedParticleStepsPerSecond3);
+  // The settle starts from the insertion region's top, twice the fill height at n = 0.4.
+  EXPECT_NEAR(e.settle_time_s, std::sqrt(2 * fill.insertion_top_m / 9.81), 1e-12);
+}
+
+}  // namespace
+}  // namespace repose::test

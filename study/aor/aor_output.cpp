@@ -82,6 +82,24 @@ std::vector<std::pair<std::string, std::string>> result_fields(const AorResult& 
   return fields;
 }
 
+std::vector<std::pair<std::string, std::string>> space_fields(const AorResult& r) {
+  std::vector<std::pair<std::string, std::string>> fields;
+  if (r.dimensions != 3) return fields;
+  for (const DirectionProfile& d : r.directions) {
+    char azimuth[16];
+    std::snprintf(azimuth, sizeof azimuth, "%03d", static_cast<int>(std::lround(d.azimuth_deg)));
+    const std::string name = std::string("aor_az") + azimuth;
+    fields.push_back({name + "_deg", ten_digits(d.heap.aor_mean_deg)});
+    fields.push_back({name + "_left_deg", ten_digits(d.heap.left.angle_deg)});
+    fields.push_back({name + "_right_deg", ten_digits(d.heap.right.angle_deg)});
+  }
+  fields.push_back({"cone_aor_deg", r.cone.ok ? ten_digits(r.cone.angle_deg) : "nan"});
+  fields.push_back({"cone_fit_r2", r.cone.ok ? ten_digits(r.cone.r2) : "nan"});
+  fields.push_back({"cone_apex_height_m", r.cone.ok ? ten_digits(r.cone.apex_height_m) : "nan"});
+  fields.push_back({"cone_points", std::to_string(r.cone.points)});
+  return fields;
+}
+
 std::vector<std::string> result_columns() {
   std::vector<std::string> names;
   for (const auto& field : result_fields(AorResult{}, TestConfig{})) names.push_back(field.first);
@@ -90,7 +108,10 @@ std::vector<std::string> result_columns() {
 
 std::string result_csv(const AorResult& r, const TestConfig& config) {
   std::string header, row;
-  for (const auto& [name, value] : result_fields(r, config)) {
+  std::vector<std::pair<std::string, std::string>> fields = result_fields(r, config);
+  const std::vector<std::pair<std::string, std::string>> space = space_fields(r);
+  fields.insert(fields.end(), space.begin(), space.end());
+  for (const auto& [name, value] : fields) {
     header += (header.empty() ? "" : ",") + name;
     row += (row.empty() ? "" : ",") + value;
   }
@@ -102,6 +123,19 @@ std::string profile_csv(const HeapMeasurement& heap, const std::string& failure)
   out += "x_m,height_m,occupied\n";
   for (const ContourColumn& c : heap.contour) {
     out += ten_digits(c.x_m) + "," + ten_digits(c.height_m) + "," + (c.occupied ? "1" : "0") + "\n";
+  }
+  return out;
+}
+
+std::string profile_csv(const AorResult& r, const std::string& failure) {
+  if (r.dimensions != 3) return profile_csv(r.heap, failure);
+  std::string out = failure.empty() ? "" : "# failed run: " + failure + "\n";
+  out += "direction_deg,x_m,height_m,occupied\n";
+  for (const DirectionProfile& d : r.directions) {
+    for (const ContourColumn& c : d.heap.contour) {
+      out += ten_digits(d.azimuth_deg) + "," + ten_digits(c.x_m) + "," + ten_digits(c.height_m) +
+             "," + (c.occupied ? "1" : "0") + "\n";
+    }
   }
   return out;
 }
@@ -123,23 +157,47 @@ std::string pile_svg(const AorResult& r, const TestConfig& config, const std::st
     << ten_digits(X(half)) << "' y2='" << ten_digits(Y(0))
     << "' stroke='black' stroke-width='3'/>\n<g fill='#c9b48a' stroke='#7a6a48' "
     << "stroke-width='0.3'>\n";
+  auto circle = [&](double x, double y, double radius) {
+    if (y > top) return;
+    s << "<circle cx='" << ten_digits(X(x)) << "' cy='" << ten_digits(Y(y)) << "' r='"
+      << ten_digits(radius * px_per_m) << "'/>\n";
+  };
   for (std::size_t i = 0; i < r.position.size(); ++i) {
-    if (r.position[i].y() > top) continue;
-    s << "<circle cx='" << ten_digits(X(r.position[i].x())) << "' cy='"
-      << ten_digits(Y(r.position[i].y())) << "' r='" << ten_digits(r.radius[i] * px_per_m)
-      << "'/>\n";
+    circle(r.position[i].x(), r.position[i].y(), r.radius[i]);
   }
-  s << "</g>\n<polyline fill='none' stroke='#1f4fa8' stroke-width='1.5' points='";
-  for (const ContourColumn& c : r.heap.contour)
-    s << ten_digits(X(c.x_m)) << "," << ten_digits(Y(c.height_m)) << " ";
-  s << "'/>\n";
-  for (const FlankFit* f : {&r.heap.left, &r.heap.right}) {
-    if (!f->ok) continue;
-    const double x0 = f->x_from_m, x1 = f->x_to_m;
-    s << "<line x1='" << ten_digits(X(x0)) << "' y1='"
-      << ten_digits(Y(f->intercept_m + f->slope * x0)) << "' x2='" << ten_digits(X(x1)) << "' y2='"
-      << ten_digits(Y(f->intercept_m + f->slope * x1))
-      << "' stroke='#d0312d' stroke-width='2.5'/>\n";
+  // In 3D, the spheres of the first direction's section (its columns' width about the plane
+  // through the axis at azimuth 0, the x-z plane), as the contour there saw them.
+  const std::vector<ContourColumn>& first = r.heap.contour;
+  const double section = first.size() > 1 ? 0.5 * (first[1].x_m - first[0].x_m) : 0.0;
+  for (std::size_t i = 0; i < r.position3.size(); ++i) {
+    if (std::abs(r.position3[i].y()) <= section) {
+      circle(r.position3[i].x(), r.position3[i].z(), r.radius[i]);
+    }
+  }
+  s << "</g>\n";
+  // The contour and the flank fits of each direction (in 3D, one colour per direction).
+  static const char* const kContourColours[] = {"#1f4fa8", "#2a9d3c", "#8e3fb0", "#d08a1f"};
+  static const char* const kFitColours[] = {"#d0312d", "#e0701b", "#b0306e", "#7a4a2a"};
+  std::vector<const HeapMeasurement*> profiles;
+  if (r.dimensions == 3) {
+    for (const DirectionProfile& d : r.directions) profiles.push_back(&d.heap);
+  } else {
+    profiles.push_back(&r.heap);
+  }
+  for (std::size_t k = 0; k < profiles.size(); ++k) {
+    s << "<polyline fill='none' stroke='" << kContourColours[k % 4]
+      << "' stroke-width='1.5' points='";
+    for (const ContourColumn& c : profiles[k]->contour)
+      s << ten_digits(X(c.x_m)) << "," << ten_digits(Y(c.height_m)) << " ";
+    s << "'/>\n";
+    for (const FlankFit* f : {&profiles[k]->left, &profiles[k]->right}) {
+      if (!f->ok) continue;
+      const double x0 = f->x_from_m, x1 = f->x_to_m;
+      s << "<line x1='" << ten_digits(X(x0)) << "' y1='"
+        << ten_digits(Y(f->intercept_m + f->slope * x0)) << "' x2='" << ten_digits(X(x1))
+        << "' y2='" << ten_digits(Y(f->intercept_m + f->slope * x1)) << "' stroke='"
+        << kFitColours[k % 4] << "' stroke-width='2.5'/>\n";
+    }
   }
   char text[256];
   std::snprintf(text, sizeof text,
@@ -157,8 +215,19 @@ std::string pile_svg(const AorResult& r, const TestConfig& config, const std::st
       << "FAILED run, no result: " << xml_text(failure) << "</text>\n";
   }
   s << "<text x='20' y='" << ten_digits(height - 25) << "' font-family='sans-serif' font-size='13'>"
-    << "plate " << ten_digits(config.test.plate_width_m * 1e3) << " mm; contour (blue), flank fits "
-    << "(red) between " << ten_digits(config.measure.fit_low * 100) << " % and "
+    << (r.dimensions == 3 ? "3D: round plate " : "plate ")
+    << ten_digits(config.test.plate_width_m * 1e3);
+  if (r.dimensions == 3) {
+    s << " mm; contours (blue, green, purple, ...) and flank fits (red, orange, ...) of the "
+         "directions at";
+    for (const DirectionProfile& d : r.directions) s << " " << ten_digits(d.azimuth_deg);
+    s << " deg; spheres of the 0 deg section";
+    if (r.cone.ok) s << "; cone fitted to the surface " << ten_digits(r.cone.angle_deg) << " deg";
+    s << "; fits between ";
+  } else {
+    s << " mm; contour (blue), flank fits (red) between ";
+  }
+  s << ten_digits(config.measure.fit_low * 100) << " % and "
     << ten_digits(config.measure.fit_high * 100) << " % of the heap height</text>\n</svg>\n";
   return s.str();
 }
@@ -185,9 +254,22 @@ VtkSeries::VtkSeries(std::string directory, std::int64_t resumed_at_step)
 }
 
 void VtkSeries::write_frame(const engine::World& world) {
-  if (last_step_ == world.step_count()) return;  // already written
-  last_step_ = world.step_count();
-  const engine::Particles& p = world.particles();
+  write(world.particles(), world.time_s(), world.step_count());
+}
+
+void VtkSeries::write_frame(const engine::World3& world) {
+  write(world.particles(), world.time_s(), world.step_count());
+}
+
+template <class P>
+void VtkSeries::write(const P& p, double time_s, std::int64_t step) {
+  if (last_step_ == step) return;  // already written
+  last_step_ = step;
+  // A vector's three components, z = 0 in the plane.
+  auto xyz = [](const auto& v) {
+    return ten_digits(v.x()) + " " + ten_digits(v.y()) + " " +
+           (v.size() == 3 ? ten_digits(v[v.size() - 1]) : std::string("0"));
+  };
   std::ostringstream s;
   s << "<?xml version='1.0'?>\n<VTKFile type='PolyData' version='0.1' byte_order='LittleEndian'>\n"
     << "<PolyData><Piece NumberOfPoints='" << p.size() << "' NumberOfVerts='" << p.size()
@@ -195,7 +277,7 @@ void VtkSeries::write_frame(const engine::World& world) {
     << " NumberOfStrips='0' NumberOfPolys='0'>\n<Points><DataArray type='Float64' "
     << "NumberOfComponents='3' format='ascii'>\n";
   for (std::size_t i = 0; i < p.size(); ++i) {
-    s << ten_digits(p.position[i].x()) << " " << ten_digits(p.position[i].y()) << " 0\n";
+    s << xyz(p.position[i]) << "\n";
   }
   // One vertex cell per particle, so that ParaView draws them without a filter.
   s << "</DataArray></Points>\n<Verts><DataArray type='Int64' Name='connectivity' "
@@ -209,15 +291,15 @@ void VtkSeries::write_frame(const engine::World& world) {
   s << "</DataArray>\n<DataArray type='Float64' Name='velocity' NumberOfComponents='3' "
     << "format='ascii'>\n";
   for (std::size_t i = 0; i < p.size(); ++i) {
-    s << ten_digits(p.velocity[i].x()) << " " << ten_digits(p.velocity[i].y()) << " 0\n";
+    s << xyz(p.velocity[i]) << "\n";
   }
   s << "</DataArray>\n<DataArray type='UInt32' Name='id' format='ascii'>\n";
   for (std::size_t i = 0; i < p.size(); ++i) s << p.id[i] << "\n";
   s << "</DataArray>\n</PointData>\n</Piece></PolyData>\n</VTKFile>\n";
   char name[64];
-  std::snprintf(name, sizeof name, "frame_%08lld.vtp", static_cast<long long>(world.step_count()));
+  std::snprintf(name, sizeof name, "frame_%08lld.vtp", static_cast<long long>(step));
   write_file_atomically(directory_ + "/" + name, s.str());
-  frames_.emplace_back(world.time_s(), name);
+  frames_.emplace_back(time_s, name);
   std::ostringstream pvd;
   pvd << "<?xml version='1.0'?>\n<VTKFile type='Collection' version='0.1'>\n<Collection>\n";
   for (const auto& [t, file] : frames_) {

@@ -88,6 +88,29 @@ std::vector<DepositedDisk> fill_at_porosity(const TestConfig& config, unsigned l
   }
 }
 
+// Inserts the spheres of porosity test.porosity (a volume (1 - n) pi (D/2)^2 fill) into the tube
+// at random (sphere_packing.hpp), over a region h (1 - n) / kInsertionFraction high, taller by
+// 15 % each time random sequential addition finds no place for one. Returns the region's top (m).
+std::vector<DepositedSphere> fill_tube(const TestConfig& config, unsigned long seed, double fill,
+                                       double& top_m) {
+  PsdSampler sampler(config.psd, seed);
+  const double tube_radius = 0.5 * config.test.cylinder_diameter_m, n = config.test.porosity;
+  const std::vector<double> radii =
+      radii_for_volume((1 - n) * std::numbers::pi * tube_radius * tube_radius * fill,
+                       [&sampler] { return 0.5 * sampler.next_diameter_m(); });
+  top_m = fill * std::max(1.0, (1 - n) / kInsertionFraction);
+  for (int attempt = 0;; ++attempt) {
+    std::vector<DepositedSphere> placed = random_sequential_fill(
+        radii, tube_radius, top_m, [&sampler] { return sampler.uniform01(); });
+    if (!placed.empty()) return placed;
+    if (attempt == 11) break;
+    top_m *= 1.15;
+  }
+  throw ConfigError(config.where("test.porosity") + " = " + std::to_string(n) + ": the " +
+                    std::to_string(radii.size()) + " spheres found no place in the tube up to " +
+                    std::to_string(top_m * 1e3) + " mm; use a wider test.cylinder_diameter");
+}
+
 // The porosity of the deposit in the cylinder up to the fill height.
 double generated_porosity(const std::vector<DepositedDisk>& deposit, const TestConfig& config,
                           double fill) {
@@ -118,6 +141,35 @@ double settled_porosity(const engine::World& world, const TestConfig& config, do
   return porosity_below(p.position, p.radius, -half_d, half_d, 0.0, surface);
 }
 
+// The porosity of the settled spheres up to the bed's surface: the mean, over the square cells
+// d_max wide whose centres lie in the tube, of the highest sphere top in each.
+double settled_porosity(const engine::World3& world, const TestConfig& config, double d_max) {
+  const engine::Particles3& p = world.particles();
+  const double tube_radius = 0.5 * config.test.cylinder_diameter_m;
+  const auto across = static_cast<std::size_t>(std::max(1.0, std::floor(2 * tube_radius / d_max)));
+  const double cell = 2 * tube_radius / static_cast<double>(across);
+  std::vector<double> top(across * across, 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto index = [&](double v) {
+      return static_cast<std::size_t>(
+          std::clamp(std::floor((v + tube_radius) / cell), 0.0, static_cast<double>(across) - 1));
+    };
+    double& t = top[index(p.position[i].y()) * across + index(p.position[i].x())];
+    t = std::max(t, p.position[i].z() + p.radius[i]);
+  }
+  double surface = 0;
+  std::size_t inside = 0;
+  for (std::size_t c = 0; c < top.size(); ++c) {
+    const double x = -tube_radius + (static_cast<double>(c % across) + 0.5) * cell;
+    const double y = -tube_radius + (static_cast<double>(c / across) + 0.5) * cell;
+    if (std::hypot(x, y) > tube_radius) continue;
+    surface += top[c];
+    ++inside;
+  }
+  surface /= static_cast<double>(std::max<std::size_t>(inside, 1));
+  return porosity_in_tube(p.position, p.radius, tube_radius, surface);
+}
+
 std::string engine_key(const std::string& field) {
   if (field == "time_step_s") return "solver.time_step";
   if (field == "time_step_safety") return "solver.time_step_safety";
@@ -135,11 +187,20 @@ ConfigError configuration_error(const TestConfig& config, const engine::Definiti
 // second on 13,000 disks).
 constexpr std::int64_t kStepsPerCancelPoll = 1024;
 
+// The frame callback of the world's space, if set.
+void frame(const AorOptions& options, const engine::World& world) {
+  if (options.frame) options.frame(world);
+}
+void frame(const AorOptions& options, const engine::World3& world) {
+  if (options.frame3) options.frame3(world);
+}
+
+template <class W>
 class PhaseRunner {
  public:
   // result: the run's findings so far, which a checkpoint records; wall_before_s: the wall time
   // the run had taken before this process (a resumed run's), wall_start: when this process began.
-  PhaseRunner(engine::World& world, const TestConfig& config, const AorOptions& options,
+  PhaseRunner(W& world, const TestConfig& config, const AorOptions& options,
               const BlowUpLimits& limits, const AorResult& result, std::string configuration,
               double wall_before_s, Clock::time_point wall_start)
       : world_(world),
@@ -182,9 +243,8 @@ class PhaseRunner {
           stop(phase, start, s);
         }
         world_.step();
-        if (options_.frame && options_.frame_every > 0 &&
-            world_.step_count() % options_.frame_every == 0) {
-          options_.frame(world_);
+        if (options_.frame_every > 0 && world_.step_count() % options_.frame_every == 0) {
+          frame(options_, world_);
         }
       }
       const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
@@ -248,7 +308,7 @@ class PhaseRunner {
     throw RunCancelled();
   }
 
-  engine::World& world_;
+  W& world_;
   const TestConfig& config_;
   const AorOptions& options_;
   BlowUpGuard guard_;
@@ -279,12 +339,42 @@ engine::WorldDef smallest_disk_on_a_plate(const TestConfig& config) {
   return def;
 }
 
+// The smallest sphere of the size distribution on a plane, for the test in space.
+engine::WorldDef3 smallest_sphere_on_a_plate(const TestConfig& config) {
+  engine::WorldDef3 def;
+  def.mass_model = engine::MassModel::sphere;
+  def.contact = config.material.contact;
+  def.time_step_s = config.solver.time_step_s;
+  def.time_step_safety = config.solver.time_step_safety;
+  def.min_steps_per_contact = config.solver.min_steps_per_contact;
+  def.walls = {engine::Wall3::disk("plate", engine::Vec3::Zero(), engine::Vec3(0, 0, 1),
+                                   std::numeric_limits<double>::infinity())};
+  engine::ParticleDef3 smallest;
+  smallest.radius_m = 0.5 * config.psd.min_m;
+  smallest.density_kg_m3 = config.material.density_kg_m3;
+  def.particles = {smallest};
+  return def;
+}
+
+// The stability limit (s) of the test's smallest particle.
+double stability_limit_s(const TestConfig& config) {
+  if (config.test.dimensions == 3) {
+    const engine::WorldDef3 def = smallest_sphere_on_a_plate(config);
+    return engine::stability_limit(engine::LinearRollingVdw3(def), def).time_step_s;
+  }
+  return engine::stability_limit(smallest_disk_on_a_plate(config)).time_step_s;
+}
+
 }  // namespace
 
 void check_time_step(const TestConfig& config) {
-  const engine::WorldDef def = smallest_disk_on_a_plate(config);
   try {
-    engine::checked_time_step(def);
+    if (config.test.dimensions == 3) {
+      const engine::WorldDef3 def = smallest_sphere_on_a_plate(config);
+      engine::checked_time_step(engine::LinearRollingVdw3(def), def);
+    } else {
+      engine::checked_time_step(smallest_disk_on_a_plate(config));
+    }
   } catch (const engine::DefinitionError& e) {
     throw configuration_error(config, e);
   }
@@ -293,6 +383,21 @@ void check_time_step(const TestConfig& config) {
 AorFill generate_fill(const TestConfig& config, unsigned long seed) {
   AorFill f;
   f.fill_height_m = config.test.fill_height();
+  if (config.test.dimensions == 3) {
+    f.spheres = fill_tube(config, seed, f.fill_height_m, f.insertion_top_m);
+    // The count's porosity: the spheres' volume over the tube up to the fill height (they are
+    // inserted over a taller region and settle to about it).
+    double volume = 0;
+    for (const DepositedSphere& d : f.spheres) {
+      volume += 4.0 / 3.0 * std::numbers::pi * d.radius_m * d.radius_m * d.radius_m;
+      f.d_max_m = std::max(f.d_max_m, 2 * d.radius_m);
+    }
+    const double tube_radius = 0.5 * config.test.cylinder_diameter_m;
+    f.porosity_generated =
+        1 - volume / (std::numbers::pi * tube_radius * tube_radius * f.fill_height_m);
+    f.wall_height_m = std::max(config.test.cylinder_height_m, kDepositOverfill * f.insertion_top_m);
+    return f;
+  }
   f.trim_after_settle = config.test.fill == FillMethod::dense;
   f.disks = f.trim_after_settle ? fill_cylinder(config, seed, kDepositOverfill * f.fill_height_m)
                                 : fill_at_porosity(config, seed, f.fill_height_m);
@@ -316,34 +421,63 @@ engine::WorldDef aor_world_definition(const TestConfig& config, const AorFill& f
   return def;
 }
 
+engine::WorldDef3 aor_world_definition3(const TestConfig& config, const AorFill& fill) {
+  engine::WorldDef3 def = test_world_definition3(config, fill.spheres, -fill.d_max_m);
+  def.walls = {engine::Wall3::disk("plate", engine::Vec3::Zero(), engine::Vec3(0, 0, 1),
+                                   0.5 * config.test.plate_width_m),
+               engine::Wall3::tube("cylinder", engine::Vec3::Zero(), engine::Vec3(0, 0, 1),
+                                   0.5 * config.test.cylinder_diameter_m, fill.wall_height_m)};
+  return def;
+}
+
 AorCostEstimate estimate_cost(const TestConfig& config) {
   AorCostEstimate e{};
   PsdSampler sampler(config.psd, 1);
-  double count = 0, square = 0;
+  double count = 0, square = 0, cube = 0;
   for (int k = 0; k < 2000; ++k) {
     const double d = config.psd.min_m + (config.psd.max_m - config.psd.min_m) * (k + 0.5) / 2000;
     const double w = sampler.number_density(d);
     count += w;
     square += w * d * d;
+    cube += w * d * d * d;
   }
-  const double mean_area_m2 = 0.25 * std::numbers::pi * square / count;
   const TestGeometry& t = config.test;
   const double h_m = t.fill_height();
   const double g = config.solver.gravity_m_s2;
   const bool porosity_fill = t.fill == FillMethod::porosity;
-  // The fill: (1 - n) of the cylinder's fill area at the porosity, or a packing fraction of 0.8
-  // for the dense fill; what stays is a heap over the plate at the nominal angle, at 0.8.
-  const double fill_area_m2 = t.cylinder_diameter_m * h_m;
-  e.particles = (porosity_fill ? 1 - t.porosity : 0.8) * fill_area_m2 / mean_area_m2;
-  // The heap: a triangle at the nominal angle over the plate (area h^2 / tan), or smaller where
-  // the fill (settled at 0.8) does not fill it.
   const double tan_heap = std::tan(kNominalHeapAngleDeg * std::numbers::pi / 180);
-  const double settled_area_m2 = e.particles * mean_area_m2 / 0.8;
-  const double heap_height_m =
-      std::min(0.5 * t.plate_width_m * tan_heap, std::sqrt(settled_area_m2 * tan_heap));
-  e.particles_retained = 0.8 * heap_height_m * heap_height_m / tan_heap / mean_area_m2;
-  const engine::WorldDef def = smallest_disk_on_a_plate(config);
-  const double limit = engine::stability_limit(def).time_step_s;
+  double heap_height_m = 0;
+  double fall_m = h_m;  // the height the fill settles from
+  if (t.dimensions == 3) {
+    // The spheres of the porosity in the tube, inserted over h (1 - n) / kInsertionFraction;
+    // what stays is a cone at the nominal angle over the round plate, at a packing of 0.6, or
+    // smaller where the settled fill does not fill it.
+    const double mean_volume_m3 = std::numbers::pi / 6 * cube / count;
+    const double tube_radius = 0.5 * t.cylinder_diameter_m;
+    e.particles =
+        (1 - t.porosity) * std::numbers::pi * tube_radius * tube_radius * h_m / mean_volume_m3;
+    fall_m = h_m * std::max(1.0, (1 - t.porosity) / kInsertionFraction);
+    const double settled_volume_m3 = e.particles * mean_volume_m3 / 0.6;
+    heap_height_m =
+        std::min(0.5 * t.plate_width_m * tan_heap,
+                 std::cbrt(3 * settled_volume_m3 * tan_heap * tan_heap / std::numbers::pi));
+    const double base_radius_m = heap_height_m / tan_heap;
+    e.particles_retained =
+        0.6 * std::numbers::pi / 3 * base_radius_m * base_radius_m * heap_height_m / mean_volume_m3;
+  } else {
+    // The fill: (1 - n) of the cylinder's fill area at the porosity, or a packing fraction of 0.8
+    // for the dense fill; what stays is a heap over the plate at the nominal angle, at 0.8.
+    const double mean_area_m2 = 0.25 * std::numbers::pi * square / count;
+    const double fill_area_m2 = t.cylinder_diameter_m * h_m;
+    e.particles = (porosity_fill ? 1 - t.porosity : 0.8) * fill_area_m2 / mean_area_m2;
+    // The heap: a triangle at the nominal angle over the plate (area h^2 / tan), or smaller where
+    // the fill (settled at 0.8) does not fill it.
+    const double settled_area_m2 = e.particles * mean_area_m2 / 0.8;
+    heap_height_m =
+        std::min(0.5 * t.plate_width_m * tan_heap, std::sqrt(settled_area_m2 * tan_heap));
+    e.particles_retained = 0.8 * heap_height_m * heap_height_m / tan_heap / mean_area_m2;
+  }
+  const double limit = stability_limit_s(config);
   e.stability_limit_s = limit;
   e.time_step_s = config.solver.time_step_s > 0 ? config.solver.time_step_s
                                                 : config.solver.time_step_safety * limit;
@@ -352,7 +486,7 @@ AorCostEstimate estimate_cost(const TestConfig& config) {
   // clear the heap, about 1.35 times its height (at most 1.1 fill heights, and the lift's time
   // limit); the run-out comes to rest in about 7 sqrt(L / g).
   e.settle_time_s = std::min(config.solver.settle_time_limit_s,
-                             (porosity_fill ? 1.0 : 0.25) * std::sqrt(2 * h_m / g));
+                             (porosity_fill ? 1.0 : 0.25) * std::sqrt(2 * fall_m / g));
   const double lift_limit_s = config.solver.lift_time_limit_s > 0
                                   ? config.solver.lift_time_limit_s
                                   : 2 * t.cylinder_height_m / t.lift_speed_m_s;
@@ -367,7 +501,9 @@ AorCostEstimate estimate_cost(const TestConfig& config) {
   const double rest_steps = e.rest_time_s / e.time_step_s;
   e.particle_steps = (deposited * e.settle_time_s + e.particles * e.lift_time_s) / e.time_step_s +
                      0.5 * (e.particles + e.particles_retained) * rest_steps;
-  e.wall_time_s = e.particle_steps / kEstimatedParticleStepsPerSecond;
+  e.particle_steps_per_second =
+      t.dimensions == 3 ? kEstimatedParticleStepsPerSecond3 : kEstimatedParticleStepsPerSecond;
+  e.wall_time_s = e.particle_steps / e.particle_steps_per_second;
   return e;
 }
 
@@ -393,7 +529,8 @@ void check_checkpoint_fits(const AorCheckpoint& resume, const std::string& confi
 }
 
 // The world's state and what the run had found before the checkpoint's phase.
-void resume_from(const AorCheckpoint& resume, engine::World& world, AorResult& result) {
+template <class W>
+void resume_from(const AorCheckpoint& resume, W& world, AorResult& result) {
   try {
     world.restore_state(resume.world_state);
   } catch (const engine::DefinitionError& e) {
@@ -409,12 +546,24 @@ void resume_from(const AorCheckpoint& resume, engine::World& world, AorResult& r
   result.porosity_settled = resume.porosity_settled;
 }
 
+// The shortest contact of a world's definition (time_step.hpp).
+engine::ContactDuration shortest_contact(const engine::World&, const engine::WorldDef& def) {
+  return engine::shortest_contact_duration(def);
+}
+engine::ContactDuration shortest_contact(const engine::World3& world,
+                                         const engine::WorldDef3& def) {
+  return engine::shortest_contact_duration(world.contact_law(), def);
+}
+
 // The run's header: mass model, Bond numbers, time step against its limits, the deposit.
+template <class W>
 void log_run_header(std::ostream& log, const TestConfig& config, const AorResult& result,
-                    const engine::WorldDef& def, const engine::World& world, std::size_t deposited,
+                    const typename W::WorldDef& def, const W& world, std::size_t deposited,
                     const AorCheckpoint* resume) {
+  constexpr bool in_space = W::Space::kDimension == 3;
+  if (in_space) log << "in space (test.dimensions = 3): spheres in a tube on a round plate\n";
   log << "mass model: " << engine::to_string(config.material.mass_model);
-  if (config.material.mass_model == engine::MassModel::disk) {
+  if (!in_space && config.material.mass_model == engine::MassModel::disk) {
     log << " (cylinders of thickness " << config.material.thickness_m << " m)";
   }
   const engine::ContactModelDef& contact = config.material.contact;
@@ -430,10 +579,11 @@ void log_run_header(std::ostream& log, const TestConfig& config, const AorResult
   for (const BondNumber& b : result.bond_numbers) {
     log << "  d = " << b.diameter_m * 1e6 << " um: " << b.bond << ";";
   }
-  const engine::ContactDuration t_c = engine::shortest_contact_duration(def);
+  const engine::ContactDuration t_c = shortest_contact(world, def);
   log << "\ntime step " << world.time_step_s() << " s (stability limit "
       << world.stability_limit_s() << " s; the shortest contact, " << t_c.duration_s << " s, takes "
-      << t_c.duration_s / world.time_step_s() << " steps); " << deposited << " disks deposited\n";
+      << t_c.duration_s / world.time_step_s() << " steps); " << deposited
+      << (in_space ? " spheres inserted\n" : " disks deposited\n");
   if (resume) {
     log << "resumed from a checkpoint in the " << to_string(resume->phase)
         << " phase at t = " << world.time_s() << " s (step " << world.step_count() << ", "
@@ -474,30 +624,39 @@ BlowUpLimits blowup_limits(const TestConfig& config, double wall_height, double 
   return limits;
 }
 
-// Height (m) of the highest disk's top.
-double powder_top_m(const engine::Particles& p) {
+// The height (m) of a particle's top: its centre's height along the vertical plus its radius.
+template <class P>
+double top_of(const P& p, std::size_t i) {
+  return p.position[i][P::Space::kVertical] + p.radius[i];
+}
+
+// Height (m) of the highest particle's top.
+template <class P>
+double powder_top_m(const P& p) {
   double top = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].y() + p.radius[i]);
+  for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, top_of(p, i));
   return top;
 }
 
-void record_fill(const engine::World& world, AorResult& result);
+template <class W>
+void record_fill(const W& world, AorResult& result);
 
 // Trims the settled fill to its height, and records the size distribution of what remains.
-void trim_to_fill_height(engine::World& world, double fill, AorResult& result) {
-  const engine::Particles& p = world.particles();
+template <class W>
+void trim_to_fill_height(W& world, double fill, AorResult& result) {
+  const auto& p = world.particles();
   const double top = powder_top_m(p);
   if (top < fill) {
     throw std::runtime_error("the settled deposit reaches only " + std::to_string(top * 1e3) +
                              " mm, below the fill height of " + std::to_string(fill * 1e3) + " mm");
   }
-  world.remove_particles(
-      [&p, fill](std::size_t i) { return p.position[i].y() + p.radius[i] > fill; });
+  world.remove_particles([&p, fill](std::size_t i) { return top_of(p, i) > fill; });
   record_fill(world, result);
 }
 
 // Records the size distribution and count of the settled fill.
-void record_fill(const engine::World& world, AorResult& result) {
+template <class W>
+void record_fill(const W& world, AorResult& result) {
   std::vector<double> diameters;
   for (double r : world.particles().radius) diameters.push_back(2 * r);
   result.sampled = summarize(diameters);
@@ -505,24 +664,27 @@ void record_fill(const engine::World& world, AorResult& result) {
 }
 
 // The particles' places (aor_measure.hpp); wall 0 is the plate.
-std::vector<ParticlePlace> places_of(const engine::World& world) {
+template <class W>
+std::vector<ParticlePlace> places_of(const W& world) {
   return place_particles(world.particle_count(), world.contacts(), 0);
 }
 
 // Height (m) of the highest top of a particle of the heap or in flight: what the walls must clear.
 // Without cohesion nothing rides on the walls and this is the highest particle's top.
-double heap_top_m(const engine::World& world) {
-  const engine::Particles& p = world.particles();
+template <class W>
+double heap_top_m(const W& world) {
+  const auto& p = world.particles();
   const std::vector<ParticlePlace> place = places_of(world);
   double top = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (place[i] != ParticlePlace::on_wall) top = std::max(top, p.position[i].y() + p.radius[i]);
+    if (place[i] != ParticlePlace::on_wall) top = std::max(top, top_of(p, i));
   }
   return top;
 }
 
 // Mass (kg) and count of the particles the cylinder's walls carry.
-std::pair<double, std::size_t> carried_by_walls(const engine::World& world) {
+template <class W>
+std::pair<double, std::size_t> carried_by_walls(const W& world) {
   const std::vector<ParticlePlace> place = places_of(world);
   double mass = 0;
   std::size_t count = 0;
@@ -534,22 +696,38 @@ std::pair<double, std::size_t> carried_by_walls(const engine::World& world) {
   return {mass, count};
 }
 
-// Lifts both cylinder walls (walls 1 and 2) at test.lift_speed until their lower ends clear the
-// heap by a largest diameter, whatever clings to them; then stops them.
-void lift_cylinder(PhaseRunner& runner, engine::World& world, const TestConfig& config,
-                   double d_max, AorResult& result) {
+// The lower end (m) of the cylinder: its walls' lower ends in the plane, the tube's in space.
+double cylinder_bottom_m(const engine::World& world) {
+  return world.walls()[1].a.y();
+}
+double cylinder_bottom_m(const engine::World3& world) {
+  return world.walls()[1].origin.z();
+}
+
+// Moves the cylinder (walls 1 and 2 in the plane, the tube, wall 1, in space) at speed (m/s) up.
+void move_cylinder(engine::World& world, double speed_m_s) {
+  world.set_wall_velocity(1, engine::Vec(0, speed_m_s));
+  world.set_wall_velocity(2, engine::Vec(0, speed_m_s));
+}
+void move_cylinder(engine::World3& world, double speed_m_s) {
+  world.set_wall_velocity(1, engine::Vec3(0, 0, speed_m_s));
+}
+
+// Lifts the cylinder at test.lift_speed until its lower end clears the heap by a largest
+// diameter, whatever clings to it; then stops it.
+template <class W>
+void lift_cylinder(PhaseRunner<W>& runner, W& world, const TestConfig& config, double d_max,
+                   AorResult& result) {
   const double speed = config.test.lift_speed_m_s;
-  world.set_wall_velocity(1, engine::Vec(0, speed));
-  world.set_wall_velocity(2, engine::Vec(0, speed));
-  auto clearance_left = [&] { return heap_top_m(world) + d_max - world.walls()[1].a.y(); };
+  move_cylinder(world, speed);
+  auto clearance_left = [&] { return heap_top_m(world) + d_max - cylinder_bottom_m(world); };
   const double lift_limit = config.solver.lift_time_limit_s > 0
                                 ? config.solver.lift_time_limit_s
                                 : 2 * config.test.cylinder_height_m / speed;
   result.lifted = runner.run(
       AorPhase::lift, lift_limit, [&] { return clearance_left() < 0; },
       [&] { return std::max(0.0, clearance_left()) / speed; });
-  world.set_wall_velocity(1, engine::Vec(0, 0));
-  world.set_wall_velocity(2, engine::Vec(0, 0));
+  move_cylinder(world, 0);
   result.lift_time_s = world.time_s() - result.settle_time_s;
   result.wall_mass_end_of_lift_kg = carried_by_walls(world).first;
 }
@@ -574,8 +752,33 @@ void measure_particles(const engine::World& world, const TestConfig& config, Aor
   std::tie(result.wall_mass_kg, result.wall_particles) = carried_by_walls(world);
 }
 
+// The same in space: the cone in each direction and fitted to the surface (cone_measure.hpp).
+void measure_particles(const engine::World3& world, const TestConfig& config, AorResult& result) {
+  const auto& p = world.particles();
+  result.dimensions = 3;
+  result.position3 = p.position;
+  result.radius = p.radius;
+  const std::vector<ParticlePlace> place = places_of(world);
+  std::vector<engine::Vec3> heap_position;
+  std::vector<double> heap_radius;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (place[i] == ParticlePlace::on_wall) continue;
+    heap_position.push_back(p.position[i]);
+    heap_radius.push_back(p.radius[i]);
+  }
+  ConeMeasurement cone =
+      measure_cone(heap_position, heap_radius,
+                   {config.test.plate_width_m, config.measure.column_width_m,
+                    config.measure.fit_low, config.measure.fit_high, config.measure.directions});
+  result.heap = std::move(cone.combined);
+  result.directions = std::move(cone.directions);
+  result.cone = cone.cone;
+  std::tie(result.wall_mass_kg, result.wall_particles) = carried_by_walls(world);
+}
+
 // The heap at rest: its angle, and the particles and counters of the run.
-void measure_final_heap(const engine::World& world, const TestConfig& config, AorResult& result) {
+template <class W>
+void measure_final_heap(const W& world, const TestConfig& config, AorResult& result) {
   measure_particles(world, config, result);
   result.particles_retained = world.particle_count();
   result.steps = world.step_count();
@@ -584,48 +787,42 @@ void measure_final_heap(const engine::World& world, const TestConfig& config, Ao
 
 }  // namespace
 
-AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
-  const auto wall_start = Clock::now();
-  check_time_step(config);
-  AorResult result;
-  result.seed = config.solver.seed;
-  const AorCheckpoint* resume = options.resume;
-  const std::string configuration = configuration_fingerprint(config);
-  if (resume) check_checkpoint_fits(*resume, configuration, result.seed);
-  if (options.progress) options.progress({AorPhase::fill, 0, 0, 0, 0});
+namespace {
 
-  // Fill: the deposit, and the world of the plate, the cylinder and the deposit.
-  const AorFill filled = generate_fill(config, result.seed);
+// The phases of the test on the world of the fill (its space's), from the settle on.
+template <class W>
+AorResult run_phases(const TestConfig& config, const AorOptions& options, const AorFill& filled,
+                     const typename W::WorldDef& def, AorResult result,
+                     const std::string& configuration, Clock::time_point wall_start) {
+  const AorCheckpoint* resume = options.resume;
   const double fill = filled.fill_height_m;
   const bool dense = filled.trim_after_settle;
-  const std::vector<DepositedDisk>& deposit = filled.disks;
-  result.porosity_generated = filled.porosity_generated;
   const double d_max = filled.d_max_m;
-  result.target = target_summary(config.psd);
   const double wall_height = filled.wall_height_m;
-  std::optional<engine::World> maybe_world;
-  const engine::WorldDef def = aor_world_definition(config, filled);
+  std::optional<W> maybe_world;
   try {
     maybe_world.emplace(def);
   } catch (const engine::DefinitionError& e) {
     throw configuration_error(config, e);
   }
-  engine::World& world = *maybe_world;
+  W& world = *maybe_world;
   result.time_step_s = world.time_step_s();
   if (resume) {
     resume_from(*resume, world, result);
-  } else if (options.frame) {
-    options.frame(world);  // the filled cylinder, step 0
+  } else {
+    frame(options, world);  // the filled cylinder, step 0
   }
   // Bond numbers at the PSD's ends and its target D50.
   for (double d : {config.psd.min_m, result.target.d50_m, config.psd.max_m}) {
     result.bond_numbers.push_back({d, bond_number(config.material, config.solver.gravity_m_s2, d)});
   }
-  if (options.log) log_run_header(*options.log, config, result, def, world, deposit.size(), resume);
+  if (options.log) {
+    log_run_header(*options.log, config, result, def, world, def.particles.size(), resume);
+  }
 
   // Settle, lift, rest.
-  PhaseRunner runner(world, config, options, blowup_limits(config, wall_height, d_max), result,
-                     configuration, resume ? resume->wall_time_s : 0.0, wall_start);
+  PhaseRunner<W> runner(world, config, options, blowup_limits(config, wall_height, d_max), result,
+                        configuration, resume ? resume->wall_time_s : 0.0, wall_start);
   const double rest_speed = config.solver.rest_speed_m_s;
   auto at_rest = [&world, rest_speed] { return world.observe().max_speed_m_s < rest_speed; };
   auto unknown = [] { return std::numeric_limits<double>::infinity(); };
@@ -656,11 +853,36 @@ AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
   if (options.progress) {
     options.progress({AorPhase::measure, world.time_s(), world.particle_count(), 0, 0});
   }
-  if (options.frame) options.frame(world);  // the final heap
+  frame(options, world);  // the final heap
   measure_final_heap(world, config, result);
   result.wall_time_s = (resume ? resume->wall_time_s : 0.0) +
                        std::chrono::duration<double>(Clock::now() - wall_start).count();
   return result;
+}
+
+}  // namespace
+
+AorResult run_aor_test(const TestConfig& config, const AorOptions& options) {
+  const auto wall_start = Clock::now();
+  check_time_step(config);
+  AorResult result;
+  result.seed = config.solver.seed;
+  const AorCheckpoint* resume = options.resume;
+  const std::string configuration = configuration_fingerprint(config);
+  if (resume) check_checkpoint_fits(*resume, configuration, result.seed);
+  if (options.progress) options.progress({AorPhase::fill, 0, 0, 0, 0});
+
+  // Fill: the deposit, and the world of the plate, the cylinder and the deposit.
+  const AorFill filled = generate_fill(config, result.seed);
+  result.porosity_generated = filled.porosity_generated;
+  result.target = target_summary(config.psd);
+  if (config.test.dimensions == 3) {
+    return run_phases<engine::World3>(config, options, filled,
+                                      aor_world_definition3(config, filled), std::move(result),
+                                      configuration, wall_start);
+  }
+  return run_phases<engine::World>(config, options, filled, aor_world_definition(config, filled),
+                                   std::move(result), configuration, wall_start);
 }
 
 }  // namespace repose::study

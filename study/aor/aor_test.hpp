@@ -31,8 +31,10 @@
 #include "engine/world.hpp"
 #include "study/aor/aor_measure.hpp"
 #include "study/aor/blowup_guard.hpp"
+#include "study/aor/cone_measure.hpp"
 #include "study/aor/packing.hpp"
 #include "study/aor/psd.hpp"
+#include "study/aor/sphere_packing.hpp"
 #include "study/aor/test_config.hpp"
 
 namespace repose::study {
@@ -52,8 +54,9 @@ struct AorProgress {
 struct AorCheckpoint;  // aor_checkpoint.hpp
 
 struct AorOptions {
-  std::function<void(const AorProgress&)> progress;  // called every check interval
-  std::function<void(const engine::World&)> frame;   // called every frame_every steps
+  std::function<void(const AorProgress&)> progress;   // called every check interval
+  std::function<void(const engine::World&)> frame;    // called every frame_every steps
+  std::function<void(const engine::World3&)> frame3;  // the same, for test.dimensions = 3
   std::int64_t frame_every = 0;
   std::ostream* log = nullptr;  // the run's header: mass model, Bond numbers, PSD, time step
   // Polled every check interval; when it returns true the run stops by throwing RunCancelled.
@@ -110,9 +113,15 @@ struct AorResult {
   // lift ended and at the end of the run, and their count at the end.
   double wall_mass_end_of_lift_kg = 0, wall_mass_kg = 0;
   std::size_t wall_particles = 0;
-  // The final heap, for outputs.
+  // The final heap, for outputs: position in 2D, position3 in 3D.
   std::vector<engine::Vec> position;
+  std::vector<engine::Vec3> position3;
   std::vector<double> radius;
+  // 3D (test.dimensions = 3): each direction's section and the cone fitted to the surface
+  // (cone_measure.hpp); `heap` then holds the directions together (ConeMeasurement::combined).
+  int dimensions = 2;
+  std::vector<DirectionProfile> directions;
+  ConeFit cone;
 };
 
 // The Bond number (eq. 8 at contact over the weight, under the mass model) for a diameter.
@@ -127,6 +136,10 @@ inline constexpr double kNominalHeapAngleDeg = 35;
 // Particle-steps per second of one thread over a whole run (settle to rest), measured on
 // designs/quick.toml and the paper's L8 on the development machine (docs/performance.md).
 inline constexpr double kEstimatedParticleStepsPerSecond = 2.5e7;
+// The same for spheres in space (test.dimensions = 3), measured on designs/quick3d.toml (4.65e8
+// particle-steps in 72 core-seconds, December 18): World3 runs the scalar path, with 27
+// neighbour cells, and its contacts turn in three dimensions.
+inline constexpr double kEstimatedParticleStepsPerSecond3 = 6.5e6;
 struct AorCostEstimate {
   double particles;           // in the fill (the dense fill's once trimmed to the fill height)
   double particles_retained;  // on the plate at the end
@@ -135,17 +148,21 @@ struct AorCostEstimate {
   double settle_time_s, lift_time_s, rest_time_s;  // simulated, s
   double simulated_time_s;
   double steps;
-  double particle_steps;  // the sum over steps of the particles present
-  double wall_time_s;     // one thread
+  double particle_steps;             // the sum over steps of the particles present
+  double wall_time_s;                // one thread
+  double particle_steps_per_second;  // the rate wall_time_s assumes
 };
 AorCostEstimate estimate_cost(const TestConfig& config);
 
 // The fill phase of the test for a seed: the disks deposited into the cylinder (test.fill: the
 // dense deposit up to 1.1 times the fill height, or the porosity fill up to it), before they
 // settle, and the walls they settle between. run_aor_test starts from it; `repose export lammps`
-// writes it for LAMMPS.
+// writes it for LAMMPS. In 3D, the spheres of the porosity inserted into the tube up to
+// insertion_top_m (sphere_packing.hpp) instead of the disks.
 struct AorFill {
   std::vector<DepositedDisk> disks;
+  std::vector<DepositedSphere> spheres;
+  double insertion_top_m = 0;      // 3D: the top of the region the spheres were inserted into
   double fill_height_m = 0;        // test.fill_height (or H)
   double wall_height_m = 0;        // the cylinder walls' height: max(H, 1.1 fill height)
   double d_max_m = 0;              // the largest diameter deposited
@@ -158,6 +175,9 @@ AorFill generate_fill(const TestConfig& config, unsigned long seed);
 // the fill, with the configuration's contact law, mass model, damping and time step. Particles
 // falling below -d_max are deleted.
 engine::WorldDef aor_world_definition(const TestConfig& config, const AorFill& fill);
+// The same in space (test.dimensions = 3): the plate a disk of diameter L at z = 0, the tube of
+// diameter D about the z axis from the plate up to the fill's wall height, the spheres.
+engine::WorldDef3 aor_world_definition3(const TestConfig& config, const AorFill& fill);
 
 // Refuses, before anything runs, a time step above the stability limit or one that resolves the
 // shortest contact (the smallest disks of the size distribution, against each other and a wall)

@@ -38,8 +38,11 @@ class BlowUpGuard {
  public:
   explicit BlowUpGuard(const BlowUpLimits& limits) : limits_(limits) {}
 
-  // Starts a phase; with no_input the energy test applies until the next phase.
-  void start_phase(const engine::World& world, const char* phase, bool no_input);
+  // Starts a phase; with no_input the energy test applies until the next phase. W: engine::World
+  // (the plane) or engine::World3 (space, where the height is z and the domain's width is taken
+  // along both horizontal axes).
+  template <class W>
+  void start_phase(const W& world, const char* phase, bool no_input);
   // What start_phase set, for a checkpoint, and a phase resumed from one.
   struct PhaseState {
     bool energy_test = false;
@@ -54,10 +57,12 @@ class BlowUpGuard {
   }
 
   // Throws SimulationBlowUp naming the phase, the step, the time and the particle (by id).
-  void check(const engine::World& world) const;
+  template <class W>
+  void check(const W& world) const;
 
-  // Energy (J) available for motion: kinetic + elastic + m g (y - floor).
-  double available_energy_j(const engine::World& world) const;
+  // Energy (J) available for motion: kinetic + elastic + m g (height - floor).
+  template <class W>
+  double available_energy_j(const W& world) const;
 
  private:
   BlowUpLimits limits_;

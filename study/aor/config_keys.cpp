@@ -135,6 +135,31 @@ KeySpec porosity_fill_key(KeySpec spec) {
   return spec;
 }
 
+// An integer key.
+KeySpec integer(std::string key, std::string unit, std::string doc,
+                std::function<int&(TestConfig&)> field) {
+  return {std::move(key), std::move(unit), std::move(doc),
+          [field](TestConfig& c, const toml::node& n) {
+            const auto v = n.value_exact<std::int64_t>();
+            if (!v || *v < -1000000 || *v > 1000000) {
+              throw std::invalid_argument("must be an integer");
+            }
+            field(c) = static_cast<int>(*v);
+          },
+          [field](const TestConfig& c) {
+            TestConfig copy = c;
+            return std::to_string(field(copy));
+          }};
+}
+
+// A key of the test in space, written only when test.dimensions = 3, so that the text of a 2D
+// configuration (even one that says dimensions = 2), and its fingerprints, are what they were
+// before 3D existed.
+KeySpec space_key(KeySpec spec) {
+  spec.written = [](const TestConfig& c) { return c.test.dimensions == 3; };
+  return spec;
+}
+
 // Whether a configuration is of a shear test: any [shear] key given or changed. Only then are the
 // [shear] keys written, so that an AOR configuration's text, and its fingerprints, are what they
 // were before the shear test existed.
@@ -428,6 +453,10 @@ std::vector<KeySpec> test_keys() {
       porosity_fill_key(number("test.porosity", "-",
                                "2D porosity of the generated fill, fill = \"porosity\" (Table 5)",
                                [](TestConfig& c) -> double& { return c.test.porosity; })),
+      space_key(integer("test.dimensions", "-",
+                        "2: disks in the plane (PFC2D); 3: spheres in a tube on a round plate "
+                        "(needs mass_model = \"sphere\", fill = \"porosity\")",
+                        [](TestConfig& c) -> int& { return c.test.dimensions; })),
   };
 }
 
@@ -471,6 +500,10 @@ std::vector<KeySpec> solver_and_measure_keys() {
              [](TestConfig& c) -> double& { return c.measure.fit_low; }),
       number("measure.fit_high", "-", "flank fit up to this fraction of the heap height",
              [](TestConfig& c) -> double& { return c.measure.fit_high; }),
+      space_key(integer("measure.directions", "-",
+                        "3D: vertical planes the cone is measured in, at 0, 360/K, ... degrees "
+                        "(Table 1: 3; ignored in 2D)",
+                        [](TestConfig& c) -> int& { return c.measure.directions; })),
   };
 }
 

@@ -153,8 +153,39 @@ void check_geometry(const TestConfig& c, const Fail& fail) {
   }
   if (!(c.test.porosity > 0.1 && c.test.porosity < 0.9)) {
     fail("test.porosity",
-         "= " + quantity(c.test.porosity, "-") +
-             " must be in (0.1, 0.9) (a 2D porosity: 1 - disk area / region area)");
+         "= " + quantity(c.test.porosity, "-") + " must be in (0.1, 0.9) (" +
+             (c.test.dimensions == 3 ? "1 - sphere volume / region volume)"
+                                     : "a 2D porosity: 1 - disk area / region area)"));
+  }
+}
+
+// test.dimensions and what the test in space needs (docs/space3d.md).
+void check_dimensions(const TestConfig& c, const Fail& fail) {
+  if (c.test.dimensions != 2 && c.test.dimensions != 3) {
+    fail("test.dimensions", "must be 2 (disks in the plane) or 3 (spheres in space), got " +
+                                std::to_string(c.test.dimensions));
+  }
+  // (measure.directions is ignored in 2D, so that a design's factor may switch a 3D base to 2D.)
+  if (c.test.dimensions == 2) return;
+  if (c.material.mass_model != engine::MassModel::sphere) {
+    fail("test.dimensions", "= 3 needs material.mass_model = \"sphere\" (" +
+                                c.where("material.mass_model") +
+                                " is \"disk\"): in space the particles are spheres");
+  }
+  if (c.test.fill != FillMethod::porosity) {
+    fail("test.dimensions", "= 3 needs test.fill = \"porosity\" (" + c.where("test.fill") +
+                                " is \"dense\", the plane's drop and roll): spheres are "
+                                "inserted at random into the tube and settle "
+                                "(docs/space3d.md); a random packing of spheres settles to a "
+                                "porosity of about 0.36-0.42");
+  }
+  if (c.material.contact.law != engine::ContactLawKind::linear) {
+    fail("material.contact_law", "= \"" + std::string(engine::to_string(c.material.contact.law)) +
+                                     "\" is not yet available with test.dimensions = 3: the "
+                                     "linear law (rolling resistance, van der Waals) is");
+  }
+  if (!(c.measure.directions >= 1 && c.measure.directions <= 36)) {
+    fail("measure.directions", "must be from 1 to 36, got " + std::to_string(c.measure.directions));
   }
 }
 
@@ -252,6 +283,7 @@ void validate(const TestConfig& c) {
   check_positive(fail, "material.density", c.material.density_kg_m3, "kg/m^3");
   check_positive(fail, "material.thickness", c.material.thickness_m, "m");
   check_geometry(c, fail);
+  check_dimensions(c, fail);
   check_sizes(c, fail);
   check_stiffness_form(c, fail);
   check_solver_and_measure(c, fail);

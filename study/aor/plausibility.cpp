@@ -52,6 +52,15 @@ void check_bond_number(const TestConfig& c, std::vector<std::string>& out) {
       " J and material.mass_model (" + engine::to_string(c.material.mass_model) + ")");
 }
 
+// A porosity by volume below what random packings of spheres settle to (test.dimensions = 3).
+void check_sphere_porosity(const TestConfig& c, std::vector<std::string>& out) {
+  if (c.test.dimensions != 3 || c.test.fill != FillMethod::porosity) return;
+  if (!(c.test.porosity < kLowestSettledSpherePorosity)) return;
+  out.push_back(c.where("test.porosity") + " = " + digits(c.test.porosity) +
+                ": in 3D a porosity by volume, and random packings of spheres settle to about "
+                "0.36-0.42 (Table 5's 0.30 is 2D): the bed will settle above the fill height");
+}
+
 }  // namespace
 
 std::vector<std::string> plausibility_warnings(const TestConfig& config) {
@@ -59,6 +68,7 @@ std::vector<std::string> plausibility_warnings(const TestConfig& config) {
   check_particles_across(config, warnings);
   check_lift_speed(config, warnings);
   check_bond_number(config, warnings);
+  check_sphere_porosity(config, warnings);
   return warnings;
 }
 

@@ -15,6 +15,9 @@ namespace repose::study {
 inline constexpr double kMinParticlesAcrossCylinder = 5;
 // A Bond number (van der Waals at contact / weight) above this: cohesion dominates the weight.
 inline constexpr double kMaxPlausibleBond = 100;
+// In 3D a test.porosity below this (by volume) is denser than random packings of spheres settle
+// to (random close packing of equal spheres: 0.36).
+inline constexpr double kLowestSettledSpherePorosity = 0.35;
 
 // One sentence per implausible value, naming the key (with where it was set), the value with its
 // unit and what it means; empty when nothing looks wrong.

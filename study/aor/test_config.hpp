@@ -37,7 +37,11 @@ struct TestGeometry {
   double lift_speed_m_s = 6.0e-3;       // V
   double fill_height_m = 0;             // 0: fill the cylinder to H
   FillMethod fill = FillMethod::dense;
-  double porosity = 0.30;  // 2D porosity of the generated fill (Table 5), fill = porosity
+  double porosity =
+      0.30;  // of the generated fill, fill = porosity: Table 5's, 2D (by volume in 3D)
+  // 2: disks in the plane (the paper's PFC2D); 3: spheres in space, a tube and a round plate of
+  // diameter L, the cone measured in MeasureConfig::directions directions (docs/space3d.md).
+  int dimensions = 2;
   double fill_height() const { return fill_height_m > 0 ? fill_height_m : cylinder_height_m; }
 };
 
@@ -59,6 +63,7 @@ struct MeasureConfig {
   double column_width_m = 0;  // 0: 2 d_max
   double fit_low = 0.15;      // flank points between these fractions of the heap height
   double fit_high = 0.85;
+  int directions = 3;  // 3D: vertical planes through the cone's axis at 0, 360/K, ... degrees
 };
 
 // The virtual direct shear test (study/shear/shear_test.hpp): a box of width W and height H (both

@@ -6,6 +6,7 @@
 
 #include "engine/definitions.hpp"
 #include "study/aor/packing.hpp"
+#include "study/aor/sphere_packing.hpp"
 #include "study/aor/test_config.hpp"
 
 namespace repose::study {
@@ -16,5 +17,9 @@ namespace repose::study {
 engine::WorldDef test_world_definition(const TestConfig& config,
                                        const std::vector<DepositedDisk>& disks,
                                        double deletion_height_m);
+// The same in space (test.dimensions = 3): spheres, gravity along -z.
+engine::WorldDef3 test_world_definition3(const TestConfig& config,
+                                         const std::vector<DepositedSphere>& spheres,
+                                         double deletion_height_m);
 
 }  // namespace repose::study

@@ -31,8 +31,24 @@ struct AorRequest {
   std::int64_t vtk_every = 0;
   unsigned threads = 0;
   double checkpoint_every_s = kDefaultCheckpointEvery_s;
-  bool quiet = false, defaults = false, force = false;
+  bool quiet = false, defaults = false, force = false, dry_run = false;
 };
+
+// --dry-run: the run's estimated cost (estimate_cost, aor_test.hpp), nothing run or written.
+int print_estimate(const TestConfig& config) {
+  const AorCostEstimate e = estimate_cost(config);
+  std::printf(
+      "estimated cost of one run (%s, test.dimensions = %d; a rough estimate, "
+      "docs/performance.md):\n"
+      "  particles: %.0f in the fill, %.0f left on the plate\n"
+      "  time step %.4g s (stability limit %.4g s)\n"
+      "  simulated: settle %.3g s, lift %.3g s, rest %.3g s = %.3g s, %.3g steps\n"
+      "  %.3g particle-steps: about %.0f s of one core at %.3g particle-steps/s\n",
+      config.source.c_str(), config.test.dimensions, e.particles, e.particles_retained,
+      e.time_step_s, e.stability_limit_s, e.settle_time_s, e.lift_time_s, e.rest_time_s,
+      e.simulated_time_s, e.steps, e.particle_steps, e.wall_time_s, e.particle_steps_per_second);
+  return kExitOk;
+}
 
 // The test's options: threads, progress, checkpoints to DIR/checkpoint, the interrupt.
 AorOptions aor_options(const AorRequest& request, const std::string& checkpoint_path,
@@ -61,6 +77,19 @@ void print_result(const AorResult& result) {
       result.heap.left.r2, result.heap.right.r2, result.heap.heap_height_m * 1e3,
       result.heap.fixed_base_angle_deg, result.particles_generated, result.particles_retained,
       static_cast<long long>(result.steps), result.simulated_time_s, result.wall_time_s);
+  if (result.dimensions == 3) {
+    for (const DirectionProfile& d : result.directions) {
+      std::printf("  direction %5.1f deg: AOR %.2f deg (left %.2f, right %.2f)\n", d.azimuth_deg,
+                  d.heap.aor_mean_deg, d.heap.left.angle_deg, d.heap.right.angle_deg);
+    }
+    if (result.cone.ok) {
+      std::printf("  cone fitted to the surface: %.2f deg (r2 %.3f, %zu cells)\n",
+                  result.cone.angle_deg, result.cone.r2, result.cone.points);
+    } else {
+      std::printf("  no cone could be fitted to the surface (%zu cells in the band)\n",
+                  result.cone.points);
+    }
+  }
   if (result.heap.shape == HeapShape::flat) {
     std::printf(
         "the heap is flat: its flanks hold too few contour points between the fit bounds, "
@@ -91,7 +120,7 @@ void write_failed_outputs(const std::string& dir, const TestConfig& config, cons
                           const std::string& failure) {
   std::filesystem::create_directories(dir);
   std::filesystem::remove(dir + "/result.csv");
-  write_file_atomically(dir + "/profile.csv", profile_csv(result.heap, failure));
+  write_file_atomically(dir + "/profile.csv", profile_csv(result, failure));
   write_file_atomically(dir + "/pile.svg", pile_svg(result, config, failure));
   std::cerr << "no result.csv was written; " << dir
             << "/pile.svg and profile.csv show the failed run.\n";
@@ -113,7 +142,7 @@ int write_outputs(const AorRequest& request, const TestConfig& config, const Aor
     std::filesystem::remove(dir + "/checkpoint");  // the run has ended
     return kExitRunFailed;
   }
-  write_file_atomically(dir + "/profile.csv", profile_csv(result.heap));
+  write_file_atomically(dir + "/profile.csv", profile_csv(result));
   write_file_atomically(dir + "/pile.svg", pile_svg(result, config));
   write_file_atomically(dir + "/result.csv", result_csv(result, config));
   print_result(result);
@@ -162,6 +191,7 @@ int run_aor(AorRequest request) {
     vtk.emplace(request.out_dir + "/vtk", resume ? resume->step : -1);
     options.frame_every = request.vtk_every;
     options.frame = [&vtk](const repose::engine::World& w) { vtk->write_frame(w); };
+    options.frame3 = [&vtk](const repose::engine::World3& w) { vtk->write_frame(w); };
   }
   if (!request.quiet) {
     std::cerr << "repose aor " << request.config_path << " (seed " << config.solver.seed << ") -> "
@@ -212,6 +242,8 @@ Command add_aor_command(CLI::App& app) {
                 "study's directory)");
   aor->add_flag("--quiet", r->quiet,
                 "no header or progress lines: only warnings, errors and the result");
+  aor->add_flag("--dry-run", r->dry_run,
+                "print the run's estimated particles, steps and cost, and run nothing");
   aor->add_flag("--defaults", r->defaults,
                 "print every configuration key with its default and exit");
   return {aor, [r] {
@@ -223,6 +255,7 @@ Command add_aor_command(CLI::App& app) {
               std::cerr << "error: give a test configuration, e.g. repose aor designs/quick.toml\n";
               return kExitBadInput;
             }
+            if (r->dry_run) return print_estimate(aor_config(*r));
             return run_aor(*r);
           }};
 }

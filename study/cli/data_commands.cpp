@@ -85,6 +85,11 @@ void write_dump_outputs(const DumpRequest& request, const TestConfig& config,
 // (without van der Waals nothing is carried by the walls).
 int run_measure_dump(const DumpRequest& request) {
   const TestConfig config = command_line_config(request.config_path, request.sets, std::nullopt);
+  if (config.test.dimensions == 3) {
+    throw ConfigError(config.where("test.dimensions") +
+                      " = 3: --dump measures a 2D heap (LAMMPS's disks in the x-y plane); a cone "
+                      "in space is measured by repose aor itself");
+  }
   const DumpSnapshot snapshot = read_last_dump_snapshot(request.dump);
   const HeapMeasurement heap =
       measure_heap(snapshot.position, snapshot.radius,

@@ -25,6 +25,11 @@ void refuse_unmappable(const TestConfig& config) {
       << key << " = 0 to export (the LAMMPS run then lacks it)";
     throw ConfigError(s.str());
   };
+  if (config.test.dimensions == 3) {
+    throw ConfigError(config.where("test.dimensions") +
+                      " = 3 cannot be exported yet: the LAMMPS deck is the 2D test's (disks in "
+                      "the plane); bench/peers/lammps_tube3.sh runs spheres in LAMMPS");
+  }
   const bool linear = c.law == engine::ContactLawKind::linear;
   if (!linear) refuse_unmappable_hertz_mindlin(config);
   if (c.hamaker_j > 0) {

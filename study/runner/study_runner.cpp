@@ -412,7 +412,7 @@ std::string dry_run_table(const StudyDesign& d) {
   std::ostringstream out;
   out << "run";
   for (const FactorDef& f : d.factors) out << " | " << f.name;
-  out << " | values set | est. disks | est. steps | est. wall (one core)\n";
+  out << " | values set | est. particles | est. steps | est. wall (one core)\n";
   double total = 0;
   for (std::size_t r = 0; r < d.array.runs(); ++r) {
     const std::vector<std::size_t> levels = d.run_levels(r);

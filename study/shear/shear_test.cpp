@@ -291,6 +291,11 @@ void summarize_curve(ShearStressResult& r, double residual_fraction) {
 }
 
 ShearResult run_shear_test(const TestConfig& config, const ShearOptions& options) {
+  if (config.test.dimensions == 3) {
+    throw ConfigError(config.where("test.dimensions") +
+                      " = 3: the shear test runs in 2D only (its box in space is not built yet); "
+                      "use test.dimensions = 2 for it");
+  }
   const auto wall_start = Clock::now();
   check_time_step(config);
   const std::vector<DepositedDisk> deposit = fill_box(config, provisional_settings(config));
