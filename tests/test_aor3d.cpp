@@ -162,3 +162,31 @@ TEST(AorInSpace, ARunResumedFromACheckpointInTheLiftEndsBitForBitAsTheUninterrup
 
 }  // namespace
 }  // namespace repose::test
+
+namespace repose::test {
+namespace {
+
+// The must-show on the tiny tube, one seed: rolling resistance 0.6 raises the cone well
+// above 0.1, and frictionless spheres run out into a flat layer (designs/quick3d.toml over three
+// seeds: 27.2, 11.0 and 0.05 degrees, docs/space3d.md).
+TEST(AorInSpace, RollingResistanceRaisesTheConeAndFrictionlessSpheresLieFlat) {
+  auto angle = [](const std::vector<std::pair<std::string, std::string>>& keys) {
+    const study::AorResult r = study::run_aor_test(tiny3d(keys));
+    EXPECT_TRUE(r.heap.ok) << r.heap.problem;
+    return r.heap.aor_mean_deg;
+  };
+  const double high =
+      angle({{"material.rolling_resistance", "0.6"}, {"material.wall_rolling_resistance", "0.6"}});
+  const double low =
+      angle({{"material.rolling_resistance", "0.1"}, {"material.wall_rolling_resistance", "0.1"}});
+  const double none = angle({{"material.friction", "0"},
+                             {"material.wall_friction", "0"},
+                             {"material.rolling_resistance", "0"},
+                             {"material.wall_rolling_resistance", "0"}});
+  EXPECT_GT(high, low + 8) << high << " against " << low;
+  EXPECT_LT(none, 5);
+  EXPECT_GT(low, none);
+}
+
+}  // namespace
+}  // namespace repose::test

@@ -136,10 +136,10 @@ inline constexpr double kNominalHeapAngleDeg = 35;
 // Particle-steps per second of one thread over a whole run (settle to rest), measured on
 // designs/quick.toml and the paper's L8 on the development machine (docs/performance.md).
 inline constexpr double kEstimatedParticleStepsPerSecond = 2.5e7;
-// The same for spheres in space (test.dimensions = 3), measured on designs/quick3d.toml (4.65e8
-// particle-steps in 72 core-seconds, December 18): World3 runs the scalar path, with 27
+// The same for spheres in space (test.dimensions = 3), measured on designs/quick3d.toml with one
+// thread (4.65e8 particle-steps in 56.6 s, December 18): World3 runs the scalar path, with 27
 // neighbour cells, and its contacts turn in three dimensions.
-inline constexpr double kEstimatedParticleStepsPerSecond3 = 6.5e6;
+inline constexpr double kEstimatedParticleStepsPerSecond3 = 8.2e6;
 struct AorCostEstimate {
   double particles;           // in the fill (the dense fill's once trimmed to the fill height)
   double particles_retained;  // on the plate at the end
