@@ -5,7 +5,8 @@
 # - repose run --dry-run into another study's directory warns as the real run would refuse;
 # - repose aor prints the plausibility warnings before it runs;
 # - options: --seed -1 blames --seed, --replicates 0 gives a short message, --quiet prints only the
-#   result, --pool naming every factor is refused, --help says what --jobs 0 means.
+#   result, --pool naming every factor is refused, --help says what --jobs 0 means;
+# - repose aor --dry-run prints the estimate and writes nothing; shear and export refuse 3D.
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_inputs)
 file(REMOVE_RECURSE ${dir})
 file(MAKE_DIRECTORY ${dir})
@@ -132,3 +133,19 @@ repose_run(CODE 2 ARGS analyze ${SOURCE}/tests/data/tiny_study.toml --responses 
 expect_match("${err}" "--pool names every factor of tiny" "--pool of every factor")
 repose_run(CODE 0 ARGS run --help)
 expect_match("${out}" "default 0: all cores" "--jobs 0 in --help")
+
+# repose aor --dry-run prints the run's estimate and writes nothing; in 3D the sphere count and the
+# 3D rate. The tests of space refuse the commands that are 2D only, naming test.dimensions.
+repose_run(CODE 0 ARGS aor ${SOURCE}/designs/quick3d.toml --dry-run --out ${dir}/dry3d)
+expect_match("${out}" "test.dimensions = 3" "aor --dry-run")
+expect_match("${out}" "particles: [0-9]+ in the fill" "aor --dry-run")
+expect_match("${out}" "8.2e\\+06 particle-steps/s" "aor --dry-run in 3D")
+if(EXISTS ${dir}/dry3d)
+  message(FATAL_ERROR "repose aor --dry-run wrote ${dir}/dry3d")
+endif()
+repose_run(CODE 2 ARGS shear ${SOURCE}/designs/quick3d.toml --out ${dir}/shear3d --quiet)
+expect_match("${err}" "quick3d.toml:[0-9]+: test.dimensions = 3: the shear test runs in 2D only"
+             "shear in 3D")
+repose_run(CODE 2 ARGS export lammps ${SOURCE}/designs/quick3d.toml --set material.rolling_damping=0
+           --out ${dir}/export3d)
+expect_match("${err}" "test.dimensions = 3 cannot be exported yet" "export lammps in 3D")
