@@ -6,7 +6,8 @@
 # - repose aor prints the plausibility warnings before it runs;
 # - options: --seed -1 blames --seed, --replicates 0 gives a short message, --quiet prints only the
 #   result, --pool naming every factor is refused, --help says what --jobs 0 means;
-# - repose aor --dry-run prints the estimate and writes nothing; shear and export refuse 3D.
+# - repose aor --dry-run prints the estimate and writes nothing; shear, export, a shear study and
+#   a joint calibration refuse a 3D configuration.
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/cli_inputs)
 file(REMOVE_RECURSE ${dir})
 file(MAKE_DIRECTORY ${dir})
@@ -149,3 +150,22 @@ expect_match("${err}" "quick3d.toml:[0-9]+: test.dimensions = 3: the shear test 
 repose_run(CODE 2 ARGS export lammps ${SOURCE}/designs/quick3d.toml --set material.rolling_damping=0
            --out ${dir}/export3d)
 expect_match("${err}" "test.dimensions = 3 cannot be exported yet" "export lammps in 3D")
+
+# A shear study or a joint calibration on a 3D base is refused when its file loads, not job by job.
+file(READ ${SOURCE}/designs/quick_joint_calibration_base.toml base_text)
+string(REPLACE "[test]\n" "[test]\ndimensions = 3\nfill = \"porosity\"\nporosity = 0.4\n" base_text
+       "${base_text}")
+string(REPLACE "mass_model = \"disk\"" "mass_model = \"sphere\"" base_text "${base_text}")
+file(WRITE ${dir}/base3d.toml "${base_text}")
+file(WRITE ${dir}/shear3d_study.toml "[study]\nname = \"s3\"\nbase = \"base3d.toml\"\n"
+     "test = \"shear\"\narray = \"L4(2^3)\"\n\n[[factor]]\nname = \"A\"\ncolumn = 1\nlevels = [\n"
+     "  { label = \"0.3\", set = { \"material.friction\" = 0.3 } },\n"
+     "  { label = \"0.5\", set = { \"material.friction\" = 0.5 } },\n]\n")
+repose_run(CODE 2 ARGS run ${dir}/shear3d_study.toml --dry-run)
+expect_match("${err}" "base3d.toml:[0-9]+: test.dimensions = 3: the shear test runs in 2D only"
+             "a shear study in 3D")
+file(READ ${SOURCE}/designs/quick_joint_calibration.toml joint_text)
+string(REPLACE "quick_joint_calibration_base.toml" "base3d.toml" joint_text "${joint_text}")
+file(WRITE ${dir}/joint3d.toml "${joint_text}")
+repose_run(CODE 2 ARGS calibrate ${dir}/joint3d.toml --dry-run)
+expect_match("${err}" "joint3d.toml: a shear target needs a 2D base" "a joint calibration in 3D")

@@ -1,5 +1,6 @@
 #include "study/calibration/calibration_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -412,6 +413,16 @@ CalibrationDef load_calibration(const std::string& path) {
   }
   if (c.joint() && c.parameters.size() > 3) {
     throw ConfigError(path + ": a joint calibration solves for at most three parameters");
+  }
+  const bool shear = c.test == TestKind::shear || std::any_of(c.targets.begin(), c.targets.end(),
+                                                              [](const CalibrationTarget& t) {
+                                                                return t.test == TestKind::shear;
+                                                              });
+  if (shear && c.base.test.dimensions == 3) {
+    throw ConfigError(path +
+                      ": a shear target needs a 2D base: " + c.base.where("test.dimensions") +
+                      " = 3, and the shear test runs in 2D only (its box in space is not built "
+                      "yet)");
   }
   return c;
 }

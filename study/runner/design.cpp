@@ -308,12 +308,17 @@ void find_empty_columns(StudyDesign& d, const std::vector<ColumnRequest>& reques
 }
 
 // The time step must be stable and resolve the contacts in every run (the smallest disks of each
-// run set both limits).
+// run set both limits), and a shear study's runs must be 2D.
 void check_time_step_of_every_run(const StudyDesign& d) {
   for (std::size_t r = 0; r < d.array.runs(); ++r) {
     const TestConfig c = d.run_config(r, 0);
     try {
       check_time_step(c);
+      if (d.test == TestKind::shear && c.test.dimensions == 3) {
+        throw ConfigError(c.where("test.dimensions") +
+                          " = 3: the shear test runs in 2D only (its box in space is not built "
+                          "yet)");
+      }
     } catch (const ConfigError& e) {
       throw ConfigError(std::string(e.what()) + " (run " + std::to_string(r + 1) + ")");
     }
