@@ -40,6 +40,7 @@ add_library(repose_study
   export/lammps_hertz_mindlin.cpp
   export/lammps_data.cpp
   export/lammps_deck.cpp
+  export/dump_measurement.cpp
   export/lammps_dump.cpp
   # doe/: orthogonal arrays and the assignment of factors to their columns
   doe/orthogonal_array.cpp

@@ -32,6 +32,7 @@ add_executable(study_tests
   test_design.cpp
   test_heap_places.cpp
   test_lammps_export.cpp
+  test_lammps_export3d.cpp
   test_calibration_file.cpp
   test_column_assignment.cpp
   test_measurements.cpp
@@ -142,7 +143,10 @@ add_test(NAME cli.lammps_deck_runs
 add_test(NAME cli.lammps_hertz_deck_runs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps_deck_runs.sh $<TARGET_FILE:repose>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR} hertz_mindlin)
-set_tests_properties(cli.lammps_deck_runs cli.lammps_hertz_deck_runs
+add_test(NAME cli.lammps_deck3d_runs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps_deck_runs.sh $<TARGET_FILE:repose>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR} space)
+set_tests_properties(cli.lammps_deck_runs cli.lammps_hertz_deck_runs cli.lammps_deck3d_runs
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME cli.flat_heap_and_failed_run
          COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose>
@@ -152,7 +156,8 @@ set_tests_properties(cli.help cli.bad_config_exits_2 cli.quick_run cli.shear_qui
                      cli.measure_and_calibrate cli.hertz_calibrate cli.inputs_directories_and_plausibility
                      cli.kill_and_resume cli.aor_interrupt_and_resume
                      cli.disk_errors cli.flat_heap_and_failed_run cli.lammps_export_and_measure
-                     cli.lammps_deck_runs cli.lammps_hertz_deck_runs PROPERTIES LABELS cli)
+                     cli.lammps_deck_runs cli.lammps_hertz_deck_runs cli.lammps_deck3d_runs
+                     PROPERTIES LABELS cli)
 
 # The MPI build: mpirun -np 2 on the tiny study equals the local run (tests/cli_mpi.cmake).
 if(REPOSE_MPI)

@@ -147,9 +147,17 @@ endif()
 repose_run(CODE 2 ARGS shear ${SOURCE}/designs/quick3d.toml --out ${dir}/shear3d --quiet)
 expect_match("${err}" "quick3d.toml:[0-9]+: test.dimensions = 3: the shear test runs in 2D only"
              "shear in 3D")
-repose_run(CODE 2 ARGS export lammps ${SOURCE}/designs/quick3d.toml --set material.rolling_damping=0
-           --out ${dir}/export3d)
-expect_match("${err}" "test.dimensions = 3 cannot be exported yet" "export lammps in 3D")
+# The LAMMPS deck of a 3D test: spheres, the round plate, the lifting tube, the rolling dashpot as
+# SDS's gamma_roll (an approximation it names), and the command that measures its dump.
+repose_run(CODE 0 ARGS export lammps ${SOURCE}/designs/quick3d.toml --out ${dir}/export3d)
+expect_match("${out}" "[0-9]+ spheres, seed 1" "export lammps in 3D")
+expect_match("${err}" "warning: material.rolling_damping: " "export lammps in 3D")
+file(READ ${dir}/export3d/in.aor deck3d)
+expect_match("${deck3d}" "dimension 3" "the 3D deck")
+expect_match("${deck3d}" "region cylinder cylinder z 0 0 0.006 0 [0-9.e-]+ side in open 1 open 2"
+             "the 3D deck's tube")
+expect_match("${deck3d}" "rolling sds [0-9.e-]+ [0-9.e-]+ 0.5 damping" "the 3D deck's rolling")
+expect_match("${deck3d}" "final.dump id x y z radius" "the 3D deck's dump")
 
 # A shear study or a joint calibration on a 3D base is refused when its file loads, not job by job.
 file(READ ${SOURCE}/designs/quick_joint_calibration_base.toml base_text)

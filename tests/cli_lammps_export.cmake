@@ -84,6 +84,13 @@ execute_process(COMMAND ${REPOSE} measure aor --dump ${dir}/bad.dump
 if(NOT code EQUAL 2 OR NOT err MATCHES "bad.dump:5: the ATOMS columns lack 'radius'")
   message(FATAL_ERROR "a dump without radius must exit 2 naming the line: ${code} ${err}")
 endif()
+# With a 3D configuration the dump is read as spheres: the 2D heap's dump has no z column.
+execute_process(COMMAND ${REPOSE} measure aor --dump ${dir}/heap.dump
+                        --config ${SOURCE}/designs/quick3d.toml
+                RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT code EQUAL 2 OR NOT err MATCHES "heap.dump:9: the ATOMS columns lack 'z' \\(the measurement of spheres")
+  message(FATAL_ERROR "a 3D measurement of a dump without z must exit 2 naming the line: ${code} ${err}")
+endif()
 execute_process(COMMAND ${REPOSE} measure aor 30 31 --dump ${dir}/heap.dump
                 RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT code EQUAL 2 OR NOT err MATCHES "not both")

@@ -105,8 +105,8 @@ TEST(LammpsExport, RefusesVanDerWaalsNamingTheKey) {
     EXPECT_NE(m.find("test: material.hamaker = 6.5e-20"), std::string::npos) << m;
     EXPECT_NE(m.find("no van der Waals"), std::string::npos) << m;
   }
-  for (const char* key :
-       {"material.local_damping", "material.global_damping", "material.rolling_damping"}) {
+  // (The linear law's rolling dashpot is exported: test_lammps_export3d.cpp.)
+  for (const char* key : {"material.local_damping", "material.global_damping"}) {
     try {
       study::lammps_aor_deck(scaled({{"material.hamaker", "0"}, {key, "0.3"}}));
       ADD_FAILURE() << key << " > 0 was exported";

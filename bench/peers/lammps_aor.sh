@@ -9,6 +9,11 @@
 # Needs Debian's lammps package (apt-get install lammps) and build/study/repose.
 #
 #   bash bench/peers/lammps_aor.sh SEEDS [MU_R ...]     # default MU_R: 0.2 0.5
+#   CONFIG=designs/quick3d.toml OUT=results/lammps_aor3d bash bench/peers/lammps_aor.sh 4 0.1 0.6
+#
+# A 3D configuration (test.dimensions = 3) runs the same way: spheres in the tube on the round
+# plate in both codes, each cone measured in measure.directions planes and by the cone fit
+# (pairs.csv then adds both codes' cone_aor_deg). Both codes run on core $CORE (default 0).
 #
 # Every run is kept in $OUT (default results/lammps_aor/): mu_<MU_R>/seed_<N>/{repose,lammps};
 # pairs.csv lists each pair's angles and wall times (Repose's run; LAMMPS's export, run and
@@ -23,15 +28,16 @@ mu_values=("$@")
 config=${CONFIG:-bench/peers/aor_validation.toml}
 out=${OUT:-results/lammps_aor}
 repose=${REPOSE:-build/study/repose}
+core=${CORE:-0}
 command -v lmp > /dev/null || { echo "LAMMPS (lmp) not found: apt-get install lammps" >&2; exit 2; }
 [ -x "$repose" ] || { echo "$repose not found: build it first (cmake --build build)" >&2; exit 2; }
 mkdir -p "$out"
 pairs=$out/pairs.csv
-echo "mu_r,seed,repose_aor_deg,lammps_aor_deg,repose_wall_s,lammps_wall_s" > "$pairs"
+echo "mu_r,seed,repose_aor_deg,lammps_aor_deg,repose_wall_s,lammps_wall_s,repose_cone_aor_deg,lammps_cone_aor_deg" > "$pairs"
 
-# The aor_mean_deg column of a result.csv.
-aor_of() { awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "aor_mean_deg") c = i }
-                    NR == 2 { print $c }' "$1"; }
+# The column named $2 (default aor_mean_deg) of a result.csv; empty where it has none (2D: no cone).
+aor_of() { awk -F, -v name="${2:-aor_mean_deg}" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == name) c = i }
+                    NR == 2 && c { print $c }' "$1"; }
 
 for mu in "${mu_values[@]}"; do
   for seed in $(seq "$seeds"); do
@@ -44,19 +50,21 @@ for mu in "${mu_values[@]}"; do
     sets=(--set "material.rolling_resistance=$mu" --set "material.wall_rolling_resistance=$mu")
     mkdir -p "$dir"
     start=$(date +%s.%N)
-    taskset -c 0 "$repose" aor "$config" "${sets[@]}" --seed "$seed" --out "$dir/repose" --quiet \
+    taskset -c "$core" "$repose" aor "$config" "${sets[@]}" --seed "$seed" --out "$dir/repose" --quiet \
       --threads 1 --force > /dev/null
     mid=$(date +%s.%N)
     "$repose" export lammps "$config" "${sets[@]}" --seed "$seed" --out "$dir/lammps" \
       > /dev/null 2> "$dir/export_warnings.txt"
-    (cd "$dir/lammps" && taskset -c 0 lmp -in in.aor -log log.lammps > /dev/null)
+    (cd "$dir/lammps" && taskset -c "$core" lmp -in in.aor -log log.lammps > /dev/null)
     "$repose" measure aor --dump "$dir/lammps/final.dump" --config "$dir/lammps/config.toml" \
       --out "$dir/lammps" > /dev/null
     end=$(date +%s.%N)
     r=$(aor_of "$dir/repose/result.csv")
     l=$(aor_of "$dir/lammps/result.csv")
     times=$(awk -v a="$start" -v b="$mid" -v c="$end" 'BEGIN { printf "%.1f,%.1f", b - a, c - b }')
-    echo "$mu,$seed,$r,$l,$times" > "$dir/pair.csv"
+    rc=$(aor_of "$dir/repose/result.csv" cone_aor_deg)
+    lc=$(aor_of "$dir/lammps/result.csv" cone_aor_deg)
+    echo "$mu,$seed,$r,$l,$times,$rc,$lc" > "$dir/pair.csv"
     cat "$dir/pair.csv" >> "$pairs"
     printf 'mu_r %s seed %s: Repose %.2f deg, LAMMPS %.2f deg\n' "$mu" "$seed" "$r" "$l"
   done
@@ -65,7 +73,8 @@ done
 echo
 echo "$config, seeds 1-$seeds ($pairs):"
 awk -F, 'NR > 1 { k = $1; n[k]++; r[k] += $3; rr[k] += $3 * $3; l[k] += $4; ll[k] += $4 * $4
-                  d = $4 - $3; dd[k] += d; d2[k] += d * d; if (!(k in seen)) { seen[k] = 1; order[++m] = k } }
+                  d = $4 - $3; dd[k] += d; d2[k] += d * d; if (!(k in seen)) { seen[k] = 1; order[++m] = k }
+                  if ($7 ~ /^[-+0-9.eE]+$/ && $8 ~ /^[-+0-9.eE]+$/) { cones = 1; nc[k]++; cr[k] += $7; crr[k] += $7 * $7; cl[k] += $8; cll[k] += $8 * $8 } }
   function sd(sum, sq, n) { return n > 1 ? sqrt((sq - sum * sum / n) / (n - 1)) : 0 }
   END {
     printf "| mu_r | n | Repose mean | Repose SD | LAMMPS mean | LAMMPS SD | LAMMPS - Repose | SE | SE (paired) |\n"
@@ -75,5 +84,15 @@ awk -F, 'NR > 1 { k = $1; n[k]++; r[k] += $3; rr[k] += $3 * $3; l[k] += $4; ll[k
       sr = sd(r[k], rr[k], c); sl = sd(l[k], ll[k], c); spd = sd(dd[k], d2[k], c)
       printf "| %s | %d | %.2f | %.2f | %.2f | %.2f | %+.2f | %.2f | %.2f |\n", k, c, r[k] / c, sr,
              l[k] / c, sl, (l[k] - r[k]) / c, sqrt((sr * sr + sl * sl) / c), spd / sqrt(c)
+    }
+    if (!cones) exit
+    printf "\nThe cone fitted to the whole surface (3D):\n\n"
+    printf "| mu_r | n | Repose cone mean | Repose SD | LAMMPS cone mean | LAMMPS SD | LAMMPS - Repose | SE |\n"
+    printf "|---|---|---|---|---|---|---|---|\n"
+    for (i = 1; i <= m; ++i) {
+      k = order[i]; c = nc[k]; if (!c) continue
+      sr = sd(cr[k], crr[k], c); sl = sd(cl[k], cll[k], c)
+      printf "| %s | %d | %.2f | %.2f | %.2f | %.2f | %+.2f | %.2f |\n", k, c, cr[k] / c, sr,
+             cl[k] / c, sl, (cl[k] - cr[k]) / c, sqrt((sr * sr + sl * sl) / c)
     }
   }' "$pairs"

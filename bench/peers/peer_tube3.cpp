@@ -16,6 +16,7 @@
 
 #include "bench/peers/tube3_scene.hpp"
 #include "engine/world.hpp"
+#include "study/export/lammps_data.hpp"
 #include "study/export/lammps_granular.hpp"
 
 namespace {
@@ -24,22 +25,19 @@ using namespace repose::peers;
 
 bool write_lammps(const std::string& dir, const repose::engine::WorldDef3& def, long steps) {
   double top = 0, mean_mass = 0, r_min = 1;
+  std::vector<repose::study::DepositedSphere> spheres;
+  for (const auto& p : def.particles) {
+    top = std::max(top, p.position.z() + p.radius_m);
+    spheres.push_back({p.position, p.radius_m});
+    mean_mass += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius_m, 3) * kTubeDensity;
+    r_min = std::min(r_min, p.radius_m);
+  }
   {
     std::ofstream data(dir + "/tube3.data");
-    data.precision(17);
-    data << "Repose peer tube3: " << def.particles.size() << " spheres\n\n"
-         << def.particles.size() << " atoms\n1 atom types\n\n";
-    for (const auto& p : def.particles) top = std::max(top, p.position.z() + p.radius_m);
-    data << -2 * kTubeRadius << " " << 2 * kTubeRadius << " xlo xhi\n"
-         << -2 * kTubeRadius << " " << 2 * kTubeRadius << " ylo yhi\n"
-         << -1e-4 << " " << top + 1e-3 << " zlo zhi\n\nAtoms # sphere\n\n";
-    for (std::size_t i = 0; i < def.particles.size(); ++i) {
-      const auto& p = def.particles[i];
-      data << i + 1 << " 1 " << 2 * p.radius_m << " " << kTubeDensity << " " << p.position.x()
-           << " " << p.position.y() << " " << p.position.z() << "\n";
-      mean_mass += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius_m, 3) * kTubeDensity;
-      r_min = std::min(r_min, p.radius_m);
-    }
+    data << repose::study::lammps_data_file(
+        "Repose peer tube3: " + std::to_string(def.particles.size()) + " spheres", spheres,
+        kTubeDensity,
+        {-2 * kTubeRadius, 2 * kTubeRadius, -2 * kTubeRadius, 2 * kTubeRadius, -1e-4, top + 1e-3});
     if (!data.flush()) return false;
   }
   mean_mass /= static_cast<double>(def.particles.size());

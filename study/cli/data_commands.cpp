@@ -12,6 +12,7 @@
 #include "study/cli/test_command.hpp"
 #include "study/common/atomic_file.hpp"
 #include "study/doe/orthogonal_array.hpp"
+#include "study/export/dump_measurement.hpp"
 #include "study/export/lammps_dump.hpp"
 #include "study/stats/measurements.hpp"
 
@@ -55,14 +56,15 @@ struct DumpRequest {
   std::vector<std::string> sets;
 };
 
-// DIR/result.csv (the heap's columns of repose aor's, and the dump's disk count and timestep),
-// profile.csv and pile.svg of a measured dump.
+// DIR/result.csv (the heap's columns of repose aor's, in 3D with each direction's and the cone's,
+// and the dump's particle count and timestep), profile.csv and pile.svg of a measured dump.
 void write_dump_outputs(const DumpRequest& request, const TestConfig& config,
-                        const DumpSnapshot& snapshot, const HeapMeasurement& heap) {
+                        const DumpSnapshot& snapshot, const AorResult& pile) {
   const std::string& dir = request.out_dir;
   std::filesystem::create_directories(dir);
   std::string header, row;
-  std::vector<std::pair<std::string, std::string>> fields = heap_fields(heap);
+  std::vector<std::pair<std::string, std::string>> fields = heap_fields(pile.heap);
+  for (auto& field : space_fields(pile)) fields.push_back(std::move(field));
   fields.emplace_back("dump_particles", std::to_string(snapshot.id.size()));
   fields.emplace_back("dump_timestep", std::to_string(snapshot.timestep));
   for (const auto& [name, value] : fields) {
@@ -70,31 +72,21 @@ void write_dump_outputs(const DumpRequest& request, const TestConfig& config,
     row += (row.empty() ? "" : ",") + value;
   }
   write_file_atomically(dir + "/result.csv", header + "\n" + row + "\n");
-  write_file_atomically(dir + "/profile.csv", profile_csv(heap));
-  AorResult pile;
-  pile.heap = heap;
-  pile.position = snapshot.position;
-  pile.radius = snapshot.radius;
-  pile.particles_retained = snapshot.id.size();
+  write_file_atomically(dir + "/profile.csv", profile_csv(pile));
   write_file_atomically(dir + "/pile.svg", pile_svg(pile, config));
   std::printf("wrote %s/result.csv, profile.csv, pile.svg\n", dir.c_str());
 }
 
-// The angle of the heap in a LAMMPS dump, by Repose's contour method (aor_measure.hpp) with the
-// configuration's plate and measure.* settings. The dump has no contacts: every disk is measured
-// (without van der Waals nothing is carried by the walls).
+// The angle of the heap in a LAMMPS dump, by Repose's method with the configuration's plate and
+// measure.* settings (and its test.dimensions: disks in the x-y plane, or spheres with z up). The
+// dump has no contacts: every particle is measured (without van der Waals nothing is carried by
+// the walls).
 int run_measure_dump(const DumpRequest& request) {
   const TestConfig config = command_line_config(request.config_path, request.sets, std::nullopt);
-  if (config.test.dimensions == 3) {
-    throw ConfigError(config.where("test.dimensions") +
-                      " = 3: --dump measures a 2D heap (LAMMPS's disks in the x-y plane); a cone "
-                      "in space is measured by repose aor itself");
-  }
-  const DumpSnapshot snapshot = read_last_dump_snapshot(request.dump);
-  const HeapMeasurement heap =
-      measure_heap(snapshot.position, snapshot.radius,
-                   {config.test.plate_width_m, config.measure.column_width_m,
-                    config.measure.fit_low, config.measure.fit_high});
+  const bool space = config.test.dimensions == 3;
+  const DumpSnapshot snapshot = read_last_dump_snapshot(request.dump, config.test.dimensions);
+  const AorResult pile = measure_dump_snapshot(config, snapshot);
+  const HeapMeasurement& heap = pile.heap;
   if (!heap.ok) {
     std::cerr << "error: " << request.dump << ": the heap could not be measured: " << heap.problem
               << "\n";
@@ -102,17 +94,28 @@ int run_measure_dump(const DumpRequest& request) {
   }
   std::printf(
       "AOR %.2f deg (left %.2f, right %.2f; fit r2 %.3f / %.3f); heap height %.3f mm; "
-      "fixed-base atan(2h/L) %.2f deg\n%zu disks in %s (timestep %lld), %zu on the plate "
+      "fixed-base atan(2h/L) %.2f deg\n%zu %s in %s (timestep %lld), %zu on the plate "
       "measured\n",
       heap.aor_mean_deg, heap.left.angle_deg, heap.right.angle_deg, heap.left.r2, heap.right.r2,
-      heap.heap_height_m * 1e3, heap.fixed_base_angle_deg, snapshot.id.size(), request.dump.c_str(),
-      static_cast<long long>(snapshot.timestep), heap.particles);
+      heap.heap_height_m * 1e3, heap.fixed_base_angle_deg, snapshot.id.size(),
+      space ? "spheres" : "disks", request.dump.c_str(), static_cast<long long>(snapshot.timestep),
+      heap.particles);
+  if (space) {
+    for (const DirectionProfile& d : pile.directions) {
+      std::printf("  direction %5.1f deg: %.2f deg (left %.2f, right %.2f)\n", d.azimuth_deg,
+                  d.heap.aor_mean_deg, d.heap.left.angle_deg, d.heap.right.angle_deg);
+    }
+    if (pile.cone.ok) {
+      std::printf("cone fitted to the surface: %.2f deg (r2 %.3f, %zu cells)\n",
+                  pile.cone.angle_deg, pile.cone.r2, pile.cone.points);
+    }
+  }
   if (heap.shape == HeapShape::flat) {
     std::printf(
         "the heap is flat: its flanks hold too few contour points between the fit bounds, so "
         "each is fitted to all its columns (heap = flat)\n");
   }
-  if (!request.out_dir.empty()) write_dump_outputs(request, config, snapshot, heap);
+  if (!request.out_dir.empty()) write_dump_outputs(request, config, snapshot, pile);
   return kExitOk;
 }
 

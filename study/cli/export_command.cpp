@@ -38,11 +38,12 @@ int run_export_lammps(ExportRequest request) {
                                             request.config_path + " with overrides)\n"));
   for (const std::string& w : deck.warnings) std::cerr << "warning: " << w << "\n";
   std::printf(
-      "wrote %s/%s and %s (%zu disks, seed %lu, time step %.4g s) and config.toml\n"
+      "wrote %s/%s and %s (%zu %s, seed %lu, time step %.4g s) and config.toml\n"
       "run:     (cd %s && lmp -in %s)\nmeasure: repose measure aor --dump %s/%s --config "
       "%s/config.toml\n",
-      dir.c_str(), kLammpsInputFile, kLammpsDataFile, deck.particles, config.solver.seed,
-      deck.time_step_s, dir.c_str(), kLammpsInputFile, dir.c_str(), kLammpsDumpFile, dir.c_str());
+      dir.c_str(), kLammpsInputFile, kLammpsDataFile, deck.particles,
+      config.test.dimensions == 3 ? "spheres" : "disks", config.solver.seed, deck.time_step_s,
+      dir.c_str(), kLammpsInputFile, dir.c_str(), kLammpsDumpFile, dir.c_str());
   return kExitOk;
 }
 
@@ -55,7 +56,8 @@ Command add_export_command(CLI::App& app) {
       "lammps",
       "Write the AOR test (the same disks for the seed, the walls, the lift, the rest criterion, "
       "the contact law) as a LAMMPS input deck and data file; refuses what LAMMPS cannot run "
-      "(van der Waals: material.hamaker must be 0; Hertz-Mindlin's cdt rolling model)");
+      "(van der Waals: material.hamaker must be 0; Hertz-Mindlin's cdt rolling model); in 3D the "
+      "spheres in the tube on the round plate");
   auto r = std::make_shared<ExportRequest>();
   lammps->add_option("config", r->config_path, "test configuration (TOML), e.g. designs/quick.toml")
       ->required();

@@ -14,17 +14,21 @@
 //             highest disk top (fix halt), or solver.lift_time_limit (0: 2 H / V); then they stop;
 //   rest    - the rest check again, up to solver.rest_time_limit;
 //   output  - final.dump: id x y radius of every disk (`repose measure aor --dump`).
+// In space (test.dimensions = 3) the deck is 3D: the spheres of the porosity fill in aor.data,
+// the round plate a thin solid disk (region cylinder, side out) and the tube the lateral surface
+// of an open cylinder (side in, open ends) that moves up; final.dump has id x y z radius.
 // Disks falling below -d_max leave the box and are dropped (thermo_modify lost ignore), as Repose
 // deletes them. Each phase runs whole check intervals, as Repose's does.
 //
 // The contact law is mapped as bench/peers/README.md does (lammps_granular.hpp), Hertz-Mindlin
 // as lammps_hertz_mindlin.hpp does. What LAMMPS cannot run is refused with ConfigError naming the
-// key: van der Waals (material.hamaker > 0), Cundall local damping, global damping, rolling
-// damping; under Hertz-Mindlin the cdt rolling model and a restitution below 0.114. What it runs
+// key: van der Waals (material.hamaker > 0), Cundall local damping, global damping; under
+// Hertz-Mindlin the rolling damping of rrlinear and epsd, the cdt rolling model and a restitution
+// below 0.114. What it runs
 // approximately is said in LammpsDeck::warnings (and in the deck's comments): for the linear law
-// one normal stiffness and one damping constant for every pair, where Repose's depend on the
-// pair's sizes; for Hertz-Mindlin a constant rolling stiffness, and the Coulomb limits on the
-// total normal force.
+// one normal stiffness and one damping constant for every pair (normal, and rolling as SDS's
+// gamma_roll), where Repose's depend on the pair's sizes; for Hertz-Mindlin a constant rolling
+// stiffness, and the Coulomb limits on the total normal force.
 #pragma once
 
 #include <string>
@@ -42,7 +46,7 @@ struct LammpsDeck {
   std::string input;  // in.aor
   std::string data;   // aor.data
   std::vector<std::string> warnings;
-  std::size_t particles = 0;  // disks in the data file
+  std::size_t particles = 0;  // disks (spheres in 3D) in the data file
   double time_step_s = 0;     // Repose's time step for this configuration
 };
 

@@ -13,8 +13,9 @@ namespace repose::study {
 
 namespace {
 
-// The columns the measurement needs, in this order.
-constexpr std::array<const char*, 4> kColumns = {"id", "x", "y", "radius"};
+// The columns the measurement needs, in this order: of disks (2D) and of spheres (3D).
+constexpr std::array<const char*, 5> kColumns2 = {"id", "x", "y", "radius", ""};
+constexpr std::array<const char*, 5> kColumns3 = {"id", "x", "y", "radius", "z"};
 
 class DumpReader {
  public:
@@ -48,17 +49,31 @@ class DumpReader {
   std::size_t line_ = 0;
 };
 
-// Where id, x, y and radius are among the columns of an "ITEM: ATOMS ..." header.
-std::array<std::size_t, 4> column_indices(const DumpReader& reader, const std::string& header) {
+// A column the header does not have.
+constexpr std::size_t kNoColumn = static_cast<std::size_t>(-1);
+
+// Where id, x, y, radius and z are among the columns of an "ITEM: ATOMS ..." header; a 2D dump's
+// z is kNoColumn where it has none.
+std::array<std::size_t, 5> column_indices(const DumpReader& reader, const std::string& header,
+                                          bool space) {
   std::istringstream s(header.substr(std::string("ITEM: ATOMS").size()));
   std::vector<std::string> names;
   for (std::string name; s >> name;) names.push_back(name);
-  std::array<std::size_t, 4> index{};
-  for (std::size_t k = 0; k < kColumns.size(); ++k) {
-    const auto it = std::find(names.begin(), names.end(), kColumns[k]);
+  const std::array<const char*, 5>& columns = space ? kColumns3 : kColumns2;
+  std::array<std::size_t, 5> index{};
+  if (!space) {  // z, if the dump has it, to tell a dump of spheres
+    const auto z = std::find(names.begin(), names.end(), "z");
+    index[4] = z == names.end() ? kNoColumn : static_cast<std::size_t>(z - names.begin());
+  }
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    if (*columns[k] == '\0') continue;
+    const auto it = std::find(names.begin(), names.end(), columns[k]);
     if (it == names.end()) {
-      reader.fail("the ATOMS columns lack '" + std::string(kColumns[k]) +
-                  "' (the measurement needs id x y radius: dump ... custom ... id x y radius)");
+      reader.fail("the ATOMS columns lack '" + std::string(columns[k]) +
+                  (space ? "' (the measurement of spheres needs id x y z radius: dump ... custom "
+                           "... id x y z radius)"
+                         : "' (the measurement needs id x y radius: dump ... custom ... id x y "
+                           "radius)"));
     }
     index[k] = static_cast<std::size_t>(it - names.begin());
   }
@@ -67,9 +82,13 @@ std::array<std::size_t, 4> column_indices(const DumpReader& reader, const std::s
 
 // The atoms of one snapshot, after its ITEM: ATOMS header.
 DumpSnapshot read_atoms(DumpReader& reader, const std::string& header, std::int64_t timestep,
-                        std::size_t count) {
-  const std::array<std::size_t, 4> index = column_indices(reader, header);
-  const std::size_t needed = *std::max_element(index.begin(), index.end()) + 1;
+                        std::size_t count, bool space) {
+  const std::array<std::size_t, 5> index = column_indices(reader, header, space);
+  std::size_t needed = 0;
+  for (std::size_t i : index) {
+    if (i != kNoColumn) needed = std::max(needed, i + 1);
+  }
+  bool all_z_zero = true;
   DumpSnapshot unsorted;
   unsorted.timestep = timestep;
   for (std::size_t a = 0; a < count; ++a) {
@@ -80,9 +99,26 @@ DumpSnapshot read_atoms(DumpReader& reader, const std::string& header, std::int6
     const double radius = reader.number<double>(fields[index[3]], "a radius");
     if (!(radius > 0)) reader.fail("the radius must be positive, got " + fields[index[3]]);
     unsorted.id.push_back(reader.number<std::int64_t>(fields[index[0]], "an atom id"));
-    unsorted.position.emplace_back(reader.number<double>(fields[index[1]], "x"),
-                                   reader.number<double>(fields[index[2]], "y"));
+    const double x = reader.number<double>(fields[index[1]], "x");
+    const double y = reader.number<double>(fields[index[2]], "y");
+    const double z = index[4] == kNoColumn ? 0.0 : reader.number<double>(fields[index[4]], "z");
+    if (space) {
+      unsorted.position3.emplace_back(x, y, z);
+      all_z_zero = all_z_zero && z == 0;
+    } else {
+      if (z != 0) {
+        reader.fail("z = " + fields[index[4]] +
+                    ": a dump of spheres in space; measure it with a configuration of "
+                    "test.dimensions = 3");
+      }
+      unsorted.position.emplace_back(x, y);
+    }
     unsorted.radius.push_back(radius);
+  }
+  if (space && all_z_zero && count > 1) {
+    reader.fail(
+        "every atom lies at z = 0: a dump of disks in the plane; measure it with a "
+        "configuration of test.dimensions = 2");
   }
   std::vector<std::size_t> order(count);
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -92,7 +128,11 @@ DumpSnapshot read_atoms(DumpReader& reader, const std::string& header, std::int6
   sorted.timestep = timestep;
   for (std::size_t k : order) {
     sorted.id.push_back(unsorted.id[k]);
-    sorted.position.push_back(unsorted.position[k]);
+    if (space) {
+      sorted.position3.push_back(unsorted.position3[k]);
+    } else {
+      sorted.position.push_back(unsorted.position[k]);
+    }
     sorted.radius.push_back(unsorted.radius[k]);
   }
   return sorted;
@@ -100,7 +140,7 @@ DumpSnapshot read_atoms(DumpReader& reader, const std::string& header, std::int6
 
 }  // namespace
 
-DumpSnapshot read_last_dump_snapshot(const std::string& path) {
+DumpSnapshot read_last_dump_snapshot(const std::string& path, int dimensions) {
   DumpReader reader(path);
   std::optional<DumpSnapshot> last;
   // The current snapshot's header so far (plain values and flags: GCC 12 warns, falsely, that an
@@ -120,7 +160,7 @@ DumpSnapshot read_last_dump_snapshot(const std::string& path) {
       if (!have_timestep || !have_count) {
         reader.fail("ITEM: ATOMS before ITEM: TIMESTEP and NUMBER OF ATOMS");
       }
-      last = read_atoms(reader, line, timestep, count);
+      last = read_atoms(reader, line, timestep, count, dimensions == 3);
       have_timestep = false;
     }
   }
