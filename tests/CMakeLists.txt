@@ -183,6 +183,17 @@ if(REPOSE_MPI)
   set_tests_properties(cli.mpi_interrupt_and_resume PROPERTIES LABELS "cli;mpi" TIMEOUT 300)
 endif()
 
+# A 3D study locally, as merged shards and under MPI: one runs.csv (tests/cli_study3d.cmake).
+set(repose_study3d_mpi "")
+if(REPOSE_MPI)
+  set(repose_study3d_mpi -DMPIEXEC=${MPIEXEC_EXECUTABLE} "-DMPIFLAGS=${repose_mpi_flags}")
+endif()
+add_test(NAME cli.study3d_shards_and_mpi
+         COMMAND ${CMAKE_COMMAND} -DREPOSE=$<TARGET_FILE:repose> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 ${repose_study3d_mpi} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_study3d
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_study3d.cmake)
+set_tests_properties(cli.study3d_shards_and_mpi PROPERTIES LABELS "cli;slow" TIMEOUT 600)
+
 # The documentation (docs/development.md, "Documentation"): docs/configuration.md embeds the
 # output of `repose aor --defaults` (regenerate: scripts/docs.sh, i.e. the target `docs`), every
 # relative link in README.md and docs/ resolves, and their ```sh blocks run as written (those

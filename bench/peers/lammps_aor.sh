@@ -17,8 +17,9 @@
 #
 # Every run is kept in $OUT (default results/lammps_aor/): mu_<MU_R>/seed_<N>/{repose,lammps};
 # pairs.csv lists each pair's angles and wall times (Repose's run; LAMMPS's export, run and
-# measurement). A pair whose run failed stops the script; a pair that ran before (its
-# mu_<MU_R>/seed_<N>/pair.csv exists) is kept, so that more seeds add to the earlier ones.
+# measurement), throughput.csv each pair's particle-steps per second in both codes. A pair whose
+# run failed stops the script; a pair that ran before (its mu_<MU_R>/seed_<N>/pair.csv exists) is
+# kept, so that more seeds add to the earlier ones.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seeds=${1:?usage: lammps_aor.sh SEEDS [MU_R ...]}
@@ -69,6 +70,26 @@ for mu in "${mu_values[@]}"; do
     printf 'mu_r %s seed %s: Repose %.2f deg, LAMMPS %.2f deg\n' "$mu" "$seed" "$r" "$l"
   done
 done
+
+# Throughput on the same test: Repose's steps x particles generated / its whole run's wall time
+# (the fill and measurement included; the rest phase counted with the particles the plate later
+# lost), LAMMPS's sum over its runs of steps x atoms / their loop times.
+throughput=$out/throughput.csv
+echo "mu_r,seed,repose_particle_steps_per_s,lammps_particle_steps_per_s,ratio" > "$throughput"
+for mu in "${mu_values[@]}"; do
+  for seed in $(seq "$seeds"); do
+    dir=$out/mu_$mu/seed_$seed
+    r=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) h[$i] = i }
+                 NR == 2 { printf "%.4g", $h["steps"] * $h["particles_generated"] / $h["wall_time_s"] }' \
+          "$dir/repose/result.csv")
+    l=$(awk '/^Loop time/ { t += $4; ps += $9 * $12 } END { printf "%.4g", ps / t }' \
+          "$dir/lammps/log.lammps")
+    echo "$mu,$seed,$r,$l,$(awk -v r="$r" -v l="$l" 'BEGIN { printf "%.3f", r / l }')" >> "$throughput"
+  done
+done
+ratio=$(awk -F, 'NR > 1 { print $5 }' "$throughput" | sort -g |
+        awk '{ a[NR] = $1 } END { print (NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2) }')
+echo "throughput ($throughput): Repose / LAMMPS particle-steps per second, median of the pairs: $ratio"
 
 echo
 echo "$config, seeds 1-$seeds ($pairs):"

@@ -192,7 +192,7 @@ std::vector<Command> add_measure_commands(CLI::App& app) {
   CLI::App* aor = measure->add_subcommand(
       "aor",
       "Mean, sd and 95 % interval of repeated AOR readings (deg); or, with --dump, the angle of "
-      "a LAMMPS heap by Repose's contour method");
+      "a LAMMPS heap by Repose's method (in 3D its cone in measure.directions planes)");
   auto readings = std::make_shared<std::vector<double>>();
   auto readings_file = std::make_shared<std::string>();
   auto dump = std::make_shared<DumpRequest>();
@@ -201,8 +201,8 @@ std::vector<Command> add_measure_commands(CLI::App& app) {
       "--file", *readings_file, "a file of readings (spaces, commas or lines; # comments)");
   CLI::Option* dump_option = aor->add_option(
       "--dump", dump->dump,
-      "a LAMMPS text dump (its last snapshot; columns id x y radius in any order), e.g. the "
-      "final.dump of a deck of repose export lammps");
+      "a LAMMPS text dump (its last snapshot; columns id x y radius in any order, and z when "
+      "--config is a 3D test), e.g. the final.dump of a deck of repose export lammps");
   dump_option->excludes(file_option);
   aor->add_option("--config", dump->config_path,
                   "with --dump: the test configuration of the plate and measure.* keys (the "
