@@ -273,7 +273,7 @@ TEST(LammpsDump3d, RefusesASphereDumpWithoutZNamingTheLine) {
 }
 
 // A dump of the other space is refused, naming the line: spheres (a non-zero z) read as disks,
-// disks (every z 0) read as spheres.
+// disks (every z 0) read as spheres; disks with a z column of zeros are read as disks.
 TEST(LammpsDump3d, RefusesADumpOfTheOtherSpace) {
   const std::string spheres = write_dump3({{0, 0, 1e-4}, {2e-4, 0, 1e-4}}, {1e-4, 1e-4});
   try {
@@ -289,10 +289,15 @@ TEST(LammpsDump3d, RefusesADumpOfTheOtherSpace) {
     study::read_last_dump_snapshot(disks, 3);
     ADD_FAILURE() << "disks were read as spheres";
   } catch (const study::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find(disks + ":21: every atom lies at z = 0"),
+    EXPECT_NE(std::string(e.what()).find(disks + ":19: every atom of this snapshot lies at z = 0"),
               std::string::npos)
         << e.what();
   }
+  // The same disks with their z of exact zeros are read in the plane.
+  const study::DumpSnapshot read = study::read_last_dump_snapshot(disks, 2);
+  ASSERT_EQ(read.position.size(), 2u);
+  EXPECT_EQ(read.position[1], engine::Vec(2e-4, 1e-4));
+  EXPECT_TRUE(read.position3.empty());
   std::filesystem::remove(spheres);
 }
 

@@ -33,10 +33,18 @@ core=${CORE:-0}
 command -v lmp > /dev/null || { echo "LAMMPS (lmp) not found: apt-get install lammps" >&2; exit 2; }
 [ -x "$repose" ] || { echo "$repose not found: build it first (cmake --build build)" >&2; exit 2; }
 mkdir -p "$out"
+# The pairs kept in $out must be of this configuration.
+if [ -f "$out/config.txt" ] && [ "$(cat "$out/config.txt")" != "$config" ]; then
+  echo "$out holds pairs of $(cat "$out/config.txt"), not $config: use another OUT" >&2
+  exit 2
+fi
+echo "$config" > "$out/config.txt"
 pairs=$out/pairs.csv
 echo "mu_r,seed,repose_aor_deg,lammps_aor_deg,repose_wall_s,lammps_wall_s,repose_cone_aor_deg,lammps_cone_aor_deg" > "$pairs"
 
 # The column named $2 (default aor_mean_deg) of a result.csv; empty where it has none (2D: no cone).
+# A pair without both cones (2D, or kept from before the cone columns) is left out of the cone
+# table, whose n may then be smaller than the AOR table's.
 aor_of() { awk -F, -v name="${2:-aor_mean_deg}" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == name) c = i }
                     NR == 2 && c { print $c }' "$1"; }
 

@@ -32,9 +32,11 @@ class DumpReader {
     if (!next(line)) fail("the file ends before " + what);
     return line;
   }
-  [[noreturn]] void fail(const std::string& message) const {
-    throw ConfigError(path_ + ":" + std::to_string(line_) + ": " + message);
+  [[noreturn]] void fail(const std::string& message) const { fail_at(line_, message); }
+  [[noreturn]] void fail_at(std::size_t line, const std::string& message) const {
+    throw ConfigError(path_ + ":" + std::to_string(line) + ": " + message);
   }
+  std::size_t line() const { return line_; }
   template <class T>
   T number(const std::string& text, const std::string& what) const {
     std::istringstream s(text);
@@ -83,6 +85,7 @@ std::array<std::size_t, 5> column_indices(const DumpReader& reader, const std::s
 // The atoms of one snapshot, after its ITEM: ATOMS header.
 DumpSnapshot read_atoms(DumpReader& reader, const std::string& header, std::int64_t timestep,
                         std::size_t count, bool space) {
+  const std::size_t header_line = reader.line();
   const std::array<std::size_t, 5> index = column_indices(reader, header, space);
   std::size_t needed = 0;
   for (std::size_t i : index) {
@@ -116,9 +119,9 @@ DumpSnapshot read_atoms(DumpReader& reader, const std::string& header, std::int6
     unsorted.radius.push_back(radius);
   }
   if (space && all_z_zero && count > 1) {
-    reader.fail(
-        "every atom lies at z = 0: a dump of disks in the plane; measure it with a "
-        "configuration of test.dimensions = 2");
+    reader.fail_at(header_line,
+                   "every atom of this snapshot lies at z = 0: a dump of disks in the plane; "
+                   "measure it with a configuration of test.dimensions = 2");
   }
   std::vector<std::size_t> order(count);
   std::iota(order.begin(), order.end(), std::size_t{0});
