@@ -66,13 +66,17 @@ using ContactForce = BasicContactForce<Plane>;
 //    frequency of the contacts a particle can have, for the stability limit (time_step.hpp);
 //  - shortest_duration_s(radius, mass, with_walls): the shortest duration of its contacts.
 // A batch of consecutive list entries for a law that evaluates many pairs at once (a
-// BatchedContactLaw): the caller fills count, body_1, body_2 and skip, the law the outputs.
+// BatchedContactLaw): the caller fills count, body_1, partner and partner_limit, the law the
+// outputs.
 struct ContactLanes {
   static constexpr std::uint32_t kSize = 64;  // entries per batch
   std::uint32_t count = 0;
-  std::uint32_t body_1[kSize];  // lane k: the row's particle
-  std::uint32_t body_2[kSize];  // lane k: the partner (the row's particle where skip[k])
-  std::uint8_t skip[kSize];     // lane k was evaluated elsewhere: leave its history alone
+  const std::uint32_t* body_1 = nullptr;   // count values, lane k's: the row's particle
+  const std::uint32_t* partner = nullptr;  // count values, lane k's: the partner
+  // A lane whose partner is at or beyond it is skipped: evaluated elsewhere (another thread's
+  // range), so its partner is not read (body 2 is the row's particle), its history is left alone
+  // and its outputs are meaningless.
+  std::uint32_t partner_limit = UINT32_MAX;
   // What lane k gives its bodies, summed unconditionally: force_* and torque_* are added (-0.0
   // for a pair out of range: x + -0.0 is x for every x), minus_force_1_* subtracted from body 1
   // as the scalar sum does (+0.0 out of range: x - +0.0 is x; x - y and x + (-y) differ in the

@@ -460,48 +460,65 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
     const std::uint32_t* const row_of = pair_rows_.data();
     double* const force_xy = p_.contact_force.data()->data();  // x, y of particle 0, then 1, ...
     double* const torque = p_.torque.data();
+    const std::uint32_t* const wall_offsets = wall_pairs_.offsets.data();
     const auto finish = [&](std::size_t i) {
       Vec f_i(force_xy[2 * i], force_xy[2 * i + 1]);
       double torque_i = torque[i];
-      wall_forces_of(i, dt_s, f_i, torque_i);
+      // Most particles have no wall in range: no call for them.
+      if (wall_offsets[i] != wall_offsets[i + 1]) wall_forces_of(i, dt_s, f_i, torque_i);
       finish_particle(i, f_i, torque_i, dt_s, kick);
     };
     ContactLanes lanes;
+    // Pairs with a partner in a later range were evaluated by cross_pairs: read nothing of it.
+    lanes.partner_limit = static_cast<std::uint32_t>(end);
     std::size_t next = begin;  // the first particle not yet finished
     const std::uint32_t last = offsets[end];
     for (std::uint32_t first = offsets[begin]; first < last; first += lanes.count) {
       lanes.count = std::min<std::uint32_t>(last - first, ContactLanes::kSize);
-      for (std::uint32_t k = 0; k < lanes.count; ++k) {
-        const std::uint32_t e = first + k;
-        const std::uint32_t r = row_of[e];
-        const std::uint32_t j = partner[e];
-        const bool skip = j >= end;  // evaluated by cross_pairs; read nothing of another range
-        lanes.body_1[k] = r;
-        lanes.body_2[k] = skip ? r : j;
-        lanes.skip[k] = skip ? 1 : 0;
-      }
+      lanes.body_1 = row_of + first;
+      lanes.partner = partner + first;
       law_.particle_contacts(pair_k_, first, p_, dt_s, pairs_.history.data(), path_, lanes);
       if (!cross_in_entry_.empty()) {  // the skipped lanes add what cross_pairs found
         for (std::uint32_t k = 0; k < lanes.count; ++k) {
-          if (!lanes.skip[k]) continue;
+          if (lanes.partner[k] < end) continue;
           const PairOutput& o = pair_out_[first + k];
-          lanes.force_x[k] = lanes.force_y[k] = lanes.torque_2[k] = -0.0;  // onto the row itself
           lanes.minus_force_1_x[k] = o.active ? o.force.force_on_2.x() : 0.0;
           lanes.minus_force_1_y[k] = o.active ? o.force.force_on_2.y() : 0.0;
           lanes.torque_1[k] = o.active ? o.force.torque_1 : -0.0;
         }
       }
-      // Out of range, the lanes hold what changes nothing (ContactLanes).
+      // Out of range, the lanes hold what changes nothing (ContactLanes). The row's sums are held
+      // in registers while its entries pass (no entry of rows >= r has r as its partner, so no
+      // other sum to r comes between), and stored at each row's end and at the batch's end,
+      // before a finished row's particle is finished.
+      std::uint32_t row = lanes.body_1[0];
+      double row_fx = force_xy[2 * row];
+      double row_fy = force_xy[2 * row + 1];
+      double row_torque = torque[row];
       for (std::uint32_t k = 0; k < lanes.count; ++k) {
         const std::uint32_t r = lanes.body_1[k];
-        const std::uint32_t j = lanes.body_2[k];
-        force_xy[2 * j] += lanes.force_x[k];
-        force_xy[2 * j + 1] += lanes.force_y[k];
-        torque[j] += lanes.torque_2[k];
-        force_xy[2 * r] -= lanes.minus_force_1_x[k];
-        force_xy[2 * r + 1] -= lanes.minus_force_1_y[k];
-        torque[r] += lanes.torque_1[k];
+        const std::uint32_t j = lanes.partner[k];
+        if (r != row) {
+          force_xy[2 * row] = row_fx;
+          force_xy[2 * row + 1] = row_fy;
+          torque[row] = row_torque;
+          row = r;
+          row_fx = force_xy[2 * r];
+          row_fy = force_xy[2 * r + 1];
+          row_torque = torque[r];
+        }
+        if (j < end) {  // a skipped lane's partner (another range's) gets its sum from cross_in_
+          force_xy[2 * j] += lanes.force_x[k];
+          force_xy[2 * j + 1] += lanes.force_y[k];
+          torque[j] += lanes.torque_2[k];
+        }
+        row_fx -= lanes.minus_force_1_x[k];
+        row_fy -= lanes.minus_force_1_y[k];
+        row_torque += lanes.torque_1[k];
       }
+      force_xy[2 * row] = row_fx;
+      force_xy[2 * row + 1] = row_fy;
+      torque[row] = row_torque;
       const std::uint32_t summed = first + lanes.count;
       while (next < end && offsets[next + 1] <= summed) finish(next++);
     }

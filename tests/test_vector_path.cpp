@@ -148,11 +148,8 @@ TEST(VectorPath, BatchGivesTheBitsOfOnePairAtATime) {
     for (std::uint32_t length = 1; first < entries; length = length % 64 + 1) {
       engine::ContactLanes lanes;
       lanes.count = std::min<std::uint32_t>(length, static_cast<std::uint32_t>(entries) - first);
-      for (std::uint32_t k = 0; k < lanes.count; ++k) {
-        lanes.body_1[k] = row[first + k];
-        lanes.body_2[k] = partner[first + k];
-        lanes.skip[k] = 0;
-      }
+      lanes.body_1 = row.data() + first;
+      lanes.partner = partner.data() + first;
       law.particle_contacts(table, first, p, dt, history.data(), path, lanes);
       for (std::uint32_t k = 0; k < lanes.count; ++k) {
         const std::size_t e = first + k;
@@ -180,19 +177,27 @@ TEST(VectorPath, BatchGivesTheBitsOfOnePairAtATime) {
       }
       first += lanes.count;
     }
-    // A skipped lane keeps its history.
+    // A skipped lane (its partner at or beyond the limit) keeps its history, and the others of
+    // its vector are written as without skips. Entries 0..63 are row 0's, partners 1..64: with
+    // the limit at 30, lanes 0-28 are evaluated and 29-63 skipped, so one vector of every width
+    // above 2 holds both.
     std::vector<engine::LinearRollingVdwHistory> kept = start;
     engine::ContactLanes lanes;
-    lanes.count = 5;
-    for (std::uint32_t k = 0; k < lanes.count; ++k) {
-      lanes.body_1[k] = lanes.body_2[k] = row[k];
-      lanes.skip[k] = 1;
-    }
+    lanes.count = 64;
+    lanes.body_1 = row.data();
+    lanes.partner = partner.data();
+    lanes.partner_limit = 30;
     law.particle_contacts(table, 0, p, dt, kept.data(), path, lanes);
+    int skipped = 0;
     for (std::uint32_t k = 0; k < lanes.count; ++k) {
-      EXPECT_EQ(kept[k].shear_force_n, start[k].shear_force_n);
-      EXPECT_EQ(kept[k].rolling_moment_n_m, start[k].rolling_moment_n_m);
+      const std::string what = std::string(engine::to_string(path)) + " lane " + std::to_string(k);
+      const bool skip = partner[k] >= lanes.partner_limit;
+      skipped += skip ? 1 : 0;
+      const engine::LinearRollingVdwHistory& want = skip ? start[k] : expected_history[k];
+      expect_bits(want.shear_force_n, kept[k].shear_force_n, what + " shear");
+      expect_bits(want.rolling_moment_n_m, kept[k].rolling_moment_n_m, what + " rolling");
     }
+    EXPECT_EQ(skipped, 35);
   }
 }
 

@@ -44,9 +44,11 @@ struct LinearPairBatch {
   LinearPairFields pair;
   std::uint32_t first = 0;
   std::uint32_t count = 0;
-  const std::uint32_t* body_1 = nullptr;  // per lane: the row's particle
-  const std::uint32_t* body_2 = nullptr;  // per lane: the partner (the row's particle if skipped)
-  const std::uint8_t* skip = nullptr;     // per lane: evaluated elsewhere, history left as it is
+  const std::uint32_t* body_1 = nullptr;   // per lane: the row's particle
+  const std::uint32_t* partner = nullptr;  // per lane: the partner
+  // A lane whose partner is at or beyond it is skipped (evaluated elsewhere): body 2 is read as
+  // the row's particle, and its history is left as it is.
+  std::uint32_t partner_limit = 0;
   // The particles: positions and velocities as x, y pairs (m, m/s), spins (rad/s), radii (m).
   const double* position = nullptr;
   const double* velocity = nullptr;

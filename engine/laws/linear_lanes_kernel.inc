@@ -80,6 +80,26 @@ inline void gather_pairs(const double* p, const std::size_t* index, Lanes& first
 #error "REPOSE_LANES_WIDTH must be 2, 4 or 8"
 #endif
 }
+// Whether any lane of the mask is set.
+inline bool any(Mask m) {
+  std::int64_t set = 0;
+  for (int k = 0; k < kWidth; ++k) set |= m[k];
+  return set != 0;
+}
+// The lanes of first and second interleaved into p[0 .. 2 kWidth): first[0], second[0],
+// first[1], ... (the histories of consecutive entries).
+inline void store_pairs(double* p, Lanes first, Lanes second) {
+#if REPOSE_LANES_WIDTH == 2
+  store(p, __builtin_shufflevector(first, second, 0, 2));
+  store(p + 2, __builtin_shufflevector(first, second, 1, 3));
+#elif REPOSE_LANES_WIDTH == 4
+  store(p, __builtin_shufflevector(first, second, 0, 4, 1, 5));
+  store(p + 4, __builtin_shufflevector(first, second, 2, 6, 3, 7));
+#elif REPOSE_LANES_WIDTH == 8
+  store(p, __builtin_shufflevector(first, second, 0, 8, 1, 9, 2, 10, 3, 11));
+  store(p + 8, __builtin_shufflevector(first, second, 4, 12, 5, 13, 6, 14, 7, 15));
+#endif
+}
 inline Lanes sqrt_lanes(Lanes a) {
   Lanes r;
   for (int k = 0; k < kWidth; ++k) r[k] = __builtin_sqrt(a[k]);  // correctly rounded
@@ -112,14 +132,19 @@ void REPOSE_LANES_FUNCTION(const LinearPairBatch& b) {
   for (std::uint32_t lane = 0; lane < b.count; lane += kWidth) {
     // The lanes of this vector: entries e[k], bodies i[k] and j[k]. Past the batch's end the last
     // entry is repeated (and nothing of it is written back).
+    // A skipped lane reads the row's particle as body 2.
     std::size_t e[kWidth], i[kWidth], j[kWidth];
+    bool any_skipped = false;
     for (int k = 0; k < kWidth; ++k) {
       const std::uint32_t l = lane + static_cast<std::uint32_t>(k) < b.count
                                   ? lane + static_cast<std::uint32_t>(k)
                                   : b.count - 1;
       e[k] = b.first + l;
       i[k] = b.body_1[l];
-      j[k] = b.body_2[l];
+      const std::uint32_t partner = b.partner[l];
+      const bool skipped = partner >= b.partner_limit;
+      any_skipped = any_skipped || skipped;
+      j[k] = skipped ? i[k] : partner;
     }
     const bool whole = lane + kWidth <= b.count;
     const auto field = [&](const double* p) { return whole ? load(p + e[0]) : gather(p, e); };
@@ -184,16 +209,21 @@ void REPOSE_LANES_FUNCTION(const LinearPairBatch& b) {
 
     // van der Waals: touching, eq. 6 at Z = Z0 (from the rebuild); apart, at the gap, zero at or
     // beyond the cutoff (van_der_waals_force_at).
+    // Where no lane attracts (a law without van der Waals), each select below picks its second
+    // value, so the division is not made.
     const Lanes vdw = field(f.vdw_n_m2);
     const Mask attracts = vdw > zero;
-    const Lanes vdw_touching = field(f.vdw_touching_n);
-    const Lanes gap = -overlap;
-    const Lanes z = gap < z0 ? z0 : gap;
-    const Lanes vdw_gap = gap >= cutoff ? zero : vdw / (z * z);
-    const Lanes apart_fx = attracts ? zero - vdw_gap * nx : zero;
-    const Lanes apart_fy = attracts ? zero - vdw_gap * ny : zero;
-    const Lanes fx = attracts ? touch_fx - vdw_touching * nx : touch_fx;
-    const Lanes fy = attracts ? touch_fy - vdw_touching * ny : touch_fy;
+    Lanes apart_fx = zero, apart_fy = zero, fx = touch_fx, fy = touch_fy;
+    if (any(attracts)) {
+      const Lanes vdw_touching = field(f.vdw_touching_n);
+      const Lanes gap = -overlap;
+      const Lanes z = gap < z0 ? z0 : gap;
+      const Lanes vdw_gap = gap >= cutoff ? zero : vdw / (z * z);
+      apart_fx = attracts ? zero - vdw_gap * nx : zero;
+      apart_fy = attracts ? zero - vdw_gap * ny : zero;
+      fx = attracts ? touch_fx - vdw_touching * nx : touch_fx;
+      fy = attracts ? touch_fy - vdw_touching * ny : touch_fy;
+    }
 
     // The outputs as the caller sums them: added to body 2, -0.0 where the pair is out of range
     // (x + -0.0 is x for every x); subtracted from body 1 (as the scalar path subtracts: x - y and
@@ -211,10 +241,14 @@ void REPOSE_LANES_FUNCTION(const LinearPairBatch& b) {
     const Mask kept = in_range & touching;
     const Lanes new_shear = kept ? shear_spring : zero;
     const Lanes new_rolling = kept ? rolling_spring : zero;
-    for (int k = 0; k < kWidth && lane + static_cast<std::uint32_t>(k) < b.count; ++k) {
-      if (b.skip[lane + k]) continue;
-      b.history[2 * e[k]] = new_shear[k];
-      b.history[2 * e[k] + 1] = new_rolling[k];
+    if (whole && !any_skipped) {
+      store_pairs(b.history + 2 * e[0], new_shear, new_rolling);
+    } else {
+      for (int k = 0; k < kWidth && lane + static_cast<std::uint32_t>(k) < b.count; ++k) {
+        if (b.partner[lane + k] >= b.partner_limit) continue;
+        b.history[2 * e[k]] = new_shear[k];
+        b.history[2 * e[k] + 1] = new_rolling[k];
+      }
     }
   }
 }

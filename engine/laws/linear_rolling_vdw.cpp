@@ -156,8 +156,8 @@ void LinearRollingVdw::particle_contacts(const LinearPairTable& pairs, std::uint
   b.first = first;
   b.count = out.count;
   b.body_1 = out.body_1;
-  b.body_2 = out.body_2;
-  b.skip = out.skip;
+  b.partner = out.partner;
+  b.partner_limit = out.partner_limit;
   b.position = p.position.data()->data();
   b.velocity = p.velocity.data()->data();
   b.angular_velocity = p.angular_velocity.data();

@@ -272,8 +272,8 @@ class LinearRollingVdw {
 
   // The particle pairs of list entries first .. first + lanes.count at once, as particle_contact
   // gives them one by one (the same bits; linear_lanes.hpp): lane k joins body_1[k] and
-  // body_2[k], and a lane with skip[k] set is left alone (its history kept, its outputs
-  // meaningless). path: sse2, avx2 or avx512, which the CPU must have.
+  // partner[k], and a lane whose partner is at or beyond partner_limit is left alone (its history
+  // kept, its outputs meaningless). path: sse2, avx2 or avx512, which the CPU must have.
   void particle_contacts(const LinearPairTable& pairs, std::uint32_t first, const Particles& p,
                          double dt_s, History* history, VectorPath path, ContactLanes& lanes) const;
 
