@@ -77,16 +77,15 @@ struct ContactLanes {
   // range), so its partner is not read (body 2 is the row's particle), its history is left alone
   // and its outputs are meaningless.
   std::uint32_t partner_limit = UINT32_MAX;
-  // What lane k gives its bodies, summed unconditionally: force_* and torque_* are added (-0.0
-  // for a pair out of range: x + -0.0 is x for every x), minus_force_1_* subtracted from body 1
+  // What lane k gives its bodies, summed unconditionally: force_xy and torque_* are added (-0.0
+  // for a pair out of range: x + -0.0 is x for every x), minus_force_1_xy subtracted from body 1
   // as the scalar sum does (+0.0 out of range: x - +0.0 is x; x - y and x + (-y) differ in the
-  // sign of a not-a-number y, so the force on body 1 is not stored negated).
-  double force_x[kSize];          // N, on body 2
-  double force_y[kSize];          // N, on body 2
-  double minus_force_1_x[kSize];  // N, minus the force on body 1 (force_x where in range)
-  double minus_force_1_y[kSize];  // N
-  double torque_1[kSize];         // N m
-  double torque_2[kSize];         // N m
+  // sign of a not-a-number y, so the force on body 1 is not stored negated). The forces are x
+  // and y side by side (lane k's at 2k and 2k + 1), as the particles' are.
+  double force_xy[2 * kSize];          // N, on body 2
+  double minus_force_1_xy[2 * kSize];  // N, minus the force on body 1 (force_xy where in range)
+  double torque_1[kSize];              // N m
+  double torque_2[kSize];              // N m
 };
 
 // The per-pair coefficients of a list as the world stores them: Law::PairTable where the law has

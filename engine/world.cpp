@@ -433,7 +433,9 @@ void BasicWorld<L>::force_range(std::size_t begin, std::size_t end, double dt_s,
       f_i -= o.force_on_2;
       torque_i += o.torque_1;
     }
-    wall_forces_of(i, dt_s, f_i, torque_i);
+    if (wall_pairs_.offsets[i] != wall_pairs_.offsets[i + 1]) {  // most have no wall in range
+      wall_forces_of(i, dt_s, f_i, torque_i);
+    }
     finish_particle(i, f_i, torque_i, dt_s, kick);
   }
 }
@@ -446,6 +448,19 @@ void BasicWorld<L>::force_range(std::size_t begin, std::size_t end, double dt_s,
 // entries, then (once its row is summed) its walls; and a batch reads only the mid-step motion of
 // particles whose rows are not yet summed, which no finished particle changes. A particle is
 // finished (walls, body forces, second half kick) as soon as the batches have passed its row.
+namespace {
+// Two doubles in one SSE2 register, lane by lane (GCC's vector extension).
+typedef double Pair2 __attribute__((vector_size(16)));
+inline Pair2 load2(const double* p) {
+  Pair2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store2(double* p, Pair2 v) {
+  std::memcpy(p, &v, sizeof v);
+}
+}  // namespace
+
 template <ContactLaw L>
 void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, double dt_s,
                                          bool kick) {
@@ -482,8 +497,8 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
         for (std::uint32_t k = 0; k < lanes.count; ++k) {
           if (lanes.partner[k] < end) continue;
           const PairOutput& o = pair_out_[first + k];
-          lanes.minus_force_1_x[k] = o.active ? o.force.force_on_2.x() : 0.0;
-          lanes.minus_force_1_y[k] = o.active ? o.force.force_on_2.y() : 0.0;
+          lanes.minus_force_1_xy[2 * k] = o.active ? o.force.force_on_2.x() : 0.0;
+          lanes.minus_force_1_xy[2 * k + 1] = o.active ? o.force.force_on_2.y() : 0.0;
           lanes.torque_1[k] = o.active ? o.force.torque_1 : -0.0;
         }
       }
@@ -491,33 +506,30 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
       // in registers while its entries pass (no entry of rows >= r has r as its partner, so no
       // other sum to r comes between), and stored at each row's end and at the batch's end,
       // before a finished row's particle is finished.
+      // Each particle's x and y as one 16-byte load and store (the two sums are the same IEEE
+      // additions): a load of both after separate 8-byte stores of each would wait for the stores
+      // to reach the cache, where one store of both is forwarded to it.
       std::uint32_t row = lanes.body_1[0];
-      double row_fx = force_xy[2 * row];
-      double row_fy = force_xy[2 * row + 1];
+      Pair2 row_f = load2(force_xy + 2 * row);
       double row_torque = torque[row];
       for (std::uint32_t k = 0; k < lanes.count; ++k) {
         const std::uint32_t r = lanes.body_1[k];
         const std::uint32_t j = lanes.partner[k];
         if (r != row) {
-          force_xy[2 * row] = row_fx;
-          force_xy[2 * row + 1] = row_fy;
+          store2(force_xy + 2 * row, row_f);
           torque[row] = row_torque;
           row = r;
-          row_fx = force_xy[2 * r];
-          row_fy = force_xy[2 * r + 1];
+          row_f = load2(force_xy + 2 * r);
           row_torque = torque[r];
         }
         if (j < end) {  // a skipped lane's partner (another range's) gets its sum from cross_in_
-          force_xy[2 * j] += lanes.force_x[k];
-          force_xy[2 * j + 1] += lanes.force_y[k];
+          store2(force_xy + 2 * j, load2(force_xy + 2 * j) + load2(lanes.force_xy + 2 * k));
           torque[j] += lanes.torque_2[k];
         }
-        row_fx -= lanes.minus_force_1_x[k];
-        row_fy -= lanes.minus_force_1_y[k];
+        row_f -= load2(lanes.minus_force_1_xy + 2 * k);
         row_torque += lanes.torque_1[k];
       }
-      force_xy[2 * row] = row_fx;
-      force_xy[2 * row + 1] = row_fy;
+      store2(force_xy + 2 * row, row_f);
       torque[row] = row_torque;
       const std::uint32_t summed = first + lanes.count;
       while (next < end && offsets[next + 1] <= summed) finish(next++);

@@ -157,19 +157,21 @@ TEST(VectorPath, BatchGivesTheBitsOfOnePairAtATime) {
             std::string(engine::to_string(path)) + " entry " + std::to_string(e);
         const engine::ContactForce& x = expected[e];
         if (active[e]) {
-          expect_bits(x.force_on_2.x(), lanes.force_x[k], what + " force x");
-          expect_bits(x.force_on_2.y(), lanes.force_y[k], what + " force y");
-          expect_bits(x.force_on_2.x(), lanes.minus_force_1_x[k], what + " minus force on 1 x");
-          expect_bits(x.force_on_2.y(), lanes.minus_force_1_y[k], what + " minus force on 1 y");
+          expect_bits(x.force_on_2.x(), lanes.force_xy[2 * k], what + " force x");
+          expect_bits(x.force_on_2.y(), lanes.force_xy[2 * k + 1], what + " force y");
+          expect_bits(x.force_on_2.x(), lanes.minus_force_1_xy[2 * k],
+                      what + " minus force on 1 x");
+          expect_bits(x.force_on_2.y(), lanes.minus_force_1_xy[2 * k + 1],
+                      what + " minus force on 1 y");
           expect_bits(x.torque_1, lanes.torque_1[k], what + " torque 1");
           expect_bits(x.torque_2, lanes.torque_2[k], what + " torque 2");
         } else {
-          for (double v :
-               {lanes.force_x[k], lanes.force_y[k], lanes.torque_1[k], lanes.torque_2[k]}) {
+          for (double v : {lanes.force_xy[2 * k], lanes.force_xy[2 * k + 1], lanes.torque_1[k],
+                           lanes.torque_2[k]}) {
             expect_bits(-0.0, v, what + " (out of range, added)");
           }
-          expect_bits(0.0, lanes.minus_force_1_x[k], what + " (out of range, subtracted)");
-          expect_bits(0.0, lanes.minus_force_1_y[k], what + " (out of range, subtracted)");
+          expect_bits(0.0, lanes.minus_force_1_xy[2 * k], what + " (out of range, subtracted)");
+          expect_bits(0.0, lanes.minus_force_1_xy[2 * k + 1], what + " (out of range, subtracted)");
         }
         expect_bits(expected_history[e].shear_force_n, history[e].shear_force_n, what + " shear");
         expect_bits(expected_history[e].rolling_moment_n_m, history[e].rolling_moment_n_m,

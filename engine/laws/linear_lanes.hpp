@@ -63,11 +63,10 @@ struct LinearPairBatch {
   // Per lane, what the pair gives its bodies (ContactLanes): the force on body 2 (N), added to
   // body 2 (-0.0 for a pair out of range) and subtracted from body 1 (+0.0 out of range), the
   // torques on bodies 1 and 2 (N m, added; -0.0 out of range), so that summing them
-  // unconditionally is the same as skipping the pair.
-  double* force_x = nullptr;
-  double* force_y = nullptr;
-  double* minus_force_1_x = nullptr;
-  double* minus_force_1_y = nullptr;
+  // unconditionally is the same as skipping the pair. The forces' x and y side by side (lane k's
+  // at 2k and 2k + 1).
+  double* force_xy = nullptr;
+  double* minus_force_1_xy = nullptr;
   double* torque_1 = nullptr;
   double* torque_2 = nullptr;
 };

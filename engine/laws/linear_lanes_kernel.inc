@@ -86,6 +86,21 @@ inline bool any(Mask m) {
   for (int k = 0; k < kWidth; ++k) set |= m[k];
   return set != 0;
 }
+// The inverse of store_pairs: p[0], p[2], ... into first, p[1], p[3], ... into second.
+inline void load_pairs(const double* p, Lanes& first, Lanes& second) {
+  const Lanes a = load(p);
+  const Lanes c = load(p + kWidth);
+#if REPOSE_LANES_WIDTH == 2
+  first = __builtin_shufflevector(a, c, 0, 2);
+  second = __builtin_shufflevector(a, c, 1, 3);
+#elif REPOSE_LANES_WIDTH == 4
+  first = __builtin_shufflevector(a, c, 0, 2, 4, 6);
+  second = __builtin_shufflevector(a, c, 1, 3, 5, 7);
+#elif REPOSE_LANES_WIDTH == 8
+  first = __builtin_shufflevector(a, c, 0, 2, 4, 6, 8, 10, 12, 14);
+  second = __builtin_shufflevector(a, c, 1, 3, 5, 7, 9, 11, 13, 15);
+#endif
+}
 // The lanes of first and second interleaved into p[0 .. 2 kWidth): first[0], second[0],
 // first[1], ... (the histories of consecutive entries).
 inline void store_pairs(double* p, Lanes first, Lanes second) {
@@ -185,7 +200,11 @@ void REPOSE_LANES_FUNCTION(const LinearPairBatch& b) {
 
     // 2. Shear spring, dashpot and Coulomb limit.
     Lanes old_shear, old_rolling;
-    gather_pairs(b.history, e, old_shear, old_rolling);
+    if (whole) {
+      load_pairs(b.history + 2 * e[0], old_shear, old_rolling);
+    } else {
+      gather_pairs(b.history, e, old_shear, old_rolling);
+    }
     Lanes shear_spring = old_shear - field(f.ks) * slip_velocity * dt;
     Mask sliding;
     const Lanes shear_total = cap(shear_spring - field(f.shear_dashpot) * slip_velocity,
@@ -231,10 +250,9 @@ void REPOSE_LANES_FUNCTION(const LinearPairBatch& b) {
     // batch's outputs have room for whole vectors (ContactLanes::kSize is a multiple of 8).
     const Lanes force_x = touching ? fx : apart_fx;
     const Lanes force_y = touching ? fy : apart_fy;
-    store(b.force_x + lane, in_range ? force_x : minus_zero);
-    store(b.force_y + lane, in_range ? force_y : minus_zero);
-    store(b.minus_force_1_x + lane, in_range ? force_x : zero);
-    store(b.minus_force_1_y + lane, in_range ? force_y : zero);
+    store_pairs(b.force_xy + 2 * lane, in_range ? force_x : minus_zero,
+                in_range ? force_y : minus_zero);
+    store_pairs(b.minus_force_1_xy + 2 * lane, in_range ? force_x : zero, in_range ? force_y : zero);
     store(b.torque_1 + lane, in_range ? (touching ? touch_t1 : zero) : minus_zero);
     store(b.torque_2 + lane, in_range ? (touching ? touch_t2 : zero) : minus_zero);
     // The springs: kept while touching, released otherwise; a skipped lane's left as it is.

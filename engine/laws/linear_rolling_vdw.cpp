@@ -166,10 +166,8 @@ void LinearRollingVdw::particle_contacts(const LinearPairTable& pairs, std::uint
   b.dt_s = dt_s;
   b.vdw_cutoff_m = def_.vdw_cutoff_m;
   b.min_separation_m = def_.min_separation_m;
-  b.force_x = out.force_x;
-  b.force_y = out.force_y;
-  b.minus_force_1_x = out.minus_force_1_x;
-  b.minus_force_1_y = out.minus_force_1_y;
+  b.force_xy = out.force_xy;
+  b.minus_force_1_xy = out.minus_force_1_xy;
   b.torque_1 = out.torque_1;
   b.torque_2 = out.torque_2;
 #if REPOSE_X86_LANES
