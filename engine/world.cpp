@@ -153,8 +153,14 @@ void BasicWorld<L>::step() {
     const int members = team_->size();
     std::vector<double>& move = member_move_sq_;
     std::vector<char>& below = member_fell_;
+    // The force pass's ranges where they are this world's (each core then drifts the particles
+    // it finished), else equal shares.
+    const bool ranges =
+        range_begin_.size() == static_cast<std::size_t>(members) + 1 && range_begin_.back() == n;
     team_->run([&](int m) {
-      const auto [b, e] = share(n, m, members);
+      const auto [b, e] = ranges ? std::pair(range_begin_[static_cast<std::size_t>(m)],
+                                             range_begin_[static_cast<std::size_t>(m) + 1])
+                                 : share(n, m, members);
       bool f = false;
       kick_and_drift(b, e, move[static_cast<std::size_t>(m)], f);
       below[static_cast<std::size_t>(m)] = f ? 1 : 0;
@@ -279,13 +285,23 @@ void BasicWorld<L>::prepare_thread_buffers() {
   const int members = threads();
   member_move_sq_.assign(static_cast<std::size_t>(members), 0.0);
   member_fell_.assign(static_cast<std::size_t>(members), 0);
-  range_begin_.resize(static_cast<std::size_t>(members) + 1);
-  for (int m = 0; m < members; ++m)
-    range_begin_[static_cast<std::size_t>(m)] = share(n, m, members).first;
-  range_begin_[static_cast<std::size_t>(members)] = n;
+  range_begin_.assign(static_cast<std::size_t>(members) + 1, n);
+  range_begin_[0] = 0;
+  // Ranges of about equal work, a particle weighing 1 and each of its list entries 2 (the
+  // force pass costs about three times as much per entry as per particle, docs/performance.md).
+  // Which member takes a particle changes no result: its sums are made in the same order.
+  const std::uint32_t* const offsets = pairs_.offsets.data();
+  const double total = static_cast<double>(n) + 2.0 * static_cast<double>(offsets[n]);
+  for (std::size_t i = 0, m = 1; i < n && m < static_cast<std::size_t>(members); ++i) {
+    const double work = static_cast<double>(i + 1) + 2.0 * static_cast<double>(offsets[i + 1]);
+    while (m < static_cast<std::size_t>(members) &&
+           work >= total * static_cast<double>(m) / members) {
+      range_begin_[m++] = i + 1;
+    }
+  }
   // Pairs whose partner belongs to a later member: evaluated first (cross_), then summed into
   // their partner before the partner's own pairs (cross_in_, in entry order).
-  cross_.assign(static_cast<std::size_t>(members), {});
+  cross_.clear();
   cross_in_offsets_.assign(n + 1, 0);
   cross_in_entry_.clear();
   if (members == 1) return;
@@ -295,7 +311,7 @@ void BasicWorld<L>::prepare_thread_buffers() {
     for (std::size_t i = range_begin_[static_cast<std::size_t>(m)]; i < end; ++i) {
       for (std::uint32_t e = pairs_.offsets[i]; e < pairs_.offsets[i + 1]; ++e) {
         if (pairs_.partner[e] >= end) {
-          cross_[static_cast<std::size_t>(m)].push_back({static_cast<std::uint32_t>(i), e});
+          cross_.push_back({static_cast<std::uint32_t>(i), e});
           ++cross_in_offsets_[pairs_.partner[e] + 1];
         }
       }
@@ -304,9 +320,8 @@ void BasicWorld<L>::prepare_thread_buffers() {
   for (std::size_t i = 0; i < n; ++i) cross_in_offsets_[i + 1] += cross_in_offsets_[i];
   cross_in_entry_.resize(cross_in_offsets_[n]);
   std::vector<std::uint32_t> fill(cross_in_offsets_.begin(), cross_in_offsets_.end() - 1);
-  for (const auto& list : cross_) {  // members in order, so each partner's entries in entry order
-    for (const auto& [i, e] : list) cross_in_entry_[fill[pairs_.partner[e]]++] = e;
-  }
+  // In entry order, so each partner's entries are in entry order.
+  for (const auto& [i, e] : cross_) cross_in_entry_[fill[pairs_.partner[e]]++] = e;
 }
 
 // The force of pair e (row i, partner j): false when the pair does not interact.
@@ -373,10 +388,13 @@ inline void BasicWorld<L>::finish_particle(std::size_t i, Vec contact_force, Rot
   }
 }
 
-// Threads, first pass: the pairs of member m whose partner belongs to a later member.
+// Threads, first pass: member m's share of the pairs whose partner belongs to a later range than
+// their row (each pair writes only its own output).
 template <ContactLaw L>
 void BasicWorld<L>::cross_pairs(int member, double dt_s) {
-  for (const auto& [i, e] : cross_[static_cast<std::size_t>(member)]) {
+  const auto [begin, end] = share(cross_.size(), member, threads());
+  for (std::size_t k = begin; k < end; ++k) {
+    const auto [i, e] = cross_[k];
     PairOutput& o = pair_out_[e];
     o.active = pair_force(i, e, dt_s, o.force);
   }
