@@ -77,7 +77,9 @@ struct ContactLanes {
   // range), so its partner is not read (body 2 is the row's particle), its history is left alone
   // and its outputs are meaningless.
   std::uint32_t partner_limit = UINT32_MAX;
-  // What lane k gives its bodies, summed unconditionally: force_xy and torque_* are added (-0.0
+  // What lane k gives its bodies, summed unconditionally (but for a skipped lane, whose force_xy
+  // and torque_2 are not read and whose row's sums come from elsewhere): force_xy and torque_*
+  // are added (-0.0
   // for a pair out of range: x + -0.0 is x for every x), minus_force_1_xy subtracted from body 1
   // as the scalar sum does (+0.0 out of range: x - +0.0 is x; x - y and x + (-y) differ in the
   // sign of a not-a-number y, so the force on body 1 is not stored negated). The forces are x

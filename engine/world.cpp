@@ -287,8 +287,9 @@ void BasicWorld<L>::prepare_thread_buffers() {
   member_fell_.assign(static_cast<std::size_t>(members), 0);
   range_begin_.assign(static_cast<std::size_t>(members) + 1, n);
   range_begin_[0] = 0;
-  // Ranges of about equal work, a particle weighing 1 and each of its list entries 2 (the
-  // force pass costs about three times as much per entry as per particle, docs/performance.md).
+  // Ranges of about equal work, a particle weighing 1 and each of its list entries 2 (on the
+  // paper's lift, about 2 entries per particle, the pairs' loop and sums take about 80 % of a
+  // step, the particle's own work, its walls and its drift about 20 %: docs/performance.md).
   // Which member takes a particle changes no result: its sums are made in the same order.
   const std::uint32_t* const offsets = pairs_.offsets.data();
   const double total = static_cast<double>(n) + 2.0 * static_cast<double>(offsets[n]);

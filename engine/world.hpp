@@ -13,7 +13,8 @@
 // incremental shear and rolling springs.
 //
 // Threads (set_threads): steps 1, 4 and 5 run on a team of threads, each taking a contiguous range
-// of particles. Each pair is evaluated once (by the thread of its lower-numbered particle) and each
+// of particles. Each pair is evaluated once (by the thread of its lower-numbered particle, or, for
+// a pair across two threads' ranges, by any member in a first pass) and each
 // particle's force and torque is then summed by its own thread in one fixed order: the pairs where
 // it is the higher-numbered particle (in list order), then its own pairs, then its walls, exactly
 // the order in which one thread adds them. So the trajectory is bit-identical for every number of

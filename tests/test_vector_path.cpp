@@ -179,34 +179,51 @@ TEST(VectorPath, BatchGivesTheBitsOfOnePairAtATime) {
       }
       first += lanes.count;
     }
-    // A skipped lane (its partner at or beyond the limit) keeps its history, and the others of
-    // its vector are written as without skips. Entries 0..63 are row 0's, partners 1..64: with
-    // the limit at 30, lanes 0-28 are evaluated and 29-63 skipped, so one vector of every width
-    // above 2 holds both.
-    std::vector<engine::LinearRollingVdwHistory> kept = start;
-    engine::ContactLanes lanes;
-    lanes.count = 64;
-    lanes.body_1 = row.data();
-    lanes.partner = partner.data();
-    lanes.partner_limit = 30;
-    law.particle_contacts(table, 0, p, dt, kept.data(), path, lanes);
-    int skipped = 0;
-    for (std::uint32_t k = 0; k < lanes.count; ++k) {
-      const std::string what = std::string(engine::to_string(path)) + " lane " + std::to_string(k);
-      const bool skip = partner[k] >= lanes.partner_limit;
-      skipped += skip ? 1 : 0;
-      const engine::LinearRollingVdwHistory& want = skip ? start[k] : expected_history[k];
-      expect_bits(want.shear_force_n, kept[k].shear_force_n, what + " shear");
-      expect_bits(want.rolling_moment_n_m, kept[k].rolling_moment_n_m, what + " rolling");
+    // A skipped lane (its partner at or beyond the limit) keeps its history and reads nothing of
+    // its partner, and the others of its vector are evaluated as without skips. Entries 0..63
+    // are row 0's, partners 1..64; those from 30 on are set past the end of the particles (a
+    // kernel that read them would read out of bounds), and the limit is 30: lanes 0-28 are
+    // evaluated and the rest skipped, so a vector of every width holds both. Batches of 64
+    // (whole vectors) and 31 (a tail).
+    for (const std::uint32_t count : {64u, 31u}) {
+      std::vector<std::uint32_t> limited(partner.begin(), partner.begin() + count);
+      for (std::uint32_t& j : limited) j = j >= 30 ? 0xfffffffeu : j;
+      std::vector<engine::LinearRollingVdwHistory> kept = start;
+      engine::ContactLanes lanes;
+      lanes.count = count;
+      lanes.body_1 = row.data();
+      lanes.partner = limited.data();
+      lanes.partner_limit = 30;
+      law.particle_contacts(table, 0, p, dt, kept.data(), path, lanes);
+      std::uint32_t skipped = 0;
+      for (std::uint32_t k = 0; k < lanes.count; ++k) {
+        const std::string what = std::string(engine::to_string(path)) + " batch of " +
+                                 std::to_string(count) + ", lane " + std::to_string(k);
+        const bool skip = limited[k] >= lanes.partner_limit;
+        skipped += skip ? 1 : 0;
+        const engine::LinearRollingVdwHistory& want = skip ? start[k] : expected_history[k];
+        expect_bits(want.shear_force_n, kept[k].shear_force_n, what + " shear");
+        expect_bits(want.rolling_moment_n_m, kept[k].rolling_moment_n_m, what + " rolling");
+        if (skip) continue;
+        const engine::ContactForce& x = expected[k];
+        expect_bits(active[k] ? x.force_on_2.x() : -0.0, lanes.force_xy[2 * k], what + " x");
+        expect_bits(active[k] ? x.force_on_2.y() : -0.0, lanes.force_xy[2 * k + 1], what + " y");
+        expect_bits(active[k] ? x.torque_1 : -0.0, lanes.torque_1[k], what + " torque 1");
+        expect_bits(active[k] ? x.torque_2 : -0.0, lanes.torque_2[k], what + " torque 2");
+      }
+      EXPECT_EQ(skipped, count - 29);
     }
-    EXPECT_EQ(skipped, 35);
   }
 }
 
 // The settling box (rebuilds, renumbering, deletions, walls, van der Waals, rolling): the same
-// trajectory on every path, with one thread and with three.
-TEST(VectorPath, EveryPathGivesTheSameTrajectory) {
-  const engine::WorldDef def = busy_box();
+// trajectory on every path, with one thread and with three; with van der Waals and without (where
+// the batch loop skips its division).
+class EveryPath : public ::testing::TestWithParam<bool> {};
+
+TEST_P(EveryPath, GivesTheSameTrajectory) {
+  engine::WorldDef def = busy_box();
+  if (!GetParam()) def.contact.hamaker_j = 0;
   constexpr std::int64_t kSteps = 1500;
   engine::World reference_world(def);
   reference_world.set_vector_path(VectorPath::scalar);
@@ -236,6 +253,11 @@ TEST(VectorPath, EveryPathGivesTheSameTrajectory) {
   }
   expect_same(reference, snapshot(changing), "path changing every 100 steps");
 }
+
+INSTANTIATE_TEST_SUITE_P(VectorPath, EveryPath, ::testing::Values(true, false),
+                         [](const ::testing::TestParamInfo<bool>& param) {
+                           return param.param ? "WithVanDerWaals" : "WithoutVanDerWaals";
+                         });
 
 TEST(VectorPath, AForcedPathIsReadFromTheEnvironmentAndCheckedAgainstTheCpu) {
   const char* before = std::getenv("REPOSE_VECTOR_PATH");

@@ -48,7 +48,7 @@ struct LinearPairBatch {
   const std::uint32_t* partner = nullptr;  // per lane: the partner
   // A lane whose partner is at or beyond it is skipped (evaluated elsewhere): body 2 is read as
   // the row's particle, and its history is left as it is.
-  std::uint32_t partner_limit = 0;
+  std::uint32_t partner_limit = 0xffffffffu;
   // The particles: positions and velocities as x, y pairs (m, m/s), spins (rad/s), radii (m).
   const double* position = nullptr;
   const double* velocity = nullptr;
