@@ -133,9 +133,10 @@ double bond_number(const MaterialConfig& material, double gravity_m_s2, double d
 // fill) and of the heap that stays (a heap at kNominalHeapAngleDeg over the plate), the time
 // step, the phases, and the wall time of one thread at kEstimatedParticleStepsPerSecond.
 inline constexpr double kNominalHeapAngleDeg = 35;
-// Particle-steps per second of one thread over a whole run (settle to rest), measured on
-// designs/quick.toml and the paper's L8 on the development machine (docs/performance.md).
-inline constexpr double kEstimatedParticleStepsPerSecond = 2.5e7;
+// Particle-steps per second of one thread over a whole run (settle to rest), measured on the
+// paper's L8 runs 5 and 7 with the engine of December 22 (4.5e7-4.9e7 over the particles each
+// run held, one run per core) and checked on designs/quick.toml (docs/performance.md).
+inline constexpr double kEstimatedParticleStepsPerSecond = 4.5e7;
 // The same for spheres in space (test.dimensions = 3), measured on designs/quick3d.toml with one
 // thread (4.65e8 particle-steps in 56.6 s, December 18): World3 runs the scalar path, with 27
 // neighbour cells, and its contacts turn in three dimensions.
