@@ -12,6 +12,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "lammps_deck_words.hpp"
 #include "scaled_aor_config.hpp"
 #include "study/aor/aor_measure.hpp"
 #include "study/aor/aor_test.hpp"
@@ -140,19 +141,6 @@ TEST(LammpsExport, DashpotsMatchReposeAtTheMeanPair) {
   EXPECT_NEAR(eta * m_eff, normal, 1e-9 * normal);  // ten significant digits in the deck
   EXPECT_NEAR(xgammat * eta * m_eff, shear, 1e-9 * shear);
   EXPECT_EQ(deck.warnings.size(), 1u) << "direct stiffnesses: only the damping is approximate";
-}
-
-// The words of the deck's `variable NAME string "..."` line.
-std::vector<std::string> model_words(const std::string& input, const std::string& name) {
-  const std::string tag = "variable " + name + " string \"";
-  const auto at = input.find(tag);
-  EXPECT_NE(at, std::string::npos) << input;
-  if (at == std::string::npos) return {};
-  const auto end = input.find('"', at + tag.size());
-  std::istringstream s(input.substr(at + tag.size(), end - at - tag.size()));
-  std::vector<std::string> words;
-  for (std::string w; s >> w;) words.push_back(w);
-  return words;
 }
 
 // LAMMPS's tsuji fit (doc/src/pair_granular.rst, 29 Sep 2021): eta_n = alpha sqrt(m* k_n),

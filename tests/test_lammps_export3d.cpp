@@ -12,6 +12,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "lammps_deck_words.hpp"
 #include "study/aor/aor_output.hpp"
 #include "study/aor/aor_test.hpp"
 #include "study/aor/cone_measure.hpp"
@@ -118,19 +119,6 @@ TEST(LammpsExport3d, DeckHasTheRoundPlateTheLiftingTubeAndThePhases) {
   dt.precision(10);
   dt << "timestep " << deck.time_step_s;
   EXPECT_EQ(occurrences(in, dt.str()), 1u);
-}
-
-// The words of the deck's `variable NAME string "..."` line.
-std::vector<std::string> model_words(const std::string& input, const std::string& name) {
-  const std::string tag = "variable " + name + " string \"";
-  const auto at = input.find(tag);
-  EXPECT_NE(at, std::string::npos) << input;
-  if (at == std::string::npos) return {};
-  const auto end = input.find('"', at + tag.size());
-  std::istringstream s(input.substr(at + tag.size(), end - at - tag.size()));
-  std::vector<std::string> words;
-  for (std::string w; s >> w;) words.push_back(w);
-  return words;
 }
 
 // SDS's gamma_roll (the word after k_roll) of a model's arguments.
