@@ -459,14 +459,6 @@ void BasicWorld<L>::force_range(std::size_t begin, std::size_t end, double dt_s,
   }
 }
 
-// force_range with the particle pairs evaluated in batches of consecutive list entries (the law's
-// particle_contacts) and summed in list order, entry after entry across the rows: each entry adds
-// its force to its partner and to its row's particle. Particle i's sums are then the same, in the
-// same order, as force_range makes them: first what the earlier ranges gave (cross_in_), then the
-// entries where it is the partner (rows before i, so earlier in the list), then its own row's
-// entries, then (once its row is summed) its walls; and a batch reads only the mid-step motion of
-// particles whose rows are not yet summed, which no finished particle changes. A particle is
-// finished (walls, body forces, second half kick) as soon as the batches have passed its row.
 namespace {
 // Two doubles in one SSE2 register, lane by lane (GCC's vector extension).
 typedef double Pair2 __attribute__((vector_size(16)));
@@ -480,6 +472,14 @@ inline void store2(double* p, Pair2 v) {
 }
 }  // namespace
 
+// force_range with the particle pairs evaluated in batches of consecutive list entries (the law's
+// particle_contacts) and summed in list order, entry after entry across the rows: each entry adds
+// its force to its partner and to its row's particle. Particle i's sums are then the same, in the
+// same order, as force_range makes them: first what the earlier ranges gave (cross_in_), then the
+// entries where it is the partner (rows before i, so earlier in the list), then its own row's
+// entries, then (once its row is summed) its walls; and a batch reads only the mid-step motion of
+// particles whose rows are not yet summed, which no finished particle changes. A particle is
+// finished (walls, body forces, second half kick) as soon as the batches have passed its row.
 template <ContactLaw L>
 void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, double dt_s,
                                          bool kick) {
