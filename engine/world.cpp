@@ -301,28 +301,23 @@ void BasicWorld<L>::prepare_thread_buffers() {
     }
   }
   // Pairs whose partner belongs to a later member: evaluated first (cross_), then summed into
-  // their partner before the partner's own pairs (cross_in_, in entry order).
+  // their partner before the partner's own pairs (cross_in_, by partner, in entry order).
   cross_.clear();
-  cross_in_offsets_.assign(n + 1, 0);
-  cross_in_entry_.clear();
+  cross_in_.clear();
   if (members == 1) return;
   pair_out_.resize(pairs_.partner.size());
   for (int m = 0; m < members; ++m) {
     const std::size_t end = range_begin_[static_cast<std::size_t>(m) + 1];
     for (std::size_t i = range_begin_[static_cast<std::size_t>(m)]; i < end; ++i) {
       for (std::uint32_t e = pairs_.offsets[i]; e < pairs_.offsets[i + 1]; ++e) {
-        if (pairs_.partner[e] >= end) {
-          cross_.push_back({static_cast<std::uint32_t>(i), e});
-          ++cross_in_offsets_[pairs_.partner[e] + 1];
-        }
+        if (pairs_.partner[e] >= end) cross_.push_back({static_cast<std::uint32_t>(i), e});
       }
     }
   }
-  for (std::size_t i = 0; i < n; ++i) cross_in_offsets_[i + 1] += cross_in_offsets_[i];
-  cross_in_entry_.resize(cross_in_offsets_[n]);
-  std::vector<std::uint32_t> fill(cross_in_offsets_.begin(), cross_in_offsets_.end() - 1);
-  // In entry order, so each partner's entries are in entry order.
-  for (const auto& [i, e] : cross_) cross_in_entry_[fill[pairs_.partner[e]]++] = e;
+  // cross_ is in entry order, so a stable sort by partner keeps each partner's in entry order.
+  for (const auto& [i, e] : cross_) cross_in_.push_back({pairs_.partner[e], e});
+  std::stable_sort(cross_in_.begin(), cross_in_.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
 }
 
 // The force of pair e (row i, partner j): false when the pair does not interact.
@@ -409,15 +404,16 @@ void BasicWorld<L>::start_range_sums(std::size_t begin, std::size_t end) {
     p_.contact_force[i].setZero();
     p_.torque[i] = Space::no_rotation();
   }
-  if (!cross_in_entry_.empty()) {
-    for (std::size_t j = begin; j < end; ++j) {
-      for (std::uint32_t k = cross_in_offsets_[j]; k < cross_in_offsets_[j + 1]; ++k) {
-        const PairOutput& o = pair_out_[cross_in_entry_[k]];
-        if (!o.active) continue;
-        p_.contact_force[j] += o.force.force_on_2;
-        p_.torque[j] += o.force.torque_2;
-      }
-    }
+  // Only the few particles with such pairs (cross_in_ is sorted by partner).
+  const auto by_partner = [](const std::pair<std::uint32_t, std::uint32_t>& a, std::size_t j) {
+    return a.first < j;
+  };
+  for (auto it = std::lower_bound(cross_in_.begin(), cross_in_.end(), begin, by_partner);
+       it != cross_in_.end() && it->first < end; ++it) {
+    const PairOutput& o = pair_out_[it->second];
+    if (!o.active) continue;
+    p_.contact_force[it->first] += o.force.force_on_2;
+    p_.torque[it->first] += o.force.torque_2;
   }
 }
 
@@ -507,19 +503,22 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
     lanes.partner_limit = static_cast<std::uint32_t>(end);
     std::size_t next = begin;  // the first particle not yet finished
     const std::uint32_t last = offsets[end];
+    // This range's pairs evaluated by cross_pairs, the first at or after its first entry.
+    auto cross = std::lower_bound(cross_.begin(), cross_.end(), offsets[begin],
+                                  [](const std::pair<std::uint32_t, std::uint32_t>& a,
+                                     std::uint32_t e) { return a.second < e; });
     for (std::uint32_t first = offsets[begin]; first < last; first += lanes.count) {
       lanes.count = std::min<std::uint32_t>(last - first, ContactLanes::kSize);
       lanes.body_1 = row_of + first;
       lanes.partner = partner + first;
       law_.particle_contacts(pair_k_, first, p_, dt_s, pairs_.history.data(), path_, lanes);
-      if (!cross_in_entry_.empty()) {  // the skipped lanes add what cross_pairs found
-        for (std::uint32_t k = 0; k < lanes.count; ++k) {
-          if (lanes.partner[k] < end) continue;
-          const PairOutput& o = pair_out_[first + k];
-          lanes.minus_force_1_xy[2 * k] = o.active ? o.force.force_on_2.x() : 0.0;
-          lanes.minus_force_1_xy[2 * k + 1] = o.active ? o.force.force_on_2.y() : 0.0;
-          lanes.torque_1[k] = o.active ? o.force.torque_1 : -0.0;
-        }
+      // The skipped lanes add what cross_pairs found (cross_ is in entry order).
+      for (; cross != cross_.end() && cross->second < first + lanes.count; ++cross) {
+        const std::uint32_t k = cross->second - first;
+        const PairOutput& o = pair_out_[cross->second];
+        lanes.minus_force_1_xy[2 * k] = o.active ? o.force.force_on_2.x() : 0.0;
+        lanes.minus_force_1_xy[2 * k + 1] = o.active ? o.force.force_on_2.y() : 0.0;
+        lanes.torque_1[k] = o.active ? o.force.torque_1 : -0.0;
       }
       // Out of range, the lanes hold what changes nothing (ContactLanes). The row's sums are held
       // in registers while its entries pass (no entry of rows >= r has r as its partner, so no

@@ -194,13 +194,13 @@ class BasicWorld {
   std::vector<std::uint8_t> wall_active_;
   // Threads: member m takes particles range_begin_[m] .. range_begin_[m+1] (ranges of about equal
   // work: particles and their list entries); cross_ lists the pairs (row, entry) whose partner is
-  // in a later range, evaluated into pair_out_ first, shared evenly among the members; cross_in_
-  // lists them by partner (compressed rows, in entry order).
+  // in a later range, in entry order, evaluated into pair_out_ first, shared evenly among the
+  // members; cross_in_ lists them (partner, entry) by partner, each partner's in entry order.
   std::unique_ptr<ThreadTeam> team_;
   std::vector<std::size_t> range_begin_{0, 0};
   std::vector<std::pair<std::uint32_t, std::uint32_t>> cross_;
   std::vector<PairOutput> pair_out_;
-  std::vector<std::uint32_t> cross_in_offsets_, cross_in_entry_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> cross_in_;
   std::vector<double> member_move_sq_;  // per member, in the drift: max |dx|^2 since the rebuild
   std::vector<char> member_fell_;       // per member, in the drift: a particle fell below
 
