@@ -456,6 +456,11 @@ void BasicWorld<L>::force_range(std::size_t begin, std::size_t end, double dt_s,
 }
 
 namespace {
+// From this many particles on, the batched force pass asks the cache for what it reads next
+// (ContactLanes::prefetch). On this project's machines (1 MiB of L2 per core) it made the settling
+// box 1.6x as fast at 1,000,000 disks and 1.3x at 100,000, equal at 50,000-70,000, and 3-15 %
+// slower at 3,000-30,000 (docs/performance.md).
+constexpr std::size_t kPrefetchFromParticles = 60000;
 // Two doubles in one SSE2 register, lane by lane (GCC's vector extension).
 typedef double Pair2 __attribute__((vector_size(16)));
 inline Pair2 load2(const double* p) {
@@ -501,6 +506,14 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
     ContactLanes lanes;
     // Pairs with a partner in a later range were evaluated by cross_pairs: read nothing of it.
     lanes.partner_limit = static_cast<std::uint32_t>(end);
+    // A world larger than the caches: the next entries' coefficients (the law) and partners (here)
+    // asked for ahead. A partner is a neighbour in space, but the cell order puts some of them
+    // thousands of rows on, whose lines the processor does not fetch ahead by itself.
+    lanes.prefetch = p_.size() >= kPrefetchFromParticles;
+    const double* const position = p_.position.data()->data();
+    const double* const velocity = p_.velocity.data()->data();
+    const double* const spin = p_.angular_velocity.data();
+    const double* const radius = p_.radius.data();
     std::size_t next = begin;  // the first particle not yet finished
     const std::uint32_t last = offsets[end];
     // This range's pairs evaluated by cross_pairs, the first at or after its first entry.
@@ -511,6 +524,19 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
       lanes.count = std::min<std::uint32_t>(last - first, ContactLanes::kSize);
       lanes.body_1 = row_of + first;
       lanes.partner = partner + first;
+      if (lanes.prefetch) {  // the next batch's partners, whose rows are far away in memory
+        const std::uint32_t ahead_end =
+            std::min<std::uint32_t>(last, first + 2 * ContactLanes::kSize);
+        for (std::uint32_t a = first + ContactLanes::kSize; a < ahead_end; ++a) {
+          const std::uint32_t j = partner[a];
+          __builtin_prefetch(force_xy + 2 * j, 1);
+          __builtin_prefetch(torque + j, 1);
+          __builtin_prefetch(position + 2 * j);
+          __builtin_prefetch(velocity + 2 * j);
+          __builtin_prefetch(spin + j);
+          __builtin_prefetch(radius + j);
+        }
+      }
       law_.particle_contacts(pair_k_, first, p_, dt_s, pairs_.history.data(), path_, lanes);
       // The skipped lanes add what cross_pairs found (cross_ is in entry order).
       for (; cross != cross_.end() && cross->second < first + lanes.count; ++cross) {

@@ -58,6 +58,10 @@ struct LinearPairBatch {
   // read and written.
   double* history = nullptr;
   double dt_s = 0;
+  // Whether to ask the cache for the coefficients and histories of entries further on (a list
+  // larger than the caches, whose many arrays the processor's own prefetching does not keep up
+  // with; in a smaller one it costs a few per cent).
+  bool prefetch = false;
   double vdw_cutoff_m = 0;      // van der Waals acts across gaps below it
   double min_separation_m = 0;  // Z0
   // Per lane, what the pair gives its bodies (ContactLanes): the force on body 2 (N), added to

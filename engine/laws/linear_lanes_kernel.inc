@@ -134,6 +134,35 @@ inline Lanes cap(Lanes x, Lanes limit, Mask& capped) {
   return limit < floor ? limit : floor;
 }
 
+// Asks the cache for the pair coefficients and histories kAheadEntries entries past entry e: a
+// cache line of each array (a hint, which never faults, wherever it points; the address is
+// computed as an integer, since it may lie past an array's end). Always inlined: GCC finds that a
+// function made of prefetches has no effect, and deletes its calls.
+constexpr std::size_t kAheadEntries = 512;
+__attribute__((always_inline)) inline void prefetch_at(const double* array, std::size_t offset) {
+  __builtin_prefetch(reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(array) +
+                                                   offset * sizeof(double)));
+}
+__attribute__((always_inline)) inline void prefetch_ahead(const LinearPairBatch& b, std::size_t e) {
+  const LinearPairFields& f = b.pair;
+  const std::size_t ahead = e + kAheadEntries;
+  prefetch_at(f.kn, ahead);
+  prefetch_at(f.ks, ahead);
+  prefetch_at(f.kr, ahead);
+  prefetch_at(f.normal_dashpot, ahead);
+  prefetch_at(f.shear_dashpot, ahead);
+  prefetch_at(f.rolling_dashpot, ahead);
+  prefetch_at(f.friction, ahead);
+  prefetch_at(f.rolling_resistance, ahead);
+  prefetch_at(f.radius_sum_m, ahead);
+  prefetch_at(f.range_sq_m2, ahead);
+  prefetch_at(f.effective_radius_m, ahead);
+  prefetch_at(f.vdw_n_m2, ahead);
+  prefetch_at(f.vdw_touching_n, ahead);
+  prefetch_at(b.history, 2 * ahead);  // two doubles per entry: two lines per 8 entries
+  prefetch_at(b.history, 2 * ahead + 8);
+}
+
 }  // namespace
 
 void REPOSE_LANES_FUNCTION(const LinearPairBatch& b) {
@@ -163,6 +192,8 @@ void REPOSE_LANES_FUNCTION(const LinearPairBatch& b) {
     }
     const bool whole = lane + kWidth <= b.count;
     const auto field = [&](const double* p) { return whole ? load(p + e[0]) : gather(p, e); };
+    // Once per 8 entries (a cache line of each field).
+    if (b.prefetch && e[0] % 8 < kWidth) prefetch_ahead(b, e[0]);
 
     // Geometry: branch x_j - x_i, its length, the unit normal n (x if the centres coincide).
     Lanes xi, yi, xj, yj;
@@ -252,7 +283,8 @@ void REPOSE_LANES_FUNCTION(const LinearPairBatch& b) {
     const Lanes force_y = touching ? fy : apart_fy;
     store_pairs(b.force_xy + 2 * lane, in_range ? force_x : minus_zero,
                 in_range ? force_y : minus_zero);
-    store_pairs(b.minus_force_1_xy + 2 * lane, in_range ? force_x : zero, in_range ? force_y : zero);
+    store_pairs(b.minus_force_1_xy + 2 * lane, in_range ? force_x : zero,
+                in_range ? force_y : zero);
     store(b.torque_1 + lane, in_range ? (touching ? touch_t1 : zero) : minus_zero);
     store(b.torque_2 + lane, in_range ? (touching ? touch_t2 : zero) : minus_zero);
     // The springs: kept while touching, released otherwise; a skipped lane's left as it is.

@@ -164,6 +164,7 @@ void LinearRollingVdw::particle_contacts(const LinearPairTable& pairs, std::uint
   b.radius = p.radius.data();
   b.history = reinterpret_cast<double*>(history);  // shear, rolling of entry 0, then of 1, ...
   b.dt_s = dt_s;
+  b.prefetch = out.prefetch;
   b.vdw_cutoff_m = def_.vdw_cutoff_m;
   b.min_separation_m = def_.min_separation_m;
   b.force_xy = out.force_xy;
