@@ -348,10 +348,16 @@ void BasicWorld<L>::wall_forces_of(std::size_t i, double dt_s, Vec& force, Rotat
   }
 }
 
-// Body forces and damping of the motion (eq. 3 and local damping), then the second half kick.
+// A particle whose pairs are summed (contact_force, torque): its walls' forces, the last of its
+// sums; body forces and damping of the motion (eq. 3 and local damping); then the second half
+// kick.
 template <ContactLaw L>
 inline void BasicWorld<L>::finish_particle(std::size_t i, Vec contact_force, Rotation torque,
                                            double dt_s, bool kick) {
+  // Most particles have no wall in range: no call for them.
+  if (wall_pairs_.offsets[i] != wall_pairs_.offsets[i + 1]) {
+    wall_forces_of(i, dt_s, contact_force, torque);
+  }
   const double alpha = damping_.local;
   const double rate = damping_.global_rate_per_s;
   p_.contact_force[i] = contact_force;
@@ -448,9 +454,6 @@ void BasicWorld<L>::force_range(std::size_t begin, std::size_t end, double dt_s,
       f_i -= o.force_on_2;
       torque_i += o.torque_1;
     }
-    if (wall_pairs_.offsets[i] != wall_pairs_.offsets[i + 1]) {  // most have no wall in range
-      wall_forces_of(i, dt_s, f_i, torque_i);
-    }
     finish_particle(i, f_i, torque_i, dt_s, kick);
   }
 }
@@ -495,13 +498,8 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
     const std::uint32_t* const row_of = pair_rows_.data();
     double* const force_xy = p_.contact_force.data()->data();  // x, y of particle 0, then 1, ...
     double* const torque = p_.torque.data();
-    const std::uint32_t* const wall_offsets = wall_pairs_.offsets.data();
     const auto finish = [&](std::size_t i) {
-      Vec f_i(force_xy[2 * i], force_xy[2 * i + 1]);
-      double torque_i = torque[i];
-      // Most particles have no wall in range: no call for them.
-      if (wall_offsets[i] != wall_offsets[i + 1]) wall_forces_of(i, dt_s, f_i, torque_i);
-      finish_particle(i, f_i, torque_i, dt_s, kick);
+      finish_particle(i, Vec(force_xy[2 * i], force_xy[2 * i + 1]), torque[i], dt_s, kick);
     };
     ContactLanes lanes;
     // Pairs with a partner in a later range were evaluated by cross_pairs: read nothing of it.

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <random>
 #include <set>
 #include <string>
@@ -49,142 +50,168 @@ TEST(VectorPath, NamesParseAndTheBestIsSupported) {
 
 // Pairs of every kind, in one list: far apart (out of range), within the van der Waals cutoff,
 // exactly touching, overlapping and sliding or rolling at the limits, centres coinciding, and a
-// position that is not a number. Each path's batch must give what particle_contact gives.
-TEST(VectorPath, BatchGivesTheBitsOfOnePairAtATime) {
-  engine::WorldDef def = bare_world();
-  def.contact.friction = 0.3;
-  def.contact.rolling_resistance = 0.2;
-  def.contact.normal_damping_ratio = 0.3;
-  def.contact.shear_damping_ratio = 0.2;
-  def.contact.rolling_damping_ratio = 0.4;
-  def.contact.hamaker_j = 6.5e-20;
-  def.contact.vdw_cutoff_m = 2e-5;
-  def.contact.effective_modulus_pa = 1e6;
-  def.thickness_m = 1.0;
-  const engine::LinearRollingVdw law(def);
+// position that is not a number; and the reference, one pair at a time (particle_contact), which
+// each path's batches must give bit for bit.
+class Batch : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    engine::WorldDef def = bare_world();
+    def.contact.friction = 0.3;
+    def.contact.rolling_resistance = 0.2;
+    def.contact.normal_damping_ratio = 0.3;
+    def.contact.shear_damping_ratio = 0.2;
+    def.contact.rolling_damping_ratio = 0.4;
+    def.contact.hamaker_j = 6.5e-20;
+    def.contact.vdw_cutoff_m = 2e-5;
+    def.contact.effective_modulus_pa = 1e6;
+    def.thickness_m = 1.0;
+    law = std::make_unique<engine::LinearRollingVdw>(def);
 
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  engine::Particles p;
-  const auto add = [&](Vec x, double r) {
-    p.position.push_back(x);
-    p.velocity.push_back(Vec(0.05 * unit(rng), 0.05 * unit(rng)));
-    p.angle.push_back(0);
-    p.angular_velocity.push_back(50 * unit(rng));
-    p.radius.push_back(r);
-    const double m = 1000 * 3.141592653589793 * r * r;
-    p.mass.push_back(m);
-    p.inertia.push_back(0.5 * m * r * r);
-    p.inverse_mass.push_back(1 / m);
-    p.inverse_inertia.push_back(1 / (0.5 * m * r * r));
-    p.id.push_back(static_cast<std::uint32_t>(p.id.size()));
-  };
-  // Particle 0 at the origin; its partners at chosen gaps (metres, negative: overlap).
-  const double r = 1e-4;
-  add(Vec(0, 0), r);
-  const std::vector<double> gaps = {1e-3, 3e-5, 1.5e-5, 1e-9, 0.0, -1e-7, -2e-6, -5e-6, -1e-5};
-  for (double gap : gaps) {
-    const double angle = 3.141592653589793 * unit(rng);
-    add((2 * r + gap) * Vec(std::cos(angle), std::sin(angle)), r);
-  }
-  add(Vec(0, 0), r);  // centres coincide with particle 0
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  add(Vec(nan, 0), r);
-  // Touching particle 0 with a spin and a velocity that are not numbers, of either sign: the
-  // forces are not a number, and their signs must be those of the scalar sums (x - y, not
-  // x + (-y)).
-  add(Vec(2 * r - 1e-6, 0), r);
-  p.angular_velocity.back() = nan;
-  add(Vec(0, 2 * r - 1e-6), r);
-  p.velocity.back() = Vec(-nan, 0);
-  // Random pairs among a cluster, to fill batches of every length.
-  for (int k = 0; k < 120; ++k)
-    add(Vec(6e-4 * unit(rng), 6e-4 * unit(rng)), r * (1 + 0.5 * unit(rng)));
-
-  std::vector<std::uint32_t> row, partner;
-  const auto n = static_cast<std::uint32_t>(p.position.size());
-  for (std::uint32_t j = 1; j < n; ++j) row.push_back(0), partner.push_back(j);
-  // Enough entries for batches of every length, 1 + 2 + ... + 64 = 2080.
-  for (std::uint32_t i = 14; i < n && row.size() < 2100; ++i) {
-    for (std::uint32_t j = i + 1; j < n && row.size() < 2100; ++j)
-      row.push_back(i), partner.push_back(j);
-  }
-  ASSERT_GE(row.size(), 2080u);
-  const std::size_t entries = row.size();
-  engine::LinearPairTable table;
-  table.resize(entries);
-  std::vector<engine::LinearRollingVdwHistory> start(entries);
-  for (std::size_t e = 0; e < entries; ++e) {
-    table.set(e, law.particle_pair(p, row[e], partner[e]));
-    // Springs beyond their limits too, so that the caps act.
-    start[e] = {1e-3 * unit(rng), 1e-7 * unit(rng)};
-  }
-  const double dt = 1e-6;
-
-  // The reference: one pair at a time.
-  std::vector<engine::ContactForce> expected(entries);
-  std::vector<bool> active(entries);
-  std::vector<engine::LinearRollingVdwHistory> expected_history = start;
-  for (std::size_t e = 0; e < entries; ++e) {
-    const Vec branch = p.position[partner[e]] - p.position[row[e]];
-    active[e] = law.particle_contact(table[e], branch, p, row[e], partner[e], dt,
-                                     expected_history[e], expected[e]);
-  }
-  ASSERT_GT(std::count(active.begin(), active.end(), true), 20);
-  std::set<std::uint64_t> nan_signs;  // the sign bits of the active not-a-number forces
-  for (std::size_t e = 0; e < entries; ++e) {
-    for (double v : {expected[e].force_on_2.x(), expected[e].force_on_2.y()}) {
-      if (active[e] && std::isnan(v)) nan_signs.insert(std::bit_cast<std::uint64_t>(v) >> 63);
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    const auto add = [&](Vec x, double r) {
+      p.position.push_back(x);
+      p.velocity.push_back(Vec(0.05 * unit(rng), 0.05 * unit(rng)));
+      p.angle.push_back(0);
+      p.angular_velocity.push_back(50 * unit(rng));
+      p.radius.push_back(r);
+      const double m = 1000 * 3.141592653589793 * r * r;
+      p.mass.push_back(m);
+      p.inertia.push_back(0.5 * m * r * r);
+      p.inverse_mass.push_back(1 / m);
+      p.inverse_inertia.push_back(1 / (0.5 * m * r * r));
+      p.id.push_back(static_cast<std::uint32_t>(p.id.size()));
+    };
+    // Particle 0 at the origin; its partners at chosen gaps (metres, negative: overlap).
+    const double r = 1e-4;
+    add(Vec(0, 0), r);
+    const std::vector<double> gaps = {1e-3, 3e-5, 1.5e-5, 1e-9, 0.0, -1e-7, -2e-6, -5e-6, -1e-5};
+    for (double gap : gaps) {
+      const double angle = 3.141592653589793 * unit(rng);
+      add((2 * r + gap) * Vec(std::cos(angle), std::sin(angle)), r);
     }
-  }
-  ASSERT_EQ(nan_signs.size(), 2u) << "not-a-number forces of both signs";
-  ASSERT_GT(std::count(active.begin(), active.end(), false), 5);
+    add(Vec(0, 0), r);  // centres coincide with particle 0
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    add(Vec(nan, 0), r);
+    // Touching particle 0 with a spin and a velocity that are not numbers, of either sign: the
+    // forces are not a number, and their signs must be those of the scalar sums (x - y, not
+    // x + (-y)).
+    add(Vec(2 * r - 1e-6, 0), r);
+    p.angular_velocity.back() = nan;
+    add(Vec(0, 2 * r - 1e-6), r);
+    p.velocity.back() = Vec(-nan, 0);
+    // Random pairs among a cluster, to fill batches of every length.
+    for (int k = 0; k < 120; ++k)
+      add(Vec(6e-4 * unit(rng), 6e-4 * unit(rng)), r * (1 + 0.5 * unit(rng)));
 
+    const auto n = static_cast<std::uint32_t>(p.position.size());
+    for (std::uint32_t j = 1; j < n; ++j) row.push_back(0), partner.push_back(j);
+    // Enough entries for batches of every length, 1 + 2 + ... + 64 = 2080.
+    for (std::uint32_t i = 14; i < n && row.size() < 2100; ++i) {
+      for (std::uint32_t j = i + 1; j < n && row.size() < 2100; ++j)
+        row.push_back(i), partner.push_back(j);
+    }
+    ASSERT_GE(row.size(), 2080u);
+    entries = row.size();
+    table.resize(entries);
+    start.resize(entries);
+    for (std::size_t e = 0; e < entries; ++e) {
+      table.set(e, law->particle_pair(p, row[e], partner[e]));
+      // Springs beyond their limits too, so that the caps act.
+      start[e] = {1e-3 * unit(rng), 1e-7 * unit(rng)};
+    }
+
+    // The reference: one pair at a time.
+    expected.resize(entries);
+    active.resize(entries);
+    expected_history = start;
+    for (std::size_t e = 0; e < entries; ++e) {
+      const Vec branch = p.position[partner[e]] - p.position[row[e]];
+      active[e] = law->particle_contact(table[e], branch, p, row[e], partner[e], dt,
+                                        expected_history[e], expected[e]);
+    }
+    ASSERT_GT(std::count(active.begin(), active.end(), true), 20);
+    std::set<std::uint64_t> nan_signs;  // the sign bits of the active not-a-number forces
+    for (std::size_t e = 0; e < entries; ++e) {
+      for (double v : {expected[e].force_on_2.x(), expected[e].force_on_2.y()}) {
+        if (active[e] && std::isnan(v)) nan_signs.insert(std::bit_cast<std::uint64_t>(v) >> 63);
+      }
+    }
+    ASSERT_EQ(nan_signs.size(), 2u) << "not-a-number forces of both signs";
+    ASSERT_GT(std::count(active.begin(), active.end(), false), 5);
+  }
+
+  std::unique_ptr<engine::LinearRollingVdw> law;
+  engine::Particles p;
+  std::vector<std::uint32_t> row, partner;  // the list: entry e is the pair row[e], partner[e]
+  std::size_t entries = 0;
+  engine::LinearPairTable table;
+  std::vector<engine::LinearRollingVdwHistory> start;  // the springs before the step
+  const double dt = 1e-6;
+  // One pair at a time: the forces, whether each pair interacts, the springs after the step.
+  std::vector<engine::ContactForce> expected;
+  std::vector<bool> active;
+  std::vector<engine::LinearRollingVdwHistory> expected_history;
+};
+
+// Batches of every length on every path, with and without asking the cache for entries ahead
+// (which points past the arrays' ends near the list's end).
+TEST_F(Batch, GivesTheBitsOfOnePairAtATime) {
   for (VectorPath path : supported_paths()) {
     if (path == VectorPath::scalar) continue;
-    // Batches of lengths 1, 2, ..., 64 (tails of every width), one after another.
-    std::vector<engine::LinearRollingVdwHistory> history = start;
-    std::uint32_t first = 0;
-    for (std::uint32_t length = 1; first < entries; length = length % 64 + 1) {
-      engine::ContactLanes lanes;
-      lanes.count = std::min<std::uint32_t>(length, static_cast<std::uint32_t>(entries) - first);
-      lanes.body_1 = row.data() + first;
-      lanes.partner = partner.data() + first;
-      law.particle_contacts(table, first, p, dt, history.data(), path, lanes);
-      for (std::uint32_t k = 0; k < lanes.count; ++k) {
-        const std::size_t e = first + k;
-        const std::string what =
-            std::string(engine::to_string(path)) + " entry " + std::to_string(e);
-        const engine::ContactForce& x = expected[e];
-        if (active[e]) {
-          expect_bits(x.force_on_2.x(), lanes.force_xy[2 * k], what + " force x");
-          expect_bits(x.force_on_2.y(), lanes.force_xy[2 * k + 1], what + " force y");
-          expect_bits(x.force_on_2.x(), lanes.minus_force_1_xy[2 * k],
-                      what + " minus force on 1 x");
-          expect_bits(x.force_on_2.y(), lanes.minus_force_1_xy[2 * k + 1],
-                      what + " minus force on 1 y");
-          expect_bits(x.torque_1, lanes.torque_1[k], what + " torque 1");
-          expect_bits(x.torque_2, lanes.torque_2[k], what + " torque 2");
-        } else {
-          for (double v : {lanes.force_xy[2 * k], lanes.force_xy[2 * k + 1], lanes.torque_1[k],
-                           lanes.torque_2[k]}) {
-            expect_bits(-0.0, v, what + " (out of range, added)");
+    for (const bool prefetch : {false, true}) {
+      // Batches of lengths 1, 2, ..., 64 (tails of every width), one after another.
+      std::vector<engine::LinearRollingVdwHistory> history = start;
+      std::uint32_t first = 0;
+      for (std::uint32_t length = 1; first < entries; length = length % 64 + 1) {
+        engine::ContactLanes lanes;
+        lanes.prefetch = prefetch;
+        lanes.count = std::min<std::uint32_t>(length, static_cast<std::uint32_t>(entries) - first);
+        lanes.body_1 = row.data() + first;
+        lanes.partner = partner.data() + first;
+        law->particle_contacts(table, first, p, dt, history.data(), path, lanes);
+        for (std::uint32_t k = 0; k < lanes.count; ++k) {
+          const std::size_t e = first + k;
+          const std::string what = std::string(engine::to_string(path)) +
+                                   (prefetch ? " (prefetch)" : "") + " entry " + std::to_string(e);
+          const engine::ContactForce& x = expected[e];
+          if (active[e]) {
+            expect_bits(x.force_on_2.x(), lanes.force_xy[2 * k], what + " force x");
+            expect_bits(x.force_on_2.y(), lanes.force_xy[2 * k + 1], what + " force y");
+            expect_bits(x.force_on_2.x(), lanes.minus_force_1_xy[2 * k],
+                        what + " minus force on 1 x");
+            expect_bits(x.force_on_2.y(), lanes.minus_force_1_xy[2 * k + 1],
+                        what + " minus force on 1 y");
+            expect_bits(x.torque_1, lanes.torque_1[k], what + " torque 1");
+            expect_bits(x.torque_2, lanes.torque_2[k], what + " torque 2");
+          } else {
+            for (double v : {lanes.force_xy[2 * k], lanes.force_xy[2 * k + 1], lanes.torque_1[k],
+                             lanes.torque_2[k]}) {
+              expect_bits(-0.0, v, what + " (out of range, added)");
+            }
+            expect_bits(0.0, lanes.minus_force_1_xy[2 * k], what + " (out of range, subtracted)");
+            expect_bits(0.0, lanes.minus_force_1_xy[2 * k + 1],
+                        what + " (out of range, subtracted)");
           }
-          expect_bits(0.0, lanes.minus_force_1_xy[2 * k], what + " (out of range, subtracted)");
-          expect_bits(0.0, lanes.minus_force_1_xy[2 * k + 1], what + " (out of range, subtracted)");
+          expect_bits(expected_history[e].shear_force_n, history[e].shear_force_n, what + " shear");
+          expect_bits(expected_history[e].rolling_moment_n_m, history[e].rolling_moment_n_m,
+                      what + " rolling");
         }
-        expect_bits(expected_history[e].shear_force_n, history[e].shear_force_n, what + " shear");
-        expect_bits(expected_history[e].rolling_moment_n_m, history[e].rolling_moment_n_m,
-                    what + " rolling");
+        first += lanes.count;
       }
-      first += lanes.count;
     }
-    // A skipped lane (its partner at or beyond the limit) keeps its history and reads nothing of
-    // its partner, and the others of its vector are evaluated as without skips. Entries 0..63
-    // are row 0's, partners 1..64; those from 30 on are set past the end of the particles (a
-    // kernel that read them would read out of bounds), and the limit is 30: lanes 0-28 are
-    // evaluated and the rest skipped, so a vector of every width holds both. Batches of 64
-    // (whole vectors) and 31 (a tail).
+  }
+}
+
+// A skipped lane (its partner at or beyond the limit) keeps its history and reads nothing of its
+// partner, and the others of its vector are evaluated as without skips.
+TEST_F(Batch, SkippedLanesKeepTheirHistoryAndReadNothingOfTheirPartner) {
+  for (VectorPath path : supported_paths()) {
+    if (path == VectorPath::scalar) continue;
+    // Entries 0..63 are row 0's, partners 1..64; those from 30 on are set past the end of the
+    // particles (a kernel that read them would read out of bounds), and the limit is 30: lanes
+    // 0-28 are evaluated and the rest skipped, so a vector of every width holds both. Batches of
+    // 64 (whole vectors) and 31 (a tail).
     for (const std::uint32_t count : {64u, 31u}) {
       std::vector<std::uint32_t> limited(partner.begin(), partner.begin() + count);
       for (std::uint32_t& j : limited) j = j >= 30 ? 0xfffffffeu : j;
@@ -194,7 +221,7 @@ TEST(VectorPath, BatchGivesTheBitsOfOnePairAtATime) {
       lanes.body_1 = row.data();
       lanes.partner = limited.data();
       lanes.partner_limit = 30;
-      law.particle_contacts(table, 0, p, dt, kept.data(), path, lanes);
+      law->particle_contacts(table, 0, p, dt, kept.data(), path, lanes);
       std::uint32_t skipped = 0;
       for (std::uint32_t k = 0; k < lanes.count; ++k) {
         const std::string what = std::string(engine::to_string(path)) + " batch of " +
