@@ -163,9 +163,10 @@ __attribute__((always_inline)) inline void prefetch_ahead(const LinearPairBatch&
   prefetch_at(b.history, 2 * ahead + 8);
 }
 
-}  // namespace
-
-void REPOSE_LANES_FUNCTION(const LinearPairBatch& b) {
+// The loop, compiled with and without the prefetches (a test of the flag in every vector cost
+// the lift about 1 %).
+template <bool kPrefetch>
+void pairs(const LinearPairBatch& b) {
   const double dt = b.dt_s;
   const Lanes zero = splat(0.0);
   const Lanes minus_zero = splat(-0.0);
@@ -193,7 +194,7 @@ void REPOSE_LANES_FUNCTION(const LinearPairBatch& b) {
     const bool whole = lane + kWidth <= b.count;
     const auto field = [&](const double* p) { return whole ? load(p + e[0]) : gather(p, e); };
     // Once per 8 entries (a cache line of each field).
-    if (b.prefetch && e[0] % 8 < kWidth) prefetch_ahead(b, e[0]);
+    if (kPrefetch && e[0] % 8 < kWidth) prefetch_ahead(b, e[0]);
 
     // Geometry: branch x_j - x_i, its length, the unit normal n (x if the centres coincide).
     Lanes xi, yi, xj, yj;
@@ -300,6 +301,16 @@ void REPOSE_LANES_FUNCTION(const LinearPairBatch& b) {
         b.history[2 * e[k] + 1] = new_rolling[k];
       }
     }
+  }
+}
+
+}  // namespace
+
+void REPOSE_LANES_FUNCTION(const LinearPairBatch& b) {
+  if (b.prefetch) {
+    pairs<true>(b);
+  } else {
+    pairs<false>(b);
   }
 }
 
