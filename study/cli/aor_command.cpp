@@ -77,19 +77,7 @@ void print_result(const AorResult& result) {
       result.heap.left.r2, result.heap.right.r2, result.heap.heap_height_m * 1e3,
       result.heap.fixed_base_angle_deg, result.particles_generated, result.particles_retained,
       static_cast<long long>(result.steps), result.simulated_time_s, result.wall_time_s);
-  if (result.dimensions == 3) {
-    for (const DirectionProfile& d : result.directions) {
-      std::printf("  direction %5.1f deg: AOR %.2f deg (left %.2f, right %.2f)\n", d.azimuth_deg,
-                  d.heap.aor_mean_deg, d.heap.left.angle_deg, d.heap.right.angle_deg);
-    }
-    if (result.cone.ok) {
-      std::printf("  cone fitted to the surface: %.2f deg (r2 %.3f, %zu cells)\n",
-                  result.cone.angle_deg, result.cone.r2, result.cone.points);
-    } else {
-      std::printf("  no cone could be fitted to the surface (%zu cells in the band)\n",
-                  result.cone.points);
-    }
-  }
+  if (result.dimensions == 3) print_directions_and_cone(result.directions, result.cone);
   if (result.heap.shape == HeapShape::flat) {
     std::printf(
         "the heap is flat: its flanks hold too few contour points between the fit bounds, "
@@ -220,6 +208,20 @@ int run_aor(AorRequest request) {
 }
 
 }  // namespace
+
+void print_directions_and_cone(const std::vector<DirectionProfile>& directions,
+                               const ConeFit& cone) {
+  for (const DirectionProfile& d : directions) {
+    std::printf("  direction %5.1f deg: AOR %.2f deg (left %.2f, right %.2f)\n", d.azimuth_deg,
+                d.heap.aor_mean_deg, d.heap.left.angle_deg, d.heap.right.angle_deg);
+  }
+  if (cone.ok) {
+    std::printf("  cone fitted to the surface: %.2f deg (r2 %.3f, %zu cells)\n", cone.angle_deg,
+                cone.r2, cone.points);
+  } else {
+    std::printf("  no cone could be fitted to the surface (%zu cells in the band)\n", cone.points);
+  }
+}
 
 Command add_aor_command(CLI::App& app) {
   CLI::App* aor = app.add_subcommand("aor", "Run one cylinder-lift angle-of-repose test");

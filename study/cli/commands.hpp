@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "study/aor/cone_measure.hpp"
 #include "study/aor/test_config.hpp"
 
 namespace repose::cli {
@@ -48,6 +49,11 @@ std::vector<Command> add_design_commands(CLI::App& app);
 // A number option of at least `minimum`: "--jobs: must be at least 1, got 0" (CLI11's
 // PositiveNumber and NonNegativeNumber print the range of a double in full, ~300 digits).
 CLI::Validator at_least(double minimum);
+
+// A heap in 3D as repose aor and repose measure aor print it: each direction's angle of repose,
+// then the cone fitted to the whole surface, or that none could be (aor_command.cpp).
+void print_directions_and_cone(const std::vector<study::DirectionProfile>& directions,
+                               const study::ConeFit& cone);
 
 // --checkpoint-every of repose aor and repose run (study/aor/aor_checkpoint.hpp).
 void add_checkpoint_option(CLI::App* command, double& seconds, const std::string& where);

@@ -100,16 +100,7 @@ int run_measure_dump(const DumpRequest& request) {
       heap.heap_height_m * 1e3, heap.fixed_base_angle_deg, snapshot.id.size(),
       space ? "spheres" : "disks", request.dump.c_str(), static_cast<long long>(snapshot.timestep),
       heap.particles);
-  if (space) {
-    for (const DirectionProfile& d : pile.directions) {
-      std::printf("  direction %5.1f deg: %.2f deg (left %.2f, right %.2f)\n", d.azimuth_deg,
-                  d.heap.aor_mean_deg, d.heap.left.angle_deg, d.heap.right.angle_deg);
-    }
-    if (pile.cone.ok) {
-      std::printf("cone fitted to the surface: %.2f deg (r2 %.3f, %zu cells)\n",
-                  pile.cone.angle_deg, pile.cone.r2, pile.cone.points);
-    }
-  }
+  if (space) print_directions_and_cone(pile.directions, pile.cone);
   if (heap.shape == HeapShape::flat) {
     std::printf(
         "the heap is flat: its flanks hold too few contour points between the fit bounds, so "
