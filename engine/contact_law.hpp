@@ -77,8 +77,9 @@ struct ContactLanes {
   // range), so its partner is not read (body 2 is the row's particle), its history is left alone
   // and its outputs are meaningless.
   std::uint32_t partner_limit = UINT32_MAX;
-  // Whether the law should ask the cache for the coefficients of entries further on (a world
-  // larger than the caches); changes no result.
+  // Whether the law should ask the cache for the coefficients and histories of entries further on
+  // (a world larger than the caches, where the world also prefetches the next batch's partners);
+  // changes no result.
   bool prefetch = false;
   // What lane k gives its bodies, summed unconditionally (but for a skipped lane, whose force_xy
   // and torque_2 are not read and whose row's sums come from elsewhere): force_xy and torque_*

@@ -10,8 +10,8 @@ namespace repose::engine {
 namespace {
 
 // Busy waiting before sleeping: a pause is 15-50 ns on current x86 server cores (18 ns on this
-// project's AMD EPYC), so 0.4-1 ms, longer than the gap between the phases of one step (waking a
-// sleeping thread costs more than the phase). Every kYieldEvery spins (20-50 us) the thread
+// project's AMD EPYC), so 0.3-1 ms, longer than the gap between the phases of one step (waking a
+// sleeping thread costs more than the phase). Every kYieldEvery spins (15-50 us) the thread
 // yields, so that a team larger than the free cores hands the core to the thread that has work;
 // not more often, since a yield is a system call: every 64 spins made the 20-40 um lift's
 // two-thread step 4 % slower in a virtual machine (docs/performance.md). Then it sleeps on the

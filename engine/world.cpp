@@ -459,11 +459,6 @@ void BasicWorld<L>::force_range(std::size_t begin, std::size_t end, double dt_s,
 }
 
 namespace {
-// From this many particles on, the batched force pass asks the cache for what it reads next
-// (ContactLanes::prefetch). On this project's machines (1 MiB of L2 per core) it made the settling
-// box 1.6x as fast at 1,000,000 disks and 1.3x at 100,000, equal at 50,000-70,000, and 3-15 %
-// slower at 3,000-30,000 (docs/performance.md).
-constexpr std::size_t kPrefetchFromParticles = 60000;
 // Two doubles in one SSE2 register, lane by lane (GCC's vector extension).
 typedef double Pair2 __attribute__((vector_size(16)));
 inline Pair2 load2(const double* p) {
@@ -527,6 +522,7 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
             std::min<std::uint32_t>(last, first + 2 * ContactLanes::kSize);
         for (std::uint32_t a = first + ContactLanes::kSize; a < ahead_end; ++a) {
           const std::uint32_t j = partner[a];
+          if (j >= end) continue;  // another range's: not read here, and its owner writes it
           __builtin_prefetch(force_xy + 2 * j, 1);
           __builtin_prefetch(torque + j, 1);
           __builtin_prefetch(position + 2 * j);

@@ -102,6 +102,11 @@ class BasicWorld {
   // DefinitionError for a path the CPU lacks.
   void set_vector_path(VectorPath path);
   VectorPath vector_path() const { return path_; }
+  // From this many particles on, a vector path's force pass asks the cache for what it reads next
+  // (ContactLanes::prefetch), which changes no result. On this project's machines (1 MiB of L2
+  // per core) it made the settling box about 1.5x as fast at 100,000 and 1,000,000 disks, broke
+  // even at 50,000-70,000, and cost 3-15 % at 3,000-30,000 (docs/performance.md).
+  static constexpr std::size_t kPrefetchFromParticles = 60000;
 
   void step();
   void run(std::int64_t steps) {

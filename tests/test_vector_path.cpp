@@ -208,38 +208,71 @@ TEST_F(Batch, GivesTheBitsOfOnePairAtATime) {
 TEST_F(Batch, SkippedLanesKeepTheirHistoryAndReadNothingOfTheirPartner) {
   for (VectorPath path : supported_paths()) {
     if (path == VectorPath::scalar) continue;
-    // Entries 0..63 are row 0's, partners 1..64; those from 30 on are set past the end of the
-    // particles (a kernel that read them would read out of bounds), and the limit is 30: lanes
-    // 0-28 are evaluated and the rest skipped, so a vector of every width holds both. Batches of
-    // 64 (whole vectors) and 31 (a tail).
-    for (const std::uint32_t count : {64u, 31u}) {
-      std::vector<std::uint32_t> limited(partner.begin(), partner.begin() + count);
-      for (std::uint32_t& j : limited) j = j >= 30 ? 0xfffffffeu : j;
-      std::vector<engine::LinearRollingVdwHistory> kept = start;
-      engine::ContactLanes lanes;
-      lanes.count = count;
-      lanes.body_1 = row.data();
-      lanes.partner = limited.data();
-      lanes.partner_limit = 30;
-      law->particle_contacts(table, 0, p, dt, kept.data(), path, lanes);
-      std::uint32_t skipped = 0;
-      for (std::uint32_t k = 0; k < lanes.count; ++k) {
-        const std::string what = std::string(engine::to_string(path)) + " batch of " +
-                                 std::to_string(count) + ", lane " + std::to_string(k);
-        const bool skip = limited[k] >= lanes.partner_limit;
-        skipped += skip ? 1 : 0;
-        const engine::LinearRollingVdwHistory& want = skip ? start[k] : expected_history[k];
-        expect_bits(want.shear_force_n, kept[k].shear_force_n, what + " shear");
-        expect_bits(want.rolling_moment_n_m, kept[k].rolling_moment_n_m, what + " rolling");
-        if (skip) continue;
-        const engine::ContactForce& x = expected[k];
-        expect_bits(active[k] ? x.force_on_2.x() : -0.0, lanes.force_xy[2 * k], what + " x");
-        expect_bits(active[k] ? x.force_on_2.y() : -0.0, lanes.force_xy[2 * k + 1], what + " y");
-        expect_bits(active[k] ? x.torque_1 : -0.0, lanes.torque_1[k], what + " torque 1");
-        expect_bits(active[k] ? x.torque_2 : -0.0, lanes.torque_2[k], what + " torque 2");
+    for (const bool prefetch : {false, true}) {
+      // Entries 0..63 are row 0's, partners 1..64; those from 30 on are set past the end of the
+      // particles (a kernel that read them would read out of bounds), and the limit is 30: lanes
+      // 0-28 are evaluated and the rest skipped, so a vector of every width holds both. Batches of
+      // 64 (whole vectors) and 31 (a tail).
+      for (const std::uint32_t count : {64u, 31u}) {
+        std::vector<std::uint32_t> limited(partner.begin(), partner.begin() + count);
+        for (std::uint32_t& j : limited) j = j >= 30 ? 0xfffffffeu : j;
+        std::vector<engine::LinearRollingVdwHistory> kept = start;
+        engine::ContactLanes lanes;
+        lanes.prefetch = prefetch;
+        lanes.count = count;
+        lanes.body_1 = row.data();
+        lanes.partner = limited.data();
+        lanes.partner_limit = 30;
+        law->particle_contacts(table, 0, p, dt, kept.data(), path, lanes);
+        std::uint32_t skipped = 0;
+        for (std::uint32_t k = 0; k < lanes.count; ++k) {
+          const std::string what = std::string(engine::to_string(path)) +
+                                   (prefetch ? " (prefetch)" : "") + " batch of " +
+                                   std::to_string(count) + ", lane " + std::to_string(k);
+          const bool skip = limited[k] >= lanes.partner_limit;
+          skipped += skip ? 1 : 0;
+          const engine::LinearRollingVdwHistory& want = skip ? start[k] : expected_history[k];
+          expect_bits(want.shear_force_n, kept[k].shear_force_n, what + " shear");
+          expect_bits(want.rolling_moment_n_m, kept[k].rolling_moment_n_m, what + " rolling");
+          if (skip) continue;
+          const engine::ContactForce& x = expected[k];
+          expect_bits(active[k] ? x.force_on_2.x() : -0.0, lanes.force_xy[2 * k], what + " x");
+          expect_bits(active[k] ? x.force_on_2.y() : -0.0, lanes.force_xy[2 * k + 1], what + " y");
+          expect_bits(active[k] ? x.torque_1 : -0.0, lanes.torque_1[k], what + " torque 1");
+          expect_bits(active[k] ? x.torque_2 : -0.0, lanes.torque_2[k], what + " torque 2");
+        }
+        EXPECT_EQ(skipped, count - 29);
       }
-      EXPECT_EQ(skipped, count - 29);
     }
+  }
+}
+
+// A world large enough for the force pass to prefetch (BasicWorld::kPrefetchFromParticles): on
+// the best path, with one thread and with two, it moves its disks as the scalar path, which does
+// not prefetch.
+TEST(VectorPath, AWorldLargeEnoughToPrefetchMovesAsTheScalarPath) {
+  engine::WorldDef def = busy_box();
+  def.walls.clear();
+  add_box(def, 0.32, 0.32);
+  def.deletion_height_m.reset();
+  // Close and fast, so that many touch within the few steps.
+  def.particles = random_disks(64000, 0.5e-3, 0.6e-3, 0.32, 0.32, 3.0, 17);
+  ASSERT_GE(def.particles.size(),
+            engine::BasicWorld<engine::LinearRollingVdw>::kPrefetchFromParticles);
+  constexpr std::int64_t kSteps = 30;
+  engine::World reference_world(def);
+  reference_world.set_vector_path(VectorPath::scalar);
+  reference_world.run(kSteps);
+  const Snapshot reference = snapshot(reference_world);
+  ASSERT_GT(reference.contacts, 1000u) << reference.contacts;
+  for (const int threads : {1, 2}) {
+    engine::World w(def);
+    w.set_vector_path(engine::best_vector_path());
+    w.set_threads(threads);
+    w.run(kSteps);
+    expect_same(reference, snapshot(w),
+                std::string(engine::to_string(engine::best_vector_path())) + ", " +
+                    std::to_string(threads) + " threads");
   }
 }
 

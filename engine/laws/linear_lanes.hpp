@@ -60,7 +60,7 @@ struct LinearPairBatch {
   double dt_s = 0;
   // Whether to ask the cache for the coefficients and histories of entries further on (a list
   // larger than the caches, whose many arrays the processor's own prefetching does not keep up
-  // with; in a smaller one it costs a few per cent).
+  // with; in a smaller one it costs 3-15 %: BasicWorld::kPrefetchFromParticles).
   bool prefetch = false;
   double vdw_cutoff_m = 0;      // van der Waals acts across gaps below it
   double min_separation_m = 0;  // Z0

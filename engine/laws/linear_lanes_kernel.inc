@@ -135,9 +135,10 @@ inline Lanes cap(Lanes x, Lanes limit, Mask& capped) {
 }
 
 // Asks the cache for the pair coefficients and histories kAheadEntries entries past entry e: a
-// cache line of each array (a hint, which never faults, wherever it points; the address is
-// computed as an integer, since it may lie past an array's end). Always inlined: GCC finds that a
-// function made of prefetches has no effect, and deletes its calls.
+// cache line of each coefficient's array and two of the histories' (two doubles per entry). A
+// hint, which never faults, wherever it points; the address is computed as an integer, since it
+// may lie past an array's end. Always inlined: GCC finds that a function made of prefetches has
+// no effect, and deletes its calls.
 constexpr std::size_t kAheadEntries = 512;
 __attribute__((always_inline)) inline void prefetch_at(const double* array, std::size_t offset) {
   __builtin_prefetch(reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(array) +
