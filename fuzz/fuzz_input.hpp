@@ -9,22 +9,31 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
 
 namespace repose::fuzz {
 
 // The scratch directory: tiny_base.toml (a base configuration) and array.csv (a user array) are
-// there for designs to name.
+// there for designs to name. Removed when the process ends normally (a crash keeps it, with the
+// input that crashed).
 inline const std::filesystem::path& scratch() {
-  static const std::filesystem::path dir = [] {
-    const std::filesystem::path d =
+  struct Scratch {
+    std::filesystem::path path =
         std::filesystem::temp_directory_path() / ("repose_fuzz_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    std::filesystem::copy_file(REPOSE_SOURCE_DIR "/tests/data/tiny_base.toml", d / "tiny_base.toml",
-                               std::filesystem::copy_options::overwrite_existing);
-    std::ofstream(d / "array.csv") << "A,B,C\n1,1,1\n1,2,2\n2,1,2\n2,2,1\n";
-    return d;
-  }();
-  return dir;
+    Scratch() {
+      std::filesystem::create_directories(path);
+      std::filesystem::copy_file(REPOSE_SOURCE_DIR "/tests/data/tiny_base.toml",
+                                 path / "tiny_base.toml",
+                                 std::filesystem::copy_options::overwrite_existing);
+      std::ofstream(path / "array.csv") << "A,B,C\n1,1,1\n1,2,2\n2,1,2\n2,2,1\n";
+    }
+    ~Scratch() {
+      std::error_code ignored;  // nothing to report at exit
+      std::filesystem::remove_all(path, ignored);
+    }
+  };
+  static const Scratch scratch;
+  return scratch.path;
 }
 
 // Writes the input to scratch()/name and returns the path.

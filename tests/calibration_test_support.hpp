@@ -2,8 +2,6 @@
 // the options of a quiet two-worker run.
 #pragma once
 
-#include <unistd.h>
-
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -11,12 +9,6 @@
 #include "study/calibration/calibration.hpp"
 
 namespace repose::study {
-
-// Other checkouts on the machine run these tests in the same temporary directory: a suffix of
-// this process's own for the test's directory.
-inline std::string process_tag() {
-  return "_" + std::to_string(getpid());
-}
 
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "calibration_test_support.hpp"
+#include "scratch_directory.hpp"
 #include "study/calibration/calibration.hpp"
 
 namespace repose::study {
@@ -18,7 +19,7 @@ const std::string kData = std::string(REPOSE_SOURCE_DIR) + "/tests/data/";
 
 TEST(Calibration, AutomaticRollingResistanceReachesTheTargetAndAgreesWithASweep) {
   const CalibrationDef c = load_calibration(kData + "calibration_auto.toml");
-  const std::string dir = testing::TempDir() + "/calibration_scenario" + process_tag();
+  const std::string dir = (test::scratch_directory() / "calibration_scenario").string();
   std::filesystem::remove_all(dir);
   CalibrationRunOptions o = quiet_run(dir + "/auto");
   const AutoOutcome a = run_automatic_calibration(c, o);
@@ -84,7 +85,7 @@ TEST(Calibration, UnreachableTargetIsRefusedAfterTheEnds) {
   c.target.mean = 60.0;  // no rolling resistance piles this scaled powder at 60 degrees
   c.replicates = 2;
   const CalibrationRunOptions o =
-      quiet_run(testing::TempDir() + "/calibration_unreachable" + process_tag());
+      quiet_run((test::scratch_directory() / "calibration_unreachable").string());
   std::filesystem::remove_all(o.out_dir);
   const AutoOutcome a = run_automatic_calibration(c, o);
   EXPECT_EQ(a.root.status, NoisyRootStatus::out_of_range);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "calibration_test_support.hpp"
+#include "scratch_directory.hpp"
 #include "study/calibration/calibration.hpp"
 
 namespace repose::study {
@@ -20,7 +21,7 @@ namespace {
 TEST(CalibrationAgreement, QuickCalibrationAutomaticAndSweepAgreeWithinTheirUncertainties) {
   const CalibrationDef c =
       load_calibration(std::string(REPOSE_SOURCE_DIR) + "/designs/quick_calibration.toml");
-  const std::string dir = testing::TempDir() + "/calibration_quick_agreement" + process_tag();
+  const std::string dir = (test::scratch_directory() / "calibration_quick_agreement").string();
   std::filesystem::remove_all(dir);
   CalibrationRunOptions o = quiet_run(dir + "/auto");
   const AutoOutcome a = run_automatic_calibration(c, o);

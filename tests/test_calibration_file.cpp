@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "calibration_test_support.hpp"
+#include "scratch_directory.hpp"
 #include "study/calibration/calibration.hpp"
 #include "study/calibration/calibration_file.hpp"
 
@@ -54,7 +55,7 @@ TEST(CalibrationFile, TiedKeysAreSetTogether) {
 // A directory of this process's own (ctest runs each test in a process, several at once, and they
 // would overwrite each other's files in a shared one), with a base configuration in it.
 std::string scratch_dir() {
-  const std::string dir = testing::TempDir() + "/calibration_file" + process_tag();
+  const std::string dir = (test::scratch_directory() / "calibration_file").string();
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/base.toml") << "[psd]\nmin = 0.4e-3\nmax = 0.6e-3\n";
   return dir;

@@ -1,13 +1,13 @@
 // The joint calibration recovers parameters it did not see (several minutes on two cores: its
 // own executable, labelled "slow").
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <string>
 
 #include "calibration_test_support.hpp"
+#include "scratch_directory.hpp"
 #include "study/calibration/joint_calibration.hpp"
 #include "study/runner/runs_table.hpp"
 #include "study/runner/study_runner.hpp"
@@ -67,8 +67,7 @@ TEST(JointCalibration, TheAnswerHoldsTheParametersThatMadeTheTargets) {
   ASSERT_EQ(c.parameters[0].keys[0], "material.friction");
   ASSERT_EQ(c.parameters[1].keys[0], "material.rolling_resistance");
   ASSERT_NE(c.seed, kTargetSeed);
-  const std::string dir =
-      testing::TempDir() + "/joint_calibration_recovery_" + std::to_string(getpid());
+  const std::string dir = (test::scratch_directory() / "joint_calibration_recovery").string();
   std::filesystem::remove_all(dir);
   for (std::size_t k = 0; k < c.targets.size(); ++k) {
     CalibrationTarget& t = c.targets[k];

@@ -1,13 +1,13 @@
 // Measured data: Table 1's AOR readings and the direct shear fit of eq. 2 / Table 2, against
 // values computed independently here (plain sums, and the closed-form least-squares line).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 
+#include "scratch_directory.hpp"
 #include "study/stats/measurements.hpp"
 
 namespace repose::study {
@@ -84,7 +84,7 @@ TEST(Measurements, ShearFitRefusesTooLittleData) {
 
 TEST(Measurements, ReadsNumberFiles) {
   // Of this process's own: ctest runs other tests, and other checkouts, beside it.
-  const std::string dir = testing::TempDir() + "/measurements_" + std::to_string(getpid());
+  const std::string dir = (test::scratch_directory() / "measurements").string();
   std::filesystem::create_directories(dir);
   const std::string path = dir + "/readings.csv";
   std::ofstream(path) << "normal_kpa,shear_kpa\n100, 52  # first\n200;98\n\n300\t151\n";

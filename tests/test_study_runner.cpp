@@ -3,13 +3,13 @@
 // results independent of the worker count, resume after a lost job, refusal of a foreign
 // directory, a clean interrupt.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
+#include "scratch_directory.hpp"
 #include "study/analysis/analysis.hpp"
 #include "study/runner/study_analysis.hpp"
 #include "study/runner/study_runner.hpp"
@@ -29,8 +29,7 @@ std::string read(const fs::path& p) {
 // An empty directory for a test; other checkouts on the machine run these tests too, so each
 // process has its own.
 fs::path fresh(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("repose_runner_tests_" + std::to_string(getpid())) / name;
+  const fs::path dir = scratch_directory() / "runner" / name;
   fs::remove_all(dir);
   return dir;
 }
