@@ -24,13 +24,16 @@ target_compile_options(repose_engine PUBLIC -ffp-contract=off)
 # here, where -mfma makes it possible), so that every path rounds as the scalar code does. On other processors only the scalar path.
 set(repose_lanes_flags -fno-math-errno -ffp-contract=off)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  # The particles' own work (kick, drift, finish) over many disks at once likewise
+  # (engine/particle_lanes.hpp).
   target_sources(repose_engine PRIVATE laws/linear_lanes_sse2.cpp laws/linear_lanes_avx2.cpp
-                                       laws/linear_lanes_avx512.cpp)
-  set_source_files_properties(laws/linear_lanes_sse2.cpp PROPERTIES
+                                       laws/linear_lanes_avx512.cpp particle_lanes_sse2.cpp
+                                       particle_lanes_avx2.cpp particle_lanes_avx512.cpp)
+  set_source_files_properties(laws/linear_lanes_sse2.cpp particle_lanes_sse2.cpp PROPERTIES
                               COMPILE_OPTIONS "${repose_lanes_flags}")
-  set_source_files_properties(laws/linear_lanes_avx2.cpp PROPERTIES
+  set_source_files_properties(laws/linear_lanes_avx2.cpp particle_lanes_avx2.cpp PROPERTIES
                               COMPILE_OPTIONS "${repose_lanes_flags};-mavx2;-mfma")
-  set_source_files_properties(laws/linear_lanes_avx512.cpp PROPERTIES
+  set_source_files_properties(laws/linear_lanes_avx512.cpp particle_lanes_avx512.cpp PROPERTIES
                               COMPILE_OPTIONS
                               "${repose_lanes_flags};-mavx2;-mfma;-mavx512f;-mavx512dq;-mavx512vl")
   target_compile_definitions(repose_engine PRIVATE REPOSE_X86_LANES=1)

@@ -10,6 +10,7 @@
 #include "engine/cell_grid.hpp"
 #include "engine/fnv1a.hpp"
 #include "engine/mass_model.hpp"
+#include "engine/particle_lanes.hpp"
 #include "engine/time_step.hpp"
 
 namespace repose::engine {
@@ -17,6 +18,50 @@ namespace repose::engine {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// The disks' motion as the particle lanes read it (engine/particle_lanes.hpp).
+lanes::DiskMotion disk_motion(Particles& p) {
+  return {p.position.data()->data(), p.velocity.data()->data(), p.angle.data(),
+          p.angular_velocity.data(), p.inverse_mass.data(),     p.inverse_inertia.data()};
+}
+
+// The particle lanes of a vector path (never called with the scalar path).
+void drift_in_lanes(VectorPath path, lanes::DriftRange& range) {
+#if REPOSE_X86_LANES
+  switch (path) {
+    case VectorPath::avx512:
+      lanes::drift_avx512(range);
+      return;
+    case VectorPath::avx2:
+      lanes::drift_avx2(range);
+      return;
+    case VectorPath::sse2:
+    case VectorPath::scalar:
+      break;
+  }
+  lanes::drift_sse2(range);
+#else
+  (void)path, (void)range;
+#endif
+}
+void finish_in_lanes(VectorPath path, const lanes::FinishRange& range) {
+#if REPOSE_X86_LANES
+  switch (path) {
+    case VectorPath::avx512:
+      lanes::finish_avx512(range);
+      return;
+    case VectorPath::avx2:
+      lanes::finish_avx2(range);
+      return;
+    case VectorPath::sse2:
+    case VectorPath::scalar:
+      break;
+  }
+  lanes::finish_sse2(range);
+#else
+  (void)path, (void)range;
+#endif
+}
 
 }  // namespace
 
@@ -115,6 +160,23 @@ void BasicWorld<L>::kick_and_drift(std::size_t begin, std::size_t end, double& m
   const double half = 0.5 * dt;
   const double floor_y =
       deletion_height_m_ ? *deletion_height_m_ : -std::numeric_limits<double>::infinity();
+  if constexpr (Space::kDimension == 2) {
+    if (path_ != VectorPath::scalar) {  // the same operations, many disks at once
+      lanes::DriftRange range;
+      range.motion = disk_motion(p_);
+      range.force = p_.force.data()->data();
+      range.torque = p_.torque.data();
+      range.reference = search_.reference_position().data()->data();
+      range.begin = begin;
+      range.end = end;
+      range.dt_s = dt;
+      range.floor_y_m = floor_y;
+      drift_in_lanes(path_, range);
+      max_move_sq = range.max_move_sq_m2;
+      fell = range.fell;
+      return;
+    }
+  }
   Vec* const position = p_.position.data();
   Vec* const velocity = p_.velocity.data();
   Rotation* const angle = p_.angle.data();
@@ -493,9 +555,6 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
     const std::uint32_t* const row_of = pair_rows_.data();
     double* const force_xy = p_.contact_force.data()->data();  // x, y of particle 0, then 1, ...
     double* const torque = p_.torque.data();
-    const auto finish = [&](std::size_t i) {
-      finish_particle(i, Vec(force_xy[2 * i], force_xy[2 * i + 1]), torque[i], dt_s, kick);
-    };
     ContactLanes lanes;
     // Pairs with a partner in a later range were evaluated by cross_pairs: read nothing of it.
     lanes.partner_limit = static_cast<std::uint32_t>(end);
@@ -570,9 +629,47 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
       store2(force_xy + 2 * row, row_f);
       torque[row] = row_torque;
       const std::uint32_t summed = first + lanes.count;
-      while (next < end && offsets[next + 1] <= summed) finish(next++);
+      std::size_t done = next;
+      while (done < end && offsets[done + 1] <= summed) ++done;
+      finish_range_in_lanes(next, done, dt_s, kick);
+      next = done;
     }
-    while (next < end) finish(next++);
+    finish_range_in_lanes(next, end, dt_s, kick);
+  }
+}
+
+// finish_particle for particles begin..end, whose pairs are summed: their walls one by one, then
+// the rest many at once (engine/particle_lanes.hpp).
+template <ContactLaw L>
+void BasicWorld<L>::finish_range_in_lanes(std::size_t begin, std::size_t end, double dt_s,
+                                          bool kick) {
+  if (begin == end) return;
+  if constexpr (Space::kDimension != 2) {
+    for (std::size_t i = begin; i < end; ++i) {
+      finish_particle(i, p_.contact_force[i], p_.torque[i], dt_s, kick);
+    }
+  } else {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (wall_pairs_.offsets[i] != wall_pairs_.offsets[i + 1]) {
+        wall_forces_of(i, dt_s, p_.contact_force[i], p_.torque[i]);
+      }
+    }
+    lanes::FinishRange range;
+    range.motion = disk_motion(p_);
+    range.contact_force = p_.contact_force.data()->data();
+    range.torque = p_.torque.data();
+    range.force = p_.force.data()->data();
+    range.mass = p_.mass.data();
+    range.inertia = p_.inertia.data();
+    range.begin = begin;
+    range.end = end;
+    range.gravity_x_m_s2 = gravity_.x();
+    range.gravity_y_m_s2 = gravity_.y();
+    range.local_damping = damping_.local;
+    range.global_rate_per_s = damping_.global_rate_per_s;
+    range.dt_s = dt_s;
+    range.kick = kick;
+    finish_in_lanes(path_, range);
   }
 }
 

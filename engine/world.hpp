@@ -169,6 +169,7 @@ class BasicWorld {
   void force_range(std::size_t begin, std::size_t end, double dt_s, bool kick);
   void force_range_in_lanes(std::size_t begin, std::size_t end, double dt_s, bool kick);
   void finish_particle(std::size_t i, Vec contact_force, Rotation torque, double dt_s, bool kick);
+  void finish_range_in_lanes(std::size_t begin, std::size_t end, double dt_s, bool kick);
   bool pair_force(std::size_t i, std::uint32_t e, double dt_s, ContactForce& out);
   void wall_forces_of(std::size_t i, double dt_s, Vec& force, Rotation& torque);
   void sum_wall_forces();

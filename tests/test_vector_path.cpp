@@ -319,6 +319,41 @@ INSTANTIATE_TEST_SUITE_P(VectorPath, EveryPath, ::testing::Values(true, false),
                            return param.param ? "WithVanDerWaals" : "WithoutVanDerWaals";
                          });
 
+// The particles' own work many disks at once (engine/particle_lanes.hpp: the kick and drift, and
+// the finish after the walls), with Cundall's local damping and global damping of the motion
+// switched on: the same trajectory on every path, with one thread and with three. The count is
+// not a multiple of any vector's lanes, so that the drift's last vector is partly empty (the
+// finish's ranges, between two batches, are of every length).
+TEST(VectorPath, DampedMotionGivesTheSameTrajectoryOnEveryPath) {
+  engine::WorldDef def = busy_box();
+  def.damping.local = 0.3;
+  def.damping.global_rate_per_s = 20;
+  def.particles = random_disks(1203, 0.3e-3, 0.6e-3, 0.035, 0.06, 0.2, 17);
+  constexpr std::int64_t kSteps = 1500;
+  engine::World reference_world(def);
+  ASSERT_NE(reference_world.particle_count() % 8, 0u);
+  reference_world.set_vector_path(VectorPath::scalar);
+  reference_world.run(kSteps);
+  const Snapshot reference = snapshot(reference_world);
+  ASSERT_GT(reference.contacts, 200u);
+  for (VectorPath path : supported_paths()) {
+    for (int threads : {1, 3}) {
+      engine::World w(def);
+      w.set_vector_path(path);
+      w.set_threads(threads);
+      w.run(kSteps);
+      expect_same(
+          reference, snapshot(w),
+          std::string(engine::to_string(path)) + ", " + std::to_string(threads) + " threads");
+    }
+  }
+  // Without the damping the trajectory differs (the test sees the damping).
+  def.damping = {};
+  engine::World undamped(def);
+  undamped.run(kSteps);
+  EXPECT_NE(undamped.state_hash(), reference.hash);
+}
+
 TEST(VectorPath, AForcedPathIsReadFromTheEnvironmentAndCheckedAgainstTheCpu) {
   const char* before = std::getenv("REPOSE_VECTOR_PATH");
   const std::string saved = before ? before : "";
