@@ -161,6 +161,73 @@ NeighborList<History> read_list(StateReader& r, const char* what, std::size_t ro
   return list;
 }
 
+// The particle arrays (Particles::for_each_array), checked: all of one length, and no value that
+// no world can hold (a damaged file), which is refused rather than stepped.
+template <class P>
+P read_particles(StateReader& r) {
+  P p;
+  p.for_each_array([&r](const char* name, auto& values) {
+    values = r.array<typename std::decay_t<decltype(values)>::value_type>(name);
+  });
+  const std::size_t n = p.position.size();
+  std::as_const(p).for_each_array([n](const char*, const auto& values) {
+    if (values.size() != n) StateReader::fail("particle arrays of different lengths");
+  });
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool finite = p.position[i].allFinite() && p.velocity[i].allFinite() &&
+                        all_finite(p.angle[i]) && all_finite(p.angular_velocity[i]) &&
+                        p.force[i].allFinite() && all_finite(p.torque[i]);
+    const bool positive = p.radius[i] > 0 && p.mass[i] > 0 && p.inertia[i] > 0 &&
+                          p.inverse_mass[i] > 0 && p.inverse_inertia[i] > 0 &&
+                          std::isfinite(p.radius[i]) && std::isfinite(p.inverse_mass[i]) &&
+                          std::isfinite(p.inverse_inertia[i]);
+    if (!finite || !positive) {
+      StateReader::fail("particle " + std::to_string(i) +
+                        " has a non-finite or non-positive value");
+    }
+  }
+  return p;
+}
+
+// The walls' evolving state into copies of the world's walls (which the definition made): in the
+// plane the end points and velocity; in space the origin and velocity, with the shape, axis and
+// size that must be the definition's.
+template <class Space, class Wall>
+std::vector<Wall> read_walls(StateReader& r, std::vector<Wall> walls) {
+  using Vec = typename Space::Vec;
+  if (r.value<std::uint64_t>() != walls.size()) {
+    StateReader::fail("saved with another number of walls: another definition");
+  }
+  for (Wall& wall : walls) {
+    if constexpr (Space::kDimension == 2) {
+      wall.a = r.vec<Vec>();
+      wall.b = r.vec<Vec>();
+      wall.velocity = r.vec<Vec>();
+      if (!wall.a.allFinite() || !wall.b.allFinite() || !wall.velocity.allFinite() ||
+          wall.a == wall.b) {
+        StateReader::fail("wall '" + wall.name + "' has non-finite or coincident end points");
+      }
+    } else {
+      wall.origin = r.vec<Vec>();
+      const auto shape = r.value<std::uint32_t>();
+      const Vec axis = r.vec<Vec>();
+      const auto radius = r.value<double>();
+      const auto length = r.value<double>();
+      wall.velocity = r.vec<Vec>();
+      if (shape != static_cast<std::uint32_t>(wall.shape) || axis != wall.axis ||
+          std::memcmp(&radius, &wall.radius, sizeof radius) != 0 ||
+          std::memcmp(&length, &wall.length, sizeof length) != 0) {
+        StateReader::fail("wall '" + wall.name +
+                          "' was saved with another shape, axis or size: another definition");
+      }
+      if (!wall.origin.allFinite() || !wall.velocity.allFinite()) {
+        StateReader::fail("wall '" + wall.name + "' has a non-finite position or velocity");
+      }
+    }
+  }
+  return walls;
+}
+
 }  // namespace state_bytes
 
 using namespace state_bytes;
@@ -221,59 +288,9 @@ void BasicWorld<L>::restore_state(std::string_view bytes) {
   }
   const auto time = r.value<double>();
   const auto steps = r.value<std::int64_t>();
-  Particles p;
-  p.for_each_array([&r](const char* name, auto& values) {
-    values = r.array<typename std::decay_t<decltype(values)>::value_type>(name);
-  });
+  Particles p = read_particles<Particles>(r);
   const std::size_t n = p.position.size();
-  std::as_const(p).for_each_array([n](const char*, const auto& values) {
-    if (values.size() != n) StateReader::fail("particle arrays of different lengths");
-  });
-  // Values no world can hold (a damaged file): refused rather than stepped.
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool finite = p.position[i].allFinite() && p.velocity[i].allFinite() &&
-                        all_finite(p.angle[i]) && all_finite(p.angular_velocity[i]) &&
-                        p.force[i].allFinite() && all_finite(p.torque[i]);
-    const bool positive = p.radius[i] > 0 && p.mass[i] > 0 && p.inertia[i] > 0 &&
-                          p.inverse_mass[i] > 0 && p.inverse_inertia[i] > 0 &&
-                          std::isfinite(p.radius[i]) && std::isfinite(p.inverse_mass[i]) &&
-                          std::isfinite(p.inverse_inertia[i]);
-    if (!finite || !positive) {
-      StateReader::fail("particle " + std::to_string(i) +
-                        " has a non-finite or non-positive value");
-    }
-  }
-  if (r.value<std::uint64_t>() != walls_.size()) {
-    StateReader::fail("saved with another number of walls: another definition");
-  }
-  std::vector<Wall> walls = walls_;
-  for (Wall& wall : walls) {
-    if constexpr (Space::kDimension == 2) {
-      wall.a = r.vec<Vec>();
-      wall.b = r.vec<Vec>();
-      wall.velocity = r.vec<Vec>();
-      if (!wall.a.allFinite() || !wall.b.allFinite() || !wall.velocity.allFinite() ||
-          wall.a == wall.b) {
-        StateReader::fail("wall '" + wall.name + "' has non-finite or coincident end points");
-      }
-    } else {
-      wall.origin = r.vec<Vec>();
-      const auto shape = r.value<std::uint32_t>();
-      const Vec axis = r.vec<Vec>();
-      const auto radius = r.value<double>();
-      const auto length = r.value<double>();
-      wall.velocity = r.vec<Vec>();
-      if (shape != static_cast<std::uint32_t>(wall.shape) || axis != wall.axis ||
-          std::memcmp(&radius, &wall.radius, sizeof radius) != 0 ||
-          std::memcmp(&length, &wall.length, sizeof length) != 0) {
-        StateReader::fail("wall '" + wall.name +
-                          "' was saved with another shape, axis or size: another definition");
-      }
-      if (!wall.origin.allFinite() || !wall.velocity.allFinite()) {
-        StateReader::fail("wall '" + wall.name + "' has a non-finite position or velocity");
-      }
-    }
-  }
+  std::vector<Wall> walls = read_walls<Space>(r, walls_);
   std::vector<Vec> wall_force = r.array<Vec>("wall force");
   const auto rebuilds = r.value<std::int64_t>();
   std::vector<Vec> reference = r.array<Vec>("reference position");
