@@ -531,6 +531,41 @@ inline Pair2 load2(const double* p) {
 inline void store2(double* p, Pair2 v) {
   std::memcpy(p, &v, sizeof v);
 }
+
+// Adds a batch's lanes to the sums of the particles' contact forces (x, y pairs, N) and torques
+// (N m), entry after entry: each lane's force to its partner (unless the partner is at or past
+// end: another range's, which gets the sum from cross_in_), and its force on body 1 and torques to
+// its row. Out of range, the lanes hold what changes nothing (ContactLanes). The row's sums are
+// held in registers while its entries pass (no entry of rows >= r has r as its partner, so no
+// other sum to r comes between), and stored at each row's end and at the batch's end.
+// Each particle's x and y as one 16-byte load and store (the two sums are the same IEEE
+// additions): a load of both after separate 8-byte stores of each would wait for the stores to
+// reach the cache, where one store of both is forwarded to it.
+inline void add_to_sums(const ContactLanes& lanes, std::size_t end, double* force_xy,
+                        double* torque) {
+  std::uint32_t row = lanes.body_1[0];
+  Pair2 row_f = load2(force_xy + 2 * row);
+  double row_torque = torque[row];
+  for (std::uint32_t k = 0; k < lanes.count; ++k) {
+    const std::uint32_t r = lanes.body_1[k];
+    const std::uint32_t j = lanes.partner[k];
+    if (r != row) {
+      store2(force_xy + 2 * row, row_f);
+      torque[row] = row_torque;
+      row = r;
+      row_f = load2(force_xy + 2 * r);
+      row_torque = torque[r];
+    }
+    if (j < end) {
+      store2(force_xy + 2 * j, load2(force_xy + 2 * j) + load2(lanes.force_xy + 2 * k));
+      torque[j] += lanes.torque_2[k];
+    }
+    row_f -= load2(lanes.minus_force_1_xy + 2 * k);
+    row_torque += lanes.torque_1[k];
+  }
+  store2(force_xy + 2 * row, row_f);
+  torque[row] = row_torque;
+}
 }  // namespace
 
 // force_range with the particle pairs evaluated in batches of consecutive list entries (the law's
@@ -599,35 +634,7 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
         lanes.minus_force_1_xy[2 * k + 1] = o.active ? o.force.force_on_2.y() : 0.0;
         lanes.torque_1[k] = o.active ? o.force.torque_1 : -0.0;
       }
-      // Out of range, the lanes hold what changes nothing (ContactLanes). The row's sums are held
-      // in registers while its entries pass (no entry of rows >= r has r as its partner, so no
-      // other sum to r comes between), and stored at each row's end and at the batch's end,
-      // before a finished row's particle is finished.
-      // Each particle's x and y as one 16-byte load and store (the two sums are the same IEEE
-      // additions): a load of both after separate 8-byte stores of each would wait for the stores
-      // to reach the cache, where one store of both is forwarded to it.
-      std::uint32_t row = lanes.body_1[0];
-      Pair2 row_f = load2(force_xy + 2 * row);
-      double row_torque = torque[row];
-      for (std::uint32_t k = 0; k < lanes.count; ++k) {
-        const std::uint32_t r = lanes.body_1[k];
-        const std::uint32_t j = lanes.partner[k];
-        if (r != row) {
-          store2(force_xy + 2 * row, row_f);
-          torque[row] = row_torque;
-          row = r;
-          row_f = load2(force_xy + 2 * r);
-          row_torque = torque[r];
-        }
-        if (j < end) {  // a skipped lane's partner (another range's) gets its sum from cross_in_
-          store2(force_xy + 2 * j, load2(force_xy + 2 * j) + load2(lanes.force_xy + 2 * k));
-          torque[j] += lanes.torque_2[k];
-        }
-        row_f -= load2(lanes.minus_force_1_xy + 2 * k);
-        row_torque += lanes.torque_1[k];
-      }
-      store2(force_xy + 2 * row, row_f);
-      torque[row] = row_torque;
+      add_to_sums(lanes, end, force_xy, torque);
       const std::uint32_t summed = first + lanes.count;
       std::size_t done = next;
       while (done < end && offsets[done + 1] <= summed) ++done;
