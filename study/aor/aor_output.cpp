@@ -140,33 +140,35 @@ std::string profile_csv(const AorResult& r, const std::string& failure) {
   return out;
 }
 
-std::string pile_svg(const AorResult& r, const TestConfig& config, const std::string& failure) {
-  // Scene coordinates in mm; the picture spans the plate and the heap (y up in the scene).
-  const double half = 0.5 * config.test.plate_width_m;
-  const double top = std::max(r.heap.heap_height_m * 1.4, 0.25 * config.test.plate_width_m);
-  const double px_per_m = 900.0 / (2 * half);
-  const double width = 900 + 40, height = top * px_per_m + 120;
-  auto X = [&](double x) { return 20 + (x + half) * px_per_m; };
-  auto Y = [&](double y) { return height - 60 - y * px_per_m; };
-  std::ostringstream s;
-  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << ten_digits(width) << "' height='"
-    << ten_digits(height) << "' viewBox='0 0 " << ten_digits(width) << " " << ten_digits(height)
-    << "'>\n"
-    << "<rect width='100%' height='100%' fill='white'/>\n"
-    << "<line x1='" << ten_digits(X(-half)) << "' y1='" << ten_digits(Y(0)) << "' x2='"
-    << ten_digits(X(half)) << "' y2='" << ten_digits(Y(0))
-    << "' stroke='black' stroke-width='3'/>\n<g fill='#c9b48a' stroke='#7a6a48' "
-    << "stroke-width='0.3'>\n";
+namespace {
+
+// The picture's frame: scene coordinates (m, y up) to pixels (y down), spanning the plate and the
+// heap with margins.
+struct PileFrame {
+  double half_plate_m, top_m, px_per_m, width_px, height_px;
+  PileFrame(const AorResult& r, const TestConfig& config)
+      : half_plate_m(0.5 * config.test.plate_width_m),
+        top_m(std::max(r.heap.heap_height_m * 1.4, 0.25 * config.test.plate_width_m)),
+        px_per_m(900.0 / (2 * half_plate_m)),
+        width_px(900 + 40),
+        height_px(top_m * px_per_m + 120) {}
+  double x(double x_m) const { return 20 + (x_m + half_plate_m) * px_per_m; }
+  double y(double y_m) const { return height_px - 60 - y_m * px_per_m; }
+};
+
+// The particles below the frame's top: in 2D every disk; in 3D the spheres of the first
+// direction's section (its columns' width about the plane through the axis at azimuth 0, the x-z
+// plane), as the contour there saw them.
+void write_pile_particles(std::ostringstream& s, const PileFrame& f, const AorResult& r) {
+  s << "<g fill='#c9b48a' stroke='#7a6a48' stroke-width='0.3'>\n";
   auto circle = [&](double x, double y, double radius) {
-    if (y > top) return;
-    s << "<circle cx='" << ten_digits(X(x)) << "' cy='" << ten_digits(Y(y)) << "' r='"
-      << ten_digits(radius * px_per_m) << "'/>\n";
+    if (y > f.top_m) return;
+    s << "<circle cx='" << ten_digits(f.x(x)) << "' cy='" << ten_digits(f.y(y)) << "' r='"
+      << ten_digits(radius * f.px_per_m) << "'/>\n";
   };
   for (std::size_t i = 0; i < r.position.size(); ++i) {
     circle(r.position[i].x(), r.position[i].y(), r.radius[i]);
   }
-  // In 3D, the spheres of the first direction's section (its columns' width about the plane
-  // through the axis at azimuth 0, the x-z plane), as the contour there saw them.
   const std::vector<ContourColumn>& first = r.heap.contour;
   const double section = first.size() > 1 ? 0.5 * (first[1].x_m - first[0].x_m) : 0.0;
   for (std::size_t i = 0; i < r.position3.size(); ++i) {
@@ -175,7 +177,10 @@ std::string pile_svg(const AorResult& r, const TestConfig& config, const std::st
     }
   }
   s << "</g>\n";
-  // The contour and the flank fits of each direction (in 3D, one colour per direction).
+}
+
+// The contour and the flank fits of each direction (in 3D, one colour per direction).
+void write_pile_profiles(std::ostringstream& s, const PileFrame& f, const AorResult& r) {
   static const char* const kContourColours[] = {"#1f4fa8", "#2a9d3c", "#8e3fb0", "#d08a1f"};
   static const char* const kFitColours[] = {"#d0312d", "#e0701b", "#b0306e", "#7a4a2a"};
   std::vector<const HeapMeasurement*> profiles;
@@ -188,17 +193,22 @@ std::string pile_svg(const AorResult& r, const TestConfig& config, const std::st
     s << "<polyline fill='none' stroke='" << kContourColours[k % 4]
       << "' stroke-width='1.5' points='";
     for (const ContourColumn& c : profiles[k]->contour)
-      s << ten_digits(X(c.x_m)) << "," << ten_digits(Y(c.height_m)) << " ";
+      s << ten_digits(f.x(c.x_m)) << "," << ten_digits(f.y(c.height_m)) << " ";
     s << "'/>\n";
-    for (const FlankFit* f : {&profiles[k]->left, &profiles[k]->right}) {
-      if (!f->ok) continue;
-      const double x0 = f->x_from_m, x1 = f->x_to_m;
-      s << "<line x1='" << ten_digits(X(x0)) << "' y1='"
-        << ten_digits(Y(f->intercept_m + f->slope * x0)) << "' x2='" << ten_digits(X(x1))
-        << "' y2='" << ten_digits(Y(f->intercept_m + f->slope * x1)) << "' stroke='"
+    for (const FlankFit* fit : {&profiles[k]->left, &profiles[k]->right}) {
+      if (!fit->ok) continue;
+      const double x0 = fit->x_from_m, x1 = fit->x_to_m;
+      s << "<line x1='" << ten_digits(f.x(x0)) << "' y1='"
+        << ten_digits(f.y(fit->intercept_m + fit->slope * x0)) << "' x2='" << ten_digits(f.x(x1))
+        << "' y2='" << ten_digits(f.y(fit->intercept_m + fit->slope * x1)) << "' stroke='"
         << kFitColours[k % 4] << "' stroke-width='2.5'/>\n";
     }
   }
+}
+
+// The result line at the top (or the failure, in red) and the legend at the bottom.
+void write_pile_captions(std::ostringstream& s, const PileFrame& f, const AorResult& r,
+                         const TestConfig& config, const std::string& failure) {
   char text[256];
   std::snprintf(text, sizeof text,
                 "AOR %.2f deg (left %.2f, right %.2f; fit r2 %.3f / %.3f); heap %.3f mm; "
@@ -214,7 +224,8 @@ std::string pile_svg(const AorResult& r, const TestConfig& config, const std::st
     s << "<text x='20' y='30' font-family='sans-serif' font-size='14' fill='#d0312d'>"
       << "FAILED run, no result: " << xml_text(failure) << "</text>\n";
   }
-  s << "<text x='20' y='" << ten_digits(height - 25) << "' font-family='sans-serif' font-size='13'>"
+  s << "<text x='20' y='" << ten_digits(f.height_px - 25)
+    << "' font-family='sans-serif' font-size='13'>"
     << (r.dimensions == 3 ? "3D: round plate " : "plate ")
     << ten_digits(config.test.plate_width_m * 1e3);
   if (r.dimensions == 3) {
@@ -228,7 +239,25 @@ std::string pile_svg(const AorResult& r, const TestConfig& config, const std::st
     s << " mm; contour (blue), flank fits (red) between ";
   }
   s << ten_digits(config.measure.fit_low * 100) << " % and "
-    << ten_digits(config.measure.fit_high * 100) << " % of the heap height</text>\n</svg>\n";
+    << ten_digits(config.measure.fit_high * 100) << " % of the heap height</text>\n";
+}
+
+}  // namespace
+
+std::string pile_svg(const AorResult& r, const TestConfig& config, const std::string& failure) {
+  const PileFrame f(r, config);
+  std::ostringstream s;
+  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << ten_digits(f.width_px) << "' height='"
+    << ten_digits(f.height_px) << "' viewBox='0 0 " << ten_digits(f.width_px) << " "
+    << ten_digits(f.height_px) << "'>\n"
+    << "<rect width='100%' height='100%' fill='white'/>\n"
+    << "<line x1='" << ten_digits(f.x(-f.half_plate_m)) << "' y1='" << ten_digits(f.y(0))
+    << "' x2='" << ten_digits(f.x(f.half_plate_m)) << "' y2='" << ten_digits(f.y(0))
+    << "' stroke='black' stroke-width='3'/>\n";
+  write_pile_particles(s, f, r);
+  write_pile_profiles(s, f, r);
+  write_pile_captions(s, f, r, config, failure);
+  s << "</svg>\n";
   return s.str();
 }
 
