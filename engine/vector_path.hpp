@@ -33,4 +33,23 @@ VectorPath best_vector_path();
 // name or a path the CPU lacks), else best_vector_path(). Read at each call.
 VectorPath default_vector_path();
 
+// Calls the one of a loop's three builds, for SSE2, AVX2 and AVX-512, that the path names (the
+// SSE2 build for the scalar path, which callers take on their own).
+template <class Arg>
+void call_for_path(VectorPath path, void (*sse2)(Arg), void (*avx2)(Arg), void (*avx512)(Arg),
+                   Arg arg) {
+  switch (path) {
+    case VectorPath::avx512:
+      avx512(arg);
+      return;
+    case VectorPath::avx2:
+      avx2(arg);
+      return;
+    case VectorPath::sse2:
+    case VectorPath::scalar:
+      break;
+  }
+  sse2(arg);
+}
+
 }  // namespace repose::engine

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "engine/cell_grid.hpp"
 #include "engine/fnv1a.hpp"
@@ -28,38 +29,20 @@ lanes::DiskMotion disk_motion(Particles& p) {
 // The particle lanes of a vector path (never called with the scalar path).
 void drift_in_lanes(VectorPath path, lanes::DriftRange& range) {
 #if REPOSE_X86_LANES
-  switch (path) {
-    case VectorPath::avx512:
-      lanes::drift_avx512(range);
-      return;
-    case VectorPath::avx2:
-      lanes::drift_avx2(range);
-      return;
-    case VectorPath::sse2:
-    case VectorPath::scalar:
-      break;
-  }
-  lanes::drift_sse2(range);
+  call_for_path<lanes::DriftRange&>(path, lanes::drift_sse2, lanes::drift_avx2, lanes::drift_avx512,
+                                    range);
 #else
   (void)path, (void)range;
+  throw std::logic_error("drift_in_lanes: this build has no vector path");
 #endif
 }
 void finish_in_lanes(VectorPath path, const lanes::FinishRange& range) {
 #if REPOSE_X86_LANES
-  switch (path) {
-    case VectorPath::avx512:
-      lanes::finish_avx512(range);
-      return;
-    case VectorPath::avx2:
-      lanes::finish_avx2(range);
-      return;
-    case VectorPath::sse2:
-    case VectorPath::scalar:
-      break;
-  }
-  lanes::finish_sse2(range);
+  call_for_path<const lanes::FinishRange&>(path, lanes::finish_sse2, lanes::finish_avx2,
+                                           lanes::finish_avx512, range);
 #else
   (void)path, (void)range;
+  throw std::logic_error("finish_in_lanes: this build has no vector path");
 #endif
 }
 

@@ -172,18 +172,8 @@ void LinearRollingVdw::particle_contacts(const LinearPairTable& pairs, std::uint
   b.torque_1 = out.torque_1;
   b.torque_2 = out.torque_2;
 #if REPOSE_X86_LANES
-  switch (path) {
-    case VectorPath::avx512:
-      lanes::linear_pairs_avx512(b);
-      return;
-    case VectorPath::avx2:
-      lanes::linear_pairs_avx2(b);
-      return;
-    case VectorPath::sse2:
-    case VectorPath::scalar:
-      break;
-  }
-  lanes::linear_pairs_sse2(b);
+  call_for_path<const lanes::LinearPairBatch&>(
+      path, lanes::linear_pairs_sse2, lanes::linear_pairs_avx2, lanes::linear_pairs_avx512, b);
 #else
   (void)path;
   (void)b;
