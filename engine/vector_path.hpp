@@ -1,9 +1,10 @@
-// Which code evaluates the contact law in the force pass: the CPU's vector units, chosen at run
-// time (issue 23).
+// Which code evaluates the contact law in the force pass, and the disks' kick, drift and finish:
+// the CPU's vector units, chosen at run time (issue 23).
 //
-// Paths: `scalar` evaluates one pair after another (the law's particle_contact); `sse2`, `avx2`
-// and `avx512` evaluate consecutive list entries in batches, in the lanes of the instruction set
-// (engine/laws/linear_lanes.hpp), where the law has such a loop (the linear rolling van der Waals
+// Paths: `scalar` evaluates one pair after another (the law's particle_contact) and one disk
+// after another; `sse2`, `avx2` and `avx512` evaluate consecutive list entries in batches, in the
+// lanes of the instruction set (engine/laws/linear_lanes.hpp), and the disks' own work likewise
+// (engine/particle_lanes.hpp), where the law has such a loop (the linear rolling van der Waals
 // law does; the others always take the scalar path). Every path gives the same bits: the same
 // state hash, trajectories and checkpoints, so the choice is about speed alone.
 //

@@ -144,7 +144,7 @@ void BasicWorld<L>::kick_and_drift(std::size_t begin, std::size_t end, double& m
   const double floor_y =
       deletion_height_m_ ? *deletion_height_m_ : -std::numeric_limits<double>::infinity();
   if constexpr (Space::kDimension == 2) {
-    if (path_ != VectorPath::scalar) {  // the same operations, many disks at once
+    if (path_ != VectorPath::scalar && begin < end) {  // the same operations, many disks at once
       lanes::DriftRange range;
       range.motion = disk_motion(p_);
       range.force = p_.force.data()->data();
@@ -565,6 +565,7 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
   if constexpr (!BatchedContactLaw<L>) {
     (void)begin, (void)end, (void)dt_s, (void)kick;  // never called: the path is scalar
   } else {
+    if (begin == end) return;  // (an empty world's arrays may have no data at all)
     start_range_sums(begin, end);
     // The arrays through plain pointers: reached through the World, they would be reloaded after
     // every store.

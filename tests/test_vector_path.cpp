@@ -324,28 +324,43 @@ INSTANTIATE_TEST_SUITE_P(VectorPath, EveryPath, ::testing::Values(true, false),
 // switched on: the same trajectory on every path, with one thread and with three. The count is
 // not a multiple of any vector's lanes, so that the drift's last vector is partly empty (the
 // finish's ranges, between two batches, are of every length).
+// Each world is created on its path (REPOSE_VECTOR_PATH), so that the forces at t = 0 (the finish
+// without the kick, the damping acting on the initial velocities) are compared too; gravity is
+// tilted, so that both of its components enter the finish.
 TEST(VectorPath, DampedMotionGivesTheSameTrajectoryOnEveryPath) {
   engine::WorldDef def = busy_box();
+  def.gravity = Vec(40, -300);
   def.damping.local = 0.3;
   def.damping.global_rate_per_s = 20;
   def.particles = random_disks(1203, 0.3e-3, 0.6e-3, 0.035, 0.06, 0.2, 17);
   constexpr std::int64_t kSteps = 1500;
-  engine::World reference_world(def);
-  ASSERT_NE(reference_world.particle_count() % 8, 0u);
-  reference_world.set_vector_path(VectorPath::scalar);
-  reference_world.run(kSteps);
-  const Snapshot reference = snapshot(reference_world);
+  const char* before = std::getenv("REPOSE_VECTOR_PATH");
+  const std::string saved = before ? before : "";
+  const auto world_on = [&def](VectorPath path) {
+    ::setenv("REPOSE_VECTOR_PATH", engine::to_string(path), 1);
+    auto w = std::make_unique<engine::World>(def);
+    EXPECT_EQ(w->vector_path(), path);
+    return w;
+  };
+  const std::unique_ptr<engine::World> reference_world = world_on(VectorPath::scalar);
+  ASSERT_NE(reference_world->particle_count() % 8, 0u);
+  reference_world->run(kSteps);
+  const Snapshot reference = snapshot(*reference_world);
   ASSERT_GT(reference.contacts, 200u);
   for (VectorPath path : supported_paths()) {
     for (int threads : {1, 3}) {
-      engine::World w(def);
-      w.set_vector_path(path);
-      w.set_threads(threads);
-      w.run(kSteps);
+      const std::unique_ptr<engine::World> w = world_on(path);
+      w->set_threads(threads);
+      w->run(kSteps);
       expect_same(
-          reference, snapshot(w),
+          reference, snapshot(*w),
           std::string(engine::to_string(path)) + ", " + std::to_string(threads) + " threads");
     }
+  }
+  if (before) {
+    ::setenv("REPOSE_VECTOR_PATH", saved.c_str(), 1);
+  } else {
+    ::unsetenv("REPOSE_VECTOR_PATH");
   }
   // Without the damping the trajectory differs (the test sees the damping).
   def.damping = {};
