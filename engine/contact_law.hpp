@@ -81,17 +81,18 @@ struct ContactLanes {
   // (a world larger than the caches, where the world also prefetches the next batch's partners);
   // changes no result.
   bool prefetch = false;
-  // What lane k gives its bodies, summed unconditionally (but for a skipped lane, whose force_xy
-  // and torque_2 are not read and whose row's sums come from elsewhere): force_xy and torque_*
-  // are added (-0.0
-  // for a pair out of range: x + -0.0 is x for every x), minus_force_1_xy subtracted from body 1
-  // as the scalar sum does (+0.0 out of range: x - +0.0 is x; x - y and x + (-y) differ in the
-  // sign of a not-a-number y, so the force on body 1 is not stored negated). The forces are x
-  // and y side by side (lane k's at 2k and 2k + 1), as the particles' are.
-  double force_xy[2 * kSize];          // N, on body 2
-  double minus_force_1_xy[2 * kSize];  // N, minus the force on body 1 (force_xy where in range)
-  double torque_1[kSize];              // N m
-  double torque_2[kSize];              // N m
+  // Bit k set where lane k's pair interacts (is in range; a skipped lane's bit is meaningless).
+  // A pair that does not adds nothing to its bodies' sums and is not summed.
+  std::uint64_t in_range = 0;
+  static_assert(kSize <= 64, "one bit per lane");
+  // What lane k gives its bodies where its bit is set (elsewhere meaningless): force_xy is added
+  // to body 2 and subtracted from body 1 (as the scalar sum subtracts: x - y and x + (-y) differ
+  // in the sign of a not-a-number y), torque_1 and torque_2 added. The forces are x and y side by
+  // side (lane k's at 2k and 2k + 1), as the particles' are. A skipped lane's force_xy and
+  // torque_2 are not read, and its force_xy and torque_1 are what the row gets from elsewhere.
+  double force_xy[2 * kSize];  // N, on body 2
+  double torque_1[kSize];      // N m
+  double torque_2[kSize];      // N m
 };
 
 // The per-pair coefficients of a list as the world stores them: Law::PairTable where the law has

@@ -77,6 +77,12 @@ inline bool any(Mask m) {
   for (int k = 0; k < kWidth; ++k) set |= m[k];
   return set != 0;
 }
+// Bit k set where lane k of the mask is.
+inline std::uint64_t lane_bits(Mask m) {
+  std::uint64_t bits = 0;
+  for (int k = 0; k < kWidth; ++k) bits |= static_cast<std::uint64_t>(m[k] & 1) << k;
+  return bits;
+}
 // The inverse of store_pairs: p[0], p[2], ... into first, p[1], p[3], ... into second.
 inline void load_pairs(const double* p, Lanes& first, Lanes& second) {
   const Lanes a = load(p);

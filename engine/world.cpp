@@ -515,12 +515,13 @@ inline void store2(double* p, Pair2 v) {
   std::memcpy(p, &v, sizeof v);
 }
 
-// Adds a batch's lanes to the sums of the particles' contact forces (x, y pairs, N) and torques
-// (N m), entry after entry: each lane's force to its partner (unless the partner is at or past
-// end: another range's, which gets the sum from cross_in_), and its force on body 1 and torques to
-// its row. Out of range, the lanes hold what changes nothing (ContactLanes). The row's sums are
-// held in registers while its entries pass (no entry of rows >= r has r as its partner, so no
-// other sum to r comes between), and stored at each row's end and at the batch's end.
+// Adds a batch's lanes in range to the sums of the particles' contact forces (x, y pairs, N) and
+// torques (N m), entry after entry: each lane's force to its partner (unless the partner is at or
+// past end: another range's, which gets the sum from cross_in_), and minus it and its torques to
+// its row. A lane out of range is passed over: it would add -0.0 or subtract +0.0, which changes
+// no sum (x + -0.0 and x - +0.0 are x for every x). The row's sums are held in registers while its
+// entries pass (no entry of rows >= r has r as its partner, so no other sum to r comes between),
+// and stored at each row's end and at the batch's end.
 // Each particle's x and y as one 16-byte load and store (the two sums are the same IEEE
 // additions): a load of both after separate 8-byte stores of each would wait for the stores to
 // reach the cache, where one store of both is forwarded to it.
@@ -529,7 +530,8 @@ inline void add_to_sums(const ContactLanes& lanes, std::size_t end, double* forc
   std::uint32_t row = lanes.body_1[0];
   Pair2 row_f = load2(force_xy + 2 * row);
   double row_torque = torque[row];
-  for (std::uint32_t k = 0; k < lanes.count; ++k) {
+  for (std::uint64_t live = lanes.in_range; live != 0; live &= live - 1) {
+    const auto k = static_cast<std::uint32_t>(__builtin_ctzll(live));
     const std::uint32_t r = lanes.body_1[k];
     const std::uint32_t j = lanes.partner[k];
     if (r != row) {
@@ -539,11 +541,12 @@ inline void add_to_sums(const ContactLanes& lanes, std::size_t end, double* forc
       row_f = load2(force_xy + 2 * r);
       row_torque = torque[r];
     }
+    const Pair2 f = load2(lanes.force_xy + 2 * k);
     if (j < end) {
-      store2(force_xy + 2 * j, load2(force_xy + 2 * j) + load2(lanes.force_xy + 2 * k));
+      store2(force_xy + 2 * j, load2(force_xy + 2 * j) + f);
       torque[j] += lanes.torque_2[k];
     }
-    row_f -= load2(lanes.minus_force_1_xy + 2 * k);
+    row_f -= f;
     row_torque += lanes.torque_1[k];
   }
   store2(force_xy + 2 * row, row_f);
@@ -614,9 +617,11 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
       for (; cross != cross_.end() && cross->second < first + lanes.count; ++cross) {
         const std::uint32_t k = cross->second - first;
         const PairOutput& o = pair_out_[cross->second];
-        lanes.minus_force_1_xy[2 * k] = o.active ? o.force.force_on_2.x() : 0.0;
-        lanes.minus_force_1_xy[2 * k + 1] = o.active ? o.force.force_on_2.y() : 0.0;
-        lanes.torque_1[k] = o.active ? o.force.torque_1 : -0.0;
+        const std::uint64_t bit = std::uint64_t{1} << k;
+        lanes.in_range = o.active ? lanes.in_range | bit : lanes.in_range & ~bit;
+        lanes.force_xy[2 * k] = o.force.force_on_2.x();
+        lanes.force_xy[2 * k + 1] = o.force.force_on_2.y();
+        lanes.torque_1[k] = o.force.torque_1;
       }
       add_to_sums(lanes, end, force_xy, torque);
       const std::uint32_t summed = first + lanes.count;

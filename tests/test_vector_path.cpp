@@ -139,6 +139,14 @@ class Batch : public ::testing::Test {
     }
     ASSERT_EQ(nan_signs.size(), 2u) << "not-a-number forces of both signs";
     ASSERT_GT(std::count(active.begin(), active.end(), false), 5);
+    // A vector with no pair in range is passed over after the range test (its springs released):
+    // 15 entries out of range in a row hold a whole vector of 8 wherever a batch starts.
+    std::size_t run = 0, longest_run = 0;
+    for (std::size_t e = 0; e < entries; ++e) {
+      run = active[e] ? 0 : run + 1;
+      longest_run = std::max(longest_run, run);
+    }
+    ASSERT_GE(longest_run, 15u) << "no vector out of range";
   }
 
   std::unique_ptr<engine::LinearRollingVdw> law;
@@ -175,23 +183,12 @@ TEST_F(Batch, GivesTheBitsOfOnePairAtATime) {
           const std::string what = std::string(engine::to_string(path)) +
                                    (prefetch ? " (prefetch)" : "") + " entry " + std::to_string(e);
           const engine::ContactForce& x = expected[e];
+          EXPECT_EQ(active[e], ((lanes.in_range >> k) & 1) != 0) << what << " in range";
           if (active[e]) {
             expect_bits(x.force_on_2.x(), lanes.force_xy[2 * k], what + " force x");
             expect_bits(x.force_on_2.y(), lanes.force_xy[2 * k + 1], what + " force y");
-            expect_bits(x.force_on_2.x(), lanes.minus_force_1_xy[2 * k],
-                        what + " minus force on 1 x");
-            expect_bits(x.force_on_2.y(), lanes.minus_force_1_xy[2 * k + 1],
-                        what + " minus force on 1 y");
             expect_bits(x.torque_1, lanes.torque_1[k], what + " torque 1");
             expect_bits(x.torque_2, lanes.torque_2[k], what + " torque 2");
-          } else {
-            for (double v : {lanes.force_xy[2 * k], lanes.force_xy[2 * k + 1], lanes.torque_1[k],
-                             lanes.torque_2[k]}) {
-              expect_bits(-0.0, v, what + " (out of range, added)");
-            }
-            expect_bits(0.0, lanes.minus_force_1_xy[2 * k], what + " (out of range, subtracted)");
-            expect_bits(0.0, lanes.minus_force_1_xy[2 * k + 1],
-                        what + " (out of range, subtracted)");
           }
           expect_bits(expected_history[e].shear_force_n, history[e].shear_force_n, what + " shear");
           expect_bits(expected_history[e].rolling_moment_n_m, history[e].rolling_moment_n_m,
@@ -235,11 +232,13 @@ TEST_F(Batch, SkippedLanesKeepTheirHistoryAndReadNothingOfTheirPartner) {
           expect_bits(want.shear_force_n, kept[k].shear_force_n, what + " shear");
           expect_bits(want.rolling_moment_n_m, kept[k].rolling_moment_n_m, what + " rolling");
           if (skip) continue;
+          EXPECT_EQ(active[k], ((lanes.in_range >> k) & 1) != 0) << what << " in range";
+          if (!active[k]) continue;
           const engine::ContactForce& x = expected[k];
-          expect_bits(active[k] ? x.force_on_2.x() : -0.0, lanes.force_xy[2 * k], what + " x");
-          expect_bits(active[k] ? x.force_on_2.y() : -0.0, lanes.force_xy[2 * k + 1], what + " y");
-          expect_bits(active[k] ? x.torque_1 : -0.0, lanes.torque_1[k], what + " torque 1");
-          expect_bits(active[k] ? x.torque_2 : -0.0, lanes.torque_2[k], what + " torque 2");
+          expect_bits(x.force_on_2.x(), lanes.force_xy[2 * k], what + " x");
+          expect_bits(x.force_on_2.y(), lanes.force_xy[2 * k + 1], what + " y");
+          expect_bits(x.torque_1, lanes.torque_1[k], what + " torque 1");
+          expect_bits(x.torque_2, lanes.torque_2[k], what + " torque 2");
         }
         EXPECT_EQ(skipped, count - 29);
       }

@@ -64,15 +64,15 @@ struct LinearPairBatch {
   bool prefetch = false;
   double vdw_cutoff_m = 0;      // van der Waals acts across gaps below it
   double min_separation_m = 0;  // Z0
-  // Per lane, what the pair gives its bodies (ContactLanes): the force on body 2 (N), added to
-  // body 2 (-0.0 for a pair out of range) and subtracted from body 1 (+0.0 out of range), the
-  // torques on bodies 1 and 2 (N m, added; -0.0 out of range), so that summing them
-  // unconditionally is the same as skipping the pair. The forces' x and y side by side (lane k's
-  // at 2k and 2k + 1).
+  // Per lane, what the pair gives its bodies (ContactLanes), written where it is in range (and
+  // perhaps elsewhere): the force on body 2 (N), added to body 2 and subtracted from body 1, x and
+  // y side by side (lane k's at 2k and 2k + 1); the torques on bodies 1 and 2 (N m, added).
   double* force_xy = nullptr;
-  double* minus_force_1_xy = nullptr;
   double* torque_1 = nullptr;
   double* torque_2 = nullptr;
+  // Bit k set where lane k's pair is in range (dist^2 < range^2): a pair out of range adds
+  // nothing, and its springs are released. A skipped lane's bit is meaningless.
+  std::uint64_t* in_range = nullptr;
 };
 
 // The same loop for each instruction set; the CPU must have the set of the one called.

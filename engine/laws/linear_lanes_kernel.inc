@@ -62,17 +62,33 @@ __attribute__((always_inline)) inline void prefetch_ahead(const LinearPairBatch&
   prefetch_at(b.history, 2 * ahead + 8);
 }
 
+// The springs of the vector at lane: written at its entries e[k] but for the lanes past the batch's
+// end and the skipped lanes (partner at or beyond the limit), left as they are; with two stores
+// where neither is among them (plain).
+inline void store_history(const LinearPairBatch& b, const std::size_t* e, std::uint32_t lane,
+                          bool plain, Lanes shear, Lanes rolling) {
+  if (plain) {
+    store_pairs(b.history + 2 * e[0], shear, rolling);
+    return;
+  }
+  for (int k = 0; k < kWidth && lane + static_cast<std::uint32_t>(k) < b.count; ++k) {
+    if (b.partner[lane + k] >= b.partner_limit) continue;
+    b.history[2 * e[k]] = shear[k];
+    b.history[2 * e[k] + 1] = rolling[k];
+  }
+}
+
 // The loop, compiled with and without the prefetches (a test of the flag in every vector cost
 // the lift about 1 %).
 template <bool kPrefetch>
 void pairs(const LinearPairBatch& b) {
   const double dt = b.dt_s;
   const Lanes zero = splat(0.0);
-  const Lanes minus_zero = splat(-0.0);
   const Lanes half = splat(0.5);
   const Lanes cutoff = splat(b.vdw_cutoff_m);
   const Lanes z0 = splat(b.min_separation_m);
   const LinearPairFields& f = b.pair;
+  std::uint64_t batch_in_range = 0;
   for (std::uint32_t lane = 0; lane < b.count; lane += kWidth) {
     // The lanes of this vector: entries e[k], bodies i[k] and j[k]. Past the batch's end the last
     // entry is repeated (and nothing of it is written back).
@@ -103,6 +119,15 @@ void pairs(const LinearPairBatch& b) {
     const Lanes by = yj - yi;
     const Lanes dist_sq = bx * bx + by * by;
     const Mask in_range = dist_sq < field(f.range_sq_m2);
+    // Lanes past the batch's end repeat its last entry: not counted.
+    const std::uint64_t live =
+        lane_bits(in_range) &
+        (whole ? ~std::uint64_t{0} : (std::uint64_t{1} << (b.count - lane)) - 1);
+    if (live == 0) {  // no pair of this vector interacts: its springs are released, nothing more
+      store_history(b, e, lane, whole && !any_skipped, zero, zero);
+      continue;
+    }
+    batch_in_range |= live << lane;
     const Lanes dist = sqrt_lanes(dist_sq);
     const Mask has_normal = dist > zero;
     const Lanes nx = has_normal ? bx / dist : splat(1.0);
@@ -175,32 +200,17 @@ void pairs(const LinearPairBatch& b) {
       fy = attracts ? touch_fy - vdw_touching * ny : touch_fy;
     }
 
-    // The outputs as the caller sums them: added to body 2, -0.0 where the pair is out of range
-    // (x + -0.0 is x for every x); subtracted from body 1 (as the scalar path subtracts: x - y and
-    // x + (-y) differ in the sign of a not-a-number y), +0.0 out of range (x - +0.0 is x). The
-    // batch's outputs have room for whole vectors (ContactLanes::kSize is a multiple of 8).
-    const Lanes force_x = touching ? fx : apart_fx;
-    const Lanes force_y = touching ? fy : apart_fy;
-    store_pairs(b.force_xy + 2 * lane, in_range ? force_x : minus_zero,
-                in_range ? force_y : minus_zero);
-    store_pairs(b.minus_force_1_xy + 2 * lane, in_range ? force_x : zero,
-                in_range ? force_y : zero);
-    store(b.torque_1 + lane, in_range ? (touching ? touch_t1 : zero) : minus_zero);
-    store(b.torque_2 + lane, in_range ? (touching ? touch_t2 : zero) : minus_zero);
+    // The outputs, read by the caller only where the pair is in range (batch_in_range); the batch's
+    // outputs have room for whole vectors (ContactLanes::kSize is a multiple of 8).
+    store_pairs(b.force_xy + 2 * lane, touching ? fx : apart_fx, touching ? fy : apart_fy);
+    store(b.torque_1 + lane, touching ? touch_t1 : zero);
+    store(b.torque_2 + lane, touching ? touch_t2 : zero);
     // The springs: kept while touching, released otherwise; a skipped lane's left as it is.
     const Mask kept = in_range & touching;
-    const Lanes new_shear = kept ? shear_spring : zero;
-    const Lanes new_rolling = kept ? rolling_spring : zero;
-    if (whole && !any_skipped) {
-      store_pairs(b.history + 2 * e[0], new_shear, new_rolling);
-    } else {
-      for (int k = 0; k < kWidth && lane + static_cast<std::uint32_t>(k) < b.count; ++k) {
-        if (b.partner[lane + k] >= b.partner_limit) continue;
-        b.history[2 * e[k]] = new_shear[k];
-        b.history[2 * e[k] + 1] = new_rolling[k];
-      }
-    }
+    store_history(b, e, lane, whole && !any_skipped, kept ? shear_spring : zero,
+                  kept ? rolling_spring : zero);
   }
+  *b.in_range = batch_in_range;
 }
 
 }  // namespace

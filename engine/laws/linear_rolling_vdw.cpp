@@ -168,9 +168,9 @@ void LinearRollingVdw::particle_contacts(const LinearPairTable& pairs, std::uint
   b.vdw_cutoff_m = def_.vdw_cutoff_m;
   b.min_separation_m = def_.min_separation_m;
   b.force_xy = out.force_xy;
-  b.minus_force_1_xy = out.minus_force_1_xy;
   b.torque_1 = out.torque_1;
   b.torque_2 = out.torque_2;
+  b.in_range = &out.in_range;
 #if REPOSE_X86_LANES
   call_for_path<const lanes::LinearPairBatch&>(
       path, lanes::linear_pairs_sse2, lanes::linear_pairs_avx2, lanes::linear_pairs_avx512, b);
