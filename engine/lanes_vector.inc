@@ -71,17 +71,22 @@ inline void gather_pairs(const double* p, const std::size_t* index, Lanes& first
 #error "REPOSE_LANES_WIDTH must be 2, 4 or 8"
 #endif
 }
+// Bit k set where lane k of the mask is: the lanes' sign bits in one instruction (movmskpd,
+// vpmovq2m; GCC's builtins, which need no header). A loop over the lanes, which GCC does not
+// recognize, costs a dozen instructions.
+inline std::uint64_t lane_bits(Mask m) {
+#if REPOSE_LANES_WIDTH == 2
+  return static_cast<std::uint64_t>(__builtin_ia32_movmskpd((Lanes)m));
+#elif REPOSE_LANES_WIDTH == 4
+  return static_cast<std::uint64_t>(__builtin_ia32_movmskpd256((Lanes)m));
+#elif REPOSE_LANES_WIDTH == 8
+  typedef long long Quads __attribute__((vector_size(8 * sizeof(long long))));
+  return static_cast<std::uint64_t>(__builtin_ia32_cvtq2mask512((Quads)m));
+#endif
+}
 // Whether any lane of the mask is set.
 inline bool any(Mask m) {
-  std::int64_t set = 0;
-  for (int k = 0; k < kWidth; ++k) set |= m[k];
-  return set != 0;
-}
-// Bit k set where lane k of the mask is.
-inline std::uint64_t lane_bits(Mask m) {
-  std::uint64_t bits = 0;
-  for (int k = 0; k < kWidth; ++k) bits |= static_cast<std::uint64_t>(m[k] & 1) << k;
-  return bits;
+  return lane_bits(m) != 0;
 }
 // The inverse of store_pairs: p[0], p[2], ... into first, p[1], p[3], ... into second.
 inline void load_pairs(const double* p, Lanes& first, Lanes& second) {
