@@ -67,7 +67,9 @@ using ContactForce = BasicContactForce<Plane>;
 //  - shortest_duration_s(radius, mass, with_walls): the shortest duration of its contacts.
 // A batch of consecutive list entries for a law that evaluates many pairs at once (a
 // BatchedContactLaw): the caller fills count, body_1, partner and partner_limit, the law the
-// outputs.
+// outputs. For a batch of particle-wall entries (wall_contacts), body_1 is each lane's particle
+// and partner its wall, and the outputs are the wall law's (the force on the particle, torque_1
+// the wall's, torque_2 the particle's).
 struct ContactLanes {
   static constexpr std::uint32_t kSize = 64;  // entries per batch
   std::uint32_t count = 0;
@@ -151,6 +153,8 @@ concept BatchedContactLaw = ContactLaw<L> &&
     requires(const L law, const typename PairTableOf<L>::type& table, const Particles& particles,
              typename L::History* history, ContactLanes& lanes) {
   law.particle_contacts(table, std::uint32_t{}, particles, 0.0, history, VectorPath::sse2, lanes);
+  law.wall_contacts(table, std::uint32_t{}, particles, static_cast<const double*>(nullptr), 0.0,
+                    history, VectorPath::sse2, lanes);
 };
 
 }  // namespace repose::engine

@@ -316,7 +316,14 @@ void BasicWorld<L>::refresh_pair_constants() {
   wall_k_.resize(wall_pairs_.partner.size());
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint32_t e = wall_pairs_.offsets[i]; e < wall_pairs_.offsets[i + 1]; ++e) {
-      wall_k_[e] = law_.wall_pair(p_, i);
+      wall_k_.set(e, law_.wall_pair(p_, i));
+    }
+  }
+  if constexpr (BatchedContactLaw<L>) {  // each wall entry's particle, for the batches
+    wall_rows_.resize(wall_pairs_.partner.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      std::fill(wall_rows_.begin() + wall_pairs_.offsets[i],
+                wall_rows_.begin() + wall_pairs_.offsets[i + 1], static_cast<std::uint32_t>(i));
     }
   }
   wall_out_.resize(wall_pairs_.partner.size());
@@ -569,6 +576,7 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
     (void)begin, (void)end, (void)dt_s, (void)kick;  // never called: the path is scalar
   } else {
     if (begin == end) return;  // (an empty world's arrays may have no data at all)
+    wall_contacts_in_lanes(begin, end, dt_s);
     start_range_sums(begin, end);
     // The arrays through plain pointers: reached through the World, they would be reloaded after
     // every store.
@@ -645,10 +653,12 @@ void BasicWorld<L>::finish_range_in_lanes(std::size_t begin, std::size_t end, do
       finish_particle(i, p_.contact_force[i], p_.torque[i], dt_s, kick);
     }
   } else {
-    for (std::size_t i = begin; i < end; ++i) {
-      if (wall_pairs_.offsets[i] != wall_pairs_.offsets[i + 1]) {
-        wall_forces_of(i, dt_s, p_.contact_force[i], p_.torque[i]);
-      }
+    // Their walls' forces (wall_contacts_in_lanes), the last of their sums, in list order.
+    for (std::uint32_t e = wall_pairs_.offsets[begin]; e < wall_pairs_.offsets[end]; ++e) {
+      if (!wall_active_[e]) continue;
+      const std::uint32_t i = wall_rows_[e];
+      p_.contact_force[i] += wall_out_[e].force_on_2;
+      p_.torque[i] += wall_out_[e].torque_2;
     }
     lanes::FinishRange range;
     range.motion = disk_motion(p_);
@@ -669,6 +679,38 @@ void BasicWorld<L>::finish_range_in_lanes(std::size_t begin, std::size_t end, do
   }
 }
 
+// The wall contacts of particles begin..end, many at once (the law's wall_contacts), into wall_out_
+// and wall_active_ as wall_forces_of leaves them; finish_range_in_lanes adds them to the
+// particles' sums. A wall contact reads only its particle's mid-step motion, which the force pass
+// changes only when it finishes the particle, so they are evaluated at the pass's start, in
+// batches of the whole range's wall entries (most particles have none).
+template <ContactLaw L>
+void BasicWorld<L>::wall_contacts_in_lanes(std::size_t begin, std::size_t end, double dt_s) {
+  if constexpr (!BatchedContactLaw<L>) {
+    (void)begin, (void)end, (void)dt_s;  // never called: the path is scalar
+  } else {
+    const std::uint32_t last = wall_pairs_.offsets[end];
+    ContactLanes lanes;
+    for (std::uint32_t first = wall_pairs_.offsets[begin]; first < last; first += lanes.count) {
+      lanes.count = std::min<std::uint32_t>(last - first, ContactLanes::kSize);
+      lanes.body_1 = wall_rows_.data() + first;
+      lanes.partner = wall_pairs_.partner.data() + first;
+      law_.wall_contacts(wall_k_, first, p_, wall_geometry_.data(), dt_s,
+                         wall_pairs_.history.data(), path_, lanes);
+      for (std::uint32_t k = 0; k < lanes.count; ++k) {
+        const std::uint32_t e = first + k;
+        const bool active = ((lanes.in_range >> k) & 1) != 0;
+        wall_active_[e] = active ? 1 : 0;
+        if (!active) continue;
+        ContactForce& out = wall_out_[e];
+        out.force_on_2 = Vec(lanes.force_xy[2 * k], lanes.force_xy[2 * k + 1]);
+        out.torque_1 = lanes.torque_1[k];
+        out.torque_2 = lanes.torque_2[k];
+      }
+    }
+  }
+}
+
 template <ContactLaw L>
 void BasicWorld<L>::sum_wall_forces() {
   for (Vec& f : wall_force_) f.setZero();
@@ -679,6 +721,9 @@ void BasicWorld<L>::sum_wall_forces() {
 
 template <ContactLaw L>
 void BasicWorld<L>::compute_forces(double dt_s, bool kick) {
+  if constexpr (BatchedContactLaw<L>) {
+    if (path_ != VectorPath::scalar) law_.write_wall_geometry(walls_, wall_geometry_);
+  }
   if (team_) {
     team_->run([&](int m) { cross_pairs(m, dt_s); });
     team_->run([&](int m) {

@@ -172,6 +172,7 @@ class BasicWorld {
   void finish_range_in_lanes(std::size_t begin, std::size_t end, double dt_s, bool kick);
   bool pair_force(std::size_t i, std::uint32_t e, double dt_s, ContactForce& out);
   void wall_forces_of(std::size_t i, double dt_s, Vec& force, Rotation& torque);
+  void wall_contacts_in_lanes(std::size_t begin, std::size_t end, double dt_s);
   void sum_wall_forces();
   void rebuild_lists();
   void sort_by_cell();
@@ -194,8 +195,10 @@ class BasicWorld {
   List pairs_;
   List wall_pairs_;
   typename PairTableOf<Law>::type pair_k_;  // aligned with the particle pairs' entries
-  std::vector<PairConstants> wall_k_;       // aligned with the wall pairs' entries
+  typename PairTableOf<Law>::type wall_k_;  // aligned with the wall pairs' entries
   std::vector<std::uint32_t> pair_rows_;    // each particle pair's row (batched laws only)
+  std::vector<std::uint32_t> wall_rows_;    // each wall pair's particle (batched laws only)
+  std::vector<double> wall_geometry_;       // the walls for the batched wall pass, this step's
   std::vector<ContactForce> wall_out_;      // per wall entry, for the walls' ordered sums
   std::vector<std::uint8_t> wall_active_;
   // Threads: member m takes particles range_begin_[m] .. range_begin_[m+1] (ranges of about equal

@@ -12,6 +12,7 @@ add_executable(engine_tests
   test_world_state.cpp
   test_van_der_waals.cpp
   test_vector_path.cpp
+  test_wall_lanes.cpp
   test_world.cpp
   test_world3.cpp)
 target_link_libraries(engine_tests PRIVATE repose_engine GTest::gtest_main repose_warnings)

@@ -75,9 +75,42 @@ struct LinearPairBatch {
   std::uint64_t* in_range = nullptr;
 };
 
-// The same loop for each instruction set; the CPU must have the set of the one called.
+// The walls' geometry for the wall batches, per wall kWallFields doubles: the end point a (m, x,
+// y), b - a (m), |b - a|^2 (m^2), the velocity (m/s), Wall::unit_normal() (the normal of a centre
+// on the wall), and one of padding; each computed by the scalar code (Wall), so the same bits.
+constexpr int kWallFields = 10;
+
+// One batch of particle-wall contacts, as LinearRollingVdw::wall_contact gives them with the
+// closest point of the segment (Wall::closest_point): wall list entries first .. first + count,
+// lane k = entry first + k, between particle[k] and wall[k] (body 1 the wall).
+struct LinearWallBatch {
+  LinearPairFields pair;  // the wall pairs' coefficients, by wall entry
+  std::uint32_t first = 0;
+  std::uint32_t count = 0;
+  const std::uint32_t* particle = nullptr;  // per lane
+  const std::uint32_t* wall = nullptr;      // per lane
+  const double* wall_geometry = nullptr;    // kWallFields per wall
+  const double* position = nullptr;         // the particles' (as LinearPairBatch)
+  const double* velocity = nullptr;
+  const double* angular_velocity = nullptr;
+  double* history = nullptr;  // the wall list's, two doubles per entry, read and written
+  double dt_s = 0;
+  double vdw_cutoff_m = 0;
+  double min_separation_m = 0;
+  // Per lane, written where it is in range (and perhaps elsewhere): the force on the particle (N,
+  // x and y side by side), the torque on the wall and on the particle (N m).
+  double* force_xy = nullptr;
+  double* torque_1 = nullptr;
+  double* torque_2 = nullptr;
+  std::uint64_t* in_range = nullptr;  // bit k set where lane k is in range
+};
+
+// The same loops for each instruction set; the CPU must have the set of the one called.
 void linear_pairs_sse2(const LinearPairBatch& batch);
 void linear_pairs_avx2(const LinearPairBatch& batch);
 void linear_pairs_avx512(const LinearPairBatch& batch);
+void linear_walls_sse2(const LinearWallBatch& batch);
+void linear_walls_avx2(const LinearWallBatch& batch);
+void linear_walls_avx512(const LinearWallBatch& batch);
 
 }  // namespace repose::engine::lanes

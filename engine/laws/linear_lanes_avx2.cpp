@@ -1,5 +1,7 @@
-// The linear law over many pairs at once, compiled for avx2: 4 doubles per vector (see
-// linear_lanes.hpp).
+// The linear law over many pairs (and particle-wall contacts) at once, compiled for avx2: 4 doubles
+// per vector (see linear_lanes.hpp).
 #define REPOSE_LANES_FUNCTION linear_pairs_avx2
 #define REPOSE_LANES_WIDTH 4
+#define REPOSE_WALLS_FUNCTION linear_walls_avx2
 #include "engine/laws/linear_lanes_kernel.inc"
+#include "engine/laws/linear_wall_lanes_kernel.inc"

@@ -181,6 +181,58 @@ void LinearRollingVdw::particle_contacts(const LinearPairTable& pairs, std::uint
 #endif
 }
 
+void LinearRollingVdw::wall_contacts(const LinearPairTable& walls, std::uint32_t first,
+                                     const Particles& p, const double* wall_geometry, double dt_s,
+                                     History* history, VectorPath path, ContactLanes& out) const {
+  if (out.count > ContactLanes::kSize) throw std::logic_error("wall_contacts: batch too long");
+  lanes::LinearWallBatch b;
+  b.pair = walls.fields();
+  b.first = first;
+  b.count = out.count;
+  b.particle = out.body_1;
+  b.wall = out.partner;
+  b.wall_geometry = wall_geometry;
+  b.position = p.position.data()->data();
+  b.velocity = p.velocity.data()->data();
+  b.angular_velocity = p.angular_velocity.data();
+  b.history = reinterpret_cast<double*>(history);  // shear, rolling of entry 0, then of 1, ...
+  b.dt_s = dt_s;
+  b.vdw_cutoff_m = def_.vdw_cutoff_m;
+  b.min_separation_m = def_.min_separation_m;
+  b.force_xy = out.force_xy;
+  b.torque_1 = out.torque_1;
+  b.torque_2 = out.torque_2;
+  b.in_range = &out.in_range;
+#if REPOSE_X86_LANES
+  call_for_path<const lanes::LinearWallBatch&>(
+      path, lanes::linear_walls_sse2, lanes::linear_walls_avx2, lanes::linear_walls_avx512, b);
+#else
+  (void)path;
+  (void)b;
+  throw DefinitionError("REPOSE_VECTOR_PATH", "this build has no vector path");
+#endif
+}
+
+void LinearRollingVdw::write_wall_geometry(const std::vector<Wall>& walls,
+                                           std::vector<double>& out) {
+  out.assign(walls.size() * lanes::kWallFields, 0.0);
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const Wall& wall = walls[w];
+    double* const g = out.data() + w * lanes::kWallFields;
+    const Vec ab = wall.b - wall.a;  // as Wall::closest_point computes them
+    const Vec normal = wall.unit_normal();
+    g[0] = wall.a.x();
+    g[1] = wall.a.y();
+    g[2] = ab.x();
+    g[3] = ab.y();
+    g[4] = ab.squaredNorm();
+    g[5] = wall.velocity.x();
+    g[6] = wall.velocity.y();
+    g[7] = normal.x();
+    g[8] = normal.y();
+  }
+}
+
 double LinearRollingVdw::stiffest_mode_rad2_s2(double radius_m, double mass_kg,
                                                double inertia_kg_m2, bool with_walls) const {
   SpringStiffness k = spring_stiffness(def_, mass_model_, thickness_m_, radius_m, radius_m);

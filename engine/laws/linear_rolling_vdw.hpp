@@ -277,6 +277,16 @@ class LinearRollingVdw {
   void particle_contacts(const LinearPairTable& pairs, std::uint32_t first, const Particles& p,
                          double dt_s, History* history, VectorPath path, ContactLanes& lanes) const;
 
+  // The particle-wall contacts of wall list entries first .. first + lanes.count at once, as
+  // wall_contact gives them one by one with the wall's closest point (the same bits): lane k joins
+  // particle body_1[k] and wall partner[k] (partner_limit is not read). wall_geometry: the walls
+  // as write_wall_geometry lays them out.
+  void wall_contacts(const LinearPairTable& walls, std::uint32_t first, const Particles& p,
+                     const double* wall_geometry, double dt_s, History* history, VectorPath path,
+                     ContactLanes& lanes) const;
+  // The walls for wall_contacts: lanes::kWallFields doubles per wall (linear_lanes.hpp).
+  static void write_wall_geometry(const std::vector<Wall>& walls, std::vector<double>& out);
+
   double elastic_energy(const Pair& pc, double overlap_m, const History& history) const {
     return contact_elastic_energy(overlap_m, pc.k, history);
   }
