@@ -567,8 +567,10 @@ inline void add_to_sums(const ContactLanes& lanes, std::size_t end, double* forc
 // same order, as force_range makes them: first what the earlier ranges gave (cross_in_), then the
 // entries where it is the partner (rows before i, so earlier in the list), then its own row's
 // entries, then (once its row is summed) its walls; and a batch reads only the mid-step motion of
-// particles whose rows are not yet summed, which no finished particle changes. A particle is
-// finished (walls, body forces, second half kick) as soon as the batches have passed its row.
+// particles whose rows are not yet summed, which no finished particle changes. The range's wall
+// contacts are evaluated first, many at once (wall_contacts_in_lanes). A particle is finished
+// (its walls' forces added, body forces, second half kick) as soon as the batches have passed its
+// row.
 template <ContactLaw L>
 void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, double dt_s,
                                          bool kick) {
@@ -642,8 +644,9 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
   }
 }
 
-// finish_particle for particles begin..end, whose pairs are summed: their walls one by one, then
-// the rest many at once (engine/particle_lanes.hpp).
+// finish_particle for particles begin..end, whose pairs are summed: their walls' forces (in 2D as
+// wall_contacts_in_lanes left them, in 3D one by one), then the rest many at once
+// (engine/particle_lanes.hpp).
 template <ContactLaw L>
 void BasicWorld<L>::finish_range_in_lanes(std::size_t begin, std::size_t end, double dt_s,
                                           bool kick) {
