@@ -90,8 +90,9 @@ struct ContactLanes {
   // What lane k gives its bodies where its bit is set (elsewhere meaningless): force_xy is added
   // to body 2 and subtracted from body 1 (as the scalar sum subtracts: x - y and x + (-y) differ
   // in the sign of a not-a-number y), torque_1 and torque_2 added. The forces are x and y side by
-  // side (lane k's at 2k and 2k + 1), as the particles' are. A skipped lane's force_xy and
-  // torque_2 are not read, and its force_xy and torque_1 are what the row gets from elsewhere.
+  // side (lane k's at 2k and 2k + 1), as the particles' are. A skipped lane's force_xy is not
+  // added to its partner and its torque_2 is not read; its force_xy and torque_1 are what its row
+  // gets, from elsewhere. No bit is set at or past count.
   double force_xy[2 * kSize];  // N, on body 2
   double torque_1[kSize];      // N m
   double torque_2[kSize];      // N m

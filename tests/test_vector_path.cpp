@@ -139,14 +139,19 @@ class Batch : public ::testing::Test {
     }
     ASSERT_EQ(nan_signs.size(), 2u) << "not-a-number forces of both signs";
     ASSERT_GT(std::count(active.begin(), active.end(), false), 5);
-    // A vector with no pair in range is passed over after the range test (its springs released):
-    // 15 entries out of range in a row hold a whole vector of 8 wherever a batch starts.
-    std::size_t run = 0, longest_run = 0;
-    for (std::size_t e = 0; e < entries; ++e) {
-      run = active[e] ? 0 : run + 1;
-      longest_run = std::max(longest_run, run);
+  }
+
+  // The whole vectors of 8 (and so of 4 and 2) lanes in a batch of count entries from first with
+  // no pair in range, which the kernel passes over after the range test (their springs
+  // released).
+  std::size_t whole_vectors_out_of_range(std::uint32_t first, std::uint32_t count) const {
+    std::size_t out = 0;
+    for (std::uint32_t k = 0; k + 8 <= count; k += 8) {
+      bool none = true;
+      for (std::uint32_t l = k; l < k + 8; ++l) none = none && !active[first + l];
+      out += none ? 1 : 0;
     }
-    ASSERT_GE(longest_run, 15u) << "no vector out of range";
+    return out;
   }
 
   std::unique_ptr<engine::LinearRollingVdw> law;
@@ -171,6 +176,7 @@ TEST_F(Batch, GivesTheBitsOfOnePairAtATime) {
       // Batches of lengths 1, 2, ..., 64 (tails of every width), one after another.
       std::vector<engine::LinearRollingVdwHistory> history = start;
       std::uint32_t first = 0;
+      std::size_t passed_over = 0;
       for (std::uint32_t length = 1; first < entries; length = length % 64 + 1) {
         engine::ContactLanes lanes;
         lanes.prefetch = prefetch;
@@ -178,6 +184,10 @@ TEST_F(Batch, GivesTheBitsOfOnePairAtATime) {
         lanes.body_1 = row.data() + first;
         lanes.partner = partner.data() + first;
         law->particle_contacts(table, first, p, dt, history.data(), path, lanes);
+        // No bit at or past the batch's end (the sums would read entries beyond it).
+        EXPECT_TRUE(lanes.count == 64 || (lanes.in_range >> lanes.count) == 0)
+            << engine::to_string(path) << " batch at " << first;
+        passed_over += whole_vectors_out_of_range(first, lanes.count);
         for (std::uint32_t k = 0; k < lanes.count; ++k) {
           const std::size_t e = first + k;
           const std::string what = std::string(engine::to_string(path)) +
@@ -196,6 +206,7 @@ TEST_F(Batch, GivesTheBitsOfOnePairAtATime) {
         }
         first += lanes.count;
       }
+      EXPECT_GT(passed_over, 3u) << "whole vectors out of range";
     }
   }
 }

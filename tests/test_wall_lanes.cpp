@@ -130,12 +130,20 @@ TEST(WallLanes, GiveTheBitsOfOneContactAtATime) {
     if (path == VectorPath::scalar || !engine::vector_path_supported(path)) continue;
     std::vector<engine::LinearRollingVdwHistory> history = start;
     std::uint32_t first = 0;
+    std::size_t passed_over = 0;  // whole vectors of 8 out of range (released after the test)
     for (std::uint32_t length = 1; first < entries; length = length % 64 + 1) {
       engine::ContactLanes lanes;
       lanes.count = std::min<std::uint32_t>(length, static_cast<std::uint32_t>(entries) - first);
       lanes.body_1 = particle.data() + first;
       lanes.partner = wall.data() + first;
       law.wall_contacts(table, first, p, geometry.data(), dt, history.data(), path, lanes);
+      EXPECT_TRUE(lanes.count == 64 || (lanes.in_range >> lanes.count) == 0)
+          << engine::to_string(path) << " batch at " << first << ": bits past its end";
+      for (std::uint32_t k = 0; k + 8 <= lanes.count; k += 8) {
+        bool none = true;
+        for (std::uint32_t l = k; l < k + 8; ++l) none = none && !active[first + l];
+        passed_over += none ? 1 : 0;
+      }
       for (std::uint32_t k = 0; k < lanes.count; ++k) {
         const std::size_t e = first + k;
         const std::string what =
@@ -154,6 +162,7 @@ TEST(WallLanes, GiveTheBitsOfOneContactAtATime) {
       }
       first += lanes.count;
     }
+    EXPECT_GT(passed_over, 3u) << "whole vectors out of range";
   }
 }
 

@@ -1,9 +1,10 @@
 // The linear rolling van der Waals law over many pairs at once (issue 23): the same equations as
-// LinearRollingVdw::particle_contact (linear_rolling_vdw.hpp), written as one loop without branches
-// over a batch of consecutive list entries, so that the compiler evaluates 2, 4 or 8 pairs in the
-// lanes of one vector register.
+// LinearRollingVdw::particle_contact and wall_contact (linear_rolling_vdw.hpp), written as loops
+// without branches over a batch of consecutive list entries, so that the compiler evaluates 2, 4
+// or 8 contacts in the lanes of one vector register.
 //
-// The loop (linear_lanes_kernel.inc) is compiled three times, in translation units of their own:
+// The loops (linear_lanes_kernel.inc for particle pairs, linear_wall_lanes_kernel.inc for
+// particle-wall contacts) are compiled three times, in translation units of their own:
 // for the baseline x86-64 (SSE2), for AVX2 and for AVX-512 (F, DQ, VL); engine/vector_path.hpp
 // picks one at run time from what the CPU has. Every unit is compiled with -ffp-contract=off (no
 // fused multiply-add: AVX2 and AVX-512 have it, and it rounds once where the scalar code rounds
@@ -77,7 +78,8 @@ struct LinearPairBatch {
 
 // The walls' geometry for the wall batches, per wall kWallFields doubles: the end point a (m, x,
 // y), b - a (m), |b - a|^2 (m^2), the velocity (m/s), Wall::unit_normal() (the normal of a centre
-// on the wall), and one of padding; each computed by the scalar code (Wall), so the same bits.
+// on the wall), and one of padding. LinearRollingVdw::write_wall_geometry computes b - a and
+// |b - a|^2 with Wall::closest_point's expressions, so the same bits (WallLanes tests).
 constexpr int kWallFields = 10;
 
 // One batch of particle-wall contacts, as LinearRollingVdw::wall_contact gives them with the
