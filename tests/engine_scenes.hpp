@@ -3,16 +3,59 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "engine/laws/linear_rolling_vdw.hpp"
 #include "engine/world.hpp"
 
 namespace repose::test {
 
 using engine::Vec;
+
+// Equal as bits (so that -0.0 differs from 0.0 and a not-a-number equals itself).
+inline void expect_bits(double expected, double actual, const std::string& what) {
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(expected), std::bit_cast<std::uint64_t>(actual))
+      << what << ": expected " << expected << ", got " << actual;
+}
+
+// Lane k of a batch of the linear law (ContactLanes) against the same contact evaluated alone:
+// whether it is in range (active), what it gives its bodies (x) there, and its springs after the
+// step (want), bit for bit.
+inline void expect_lane(const engine::ContactLanes& lanes, std::uint32_t k, bool active,
+                        const engine::ContactForce& x, const engine::LinearRollingVdwHistory& want,
+                        const engine::LinearRollingVdwHistory& got, const std::string& what) {
+  EXPECT_EQ(active, ((lanes.in_range >> k) & 1) != 0) << what << " in range";
+  if (active) {
+    expect_bits(x.force_on_2.x(), lanes.force_xy[2 * k], what + " force x");
+    expect_bits(x.force_on_2.y(), lanes.force_xy[2 * k + 1], what + " force y");
+    expect_bits(x.torque_1, lanes.torque_1[k], what + " torque 1");
+    expect_bits(x.torque_2, lanes.torque_2[k], what + " torque 2");
+  }
+  expect_bits(want.shear_force_n, got.shear_force_n, what + " shear");
+  expect_bits(want.rolling_moment_n_m, got.rolling_moment_n_m, what + " rolling");
+}
+
+// Appends a disk of radius r at x to p: 1000 kg/m^3 (1 m thick), each velocity component drawn in
+// (-0.05, 0.05) m/s and the spin in (-50, 50) rad/s from rng.
+inline void add_random_disk(engine::Particles& p, Vec x, double r, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  p.position.push_back(x);
+  p.velocity.push_back(Vec(0.05 * unit(rng), 0.05 * unit(rng)));
+  p.angle.push_back(0);
+  p.angular_velocity.push_back(50 * unit(rng));
+  p.radius.push_back(r);
+  const double m = 1000 * 3.141592653589793 * r * r;
+  p.mass.push_back(m);
+  p.inertia.push_back(0.5 * m * r * r);
+  p.inverse_mass.push_back(1 / m);
+  p.inverse_inertia.push_back(1 / (0.5 * m * r * r));
+  p.id.push_back(static_cast<std::uint32_t>(p.id.size()));
+}
 
 // A world definition with the contact model switched to its simplest form: no van der Waals, no
 // friction, no rolling resistance, no damping. Tests switch on what they examine.
@@ -36,6 +79,26 @@ inline engine::ParticleDef particle(Vec position, double radius, Vec velocity = 
   p.radius_m = radius;
   p.velocity = velocity;
   return p;
+}
+
+// The linear law with every part acting, for the tests of its batches against one contact at a
+// time: friction and rolling resistance (mu = 0.3, mu_r = 0.2, the same at walls), damping of all
+// three modes, van der Waals (Q = 6.5e-20 J, cutoff 20 um), soft springs (E* = 1 MPa) on 1 m
+// disks.
+inline engine::WorldDef every_part_of_the_law() {
+  engine::WorldDef def = bare_world();
+  def.contact.friction = 0.3;
+  def.contact.rolling_resistance = 0.2;
+  def.contact.wall_friction = 0.3;
+  def.contact.wall_rolling_resistance = 0.2;
+  def.contact.normal_damping_ratio = 0.3;
+  def.contact.shear_damping_ratio = 0.2;
+  def.contact.rolling_damping_ratio = 0.4;
+  def.contact.hamaker_j = 6.5e-20;
+  def.contact.vdw_cutoff_m = 2e-5;
+  def.contact.effective_modulus_pa = 1e6;
+  def.thickness_m = 1.0;
+  return def;
 }
 
 // A closed box of four walls, [0, width] x [0, height].

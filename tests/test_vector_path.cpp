@@ -33,12 +33,6 @@ std::vector<VectorPath> supported_paths() {
   return out;
 }
 
-// Equal as bits (so that -0.0 differs from 0.0 and a not-a-number equals itself).
-void expect_bits(double expected, double actual, const std::string& what) {
-  EXPECT_EQ(std::bit_cast<std::uint64_t>(expected), std::bit_cast<std::uint64_t>(actual))
-      << what << ": expected " << expected << ", got " << actual;
-}
-
 TEST(VectorPath, NamesParseAndTheBestIsSupported) {
   for (VectorPath p : engine::kVectorPaths) {
     EXPECT_EQ(engine::parse_vector_path(engine::to_string(p)), p);
@@ -55,33 +49,11 @@ TEST(VectorPath, NamesParseAndTheBestIsSupported) {
 class Batch : public ::testing::Test {
  protected:
   void SetUp() override {
-    engine::WorldDef def = bare_world();
-    def.contact.friction = 0.3;
-    def.contact.rolling_resistance = 0.2;
-    def.contact.normal_damping_ratio = 0.3;
-    def.contact.shear_damping_ratio = 0.2;
-    def.contact.rolling_damping_ratio = 0.4;
-    def.contact.hamaker_j = 6.5e-20;
-    def.contact.vdw_cutoff_m = 2e-5;
-    def.contact.effective_modulus_pa = 1e6;
-    def.thickness_m = 1.0;
-    law = std::make_unique<engine::LinearRollingVdw>(def);
+    law = std::make_unique<engine::LinearRollingVdw>(every_part_of_the_law());
 
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    const auto add = [&](Vec x, double r) {
-      p.position.push_back(x);
-      p.velocity.push_back(Vec(0.05 * unit(rng), 0.05 * unit(rng)));
-      p.angle.push_back(0);
-      p.angular_velocity.push_back(50 * unit(rng));
-      p.radius.push_back(r);
-      const double m = 1000 * 3.141592653589793 * r * r;
-      p.mass.push_back(m);
-      p.inertia.push_back(0.5 * m * r * r);
-      p.inverse_mass.push_back(1 / m);
-      p.inverse_inertia.push_back(1 / (0.5 * m * r * r));
-      p.id.push_back(static_cast<std::uint32_t>(p.id.size()));
-    };
+    const auto add = [&](Vec x, double r) { add_random_disk(p, x, r, rng); };
     // Particle 0 at the origin; its partners at chosen gaps (metres, negative: overlap).
     const double r = 1e-4;
     add(Vec(0, 0), r);
@@ -192,17 +164,7 @@ TEST_F(Batch, GivesTheBitsOfOnePairAtATime) {
           const std::size_t e = first + k;
           const std::string what = std::string(engine::to_string(path)) +
                                    (prefetch ? " (prefetch)" : "") + " entry " + std::to_string(e);
-          const engine::ContactForce& x = expected[e];
-          EXPECT_EQ(active[e], ((lanes.in_range >> k) & 1) != 0) << what << " in range";
-          if (active[e]) {
-            expect_bits(x.force_on_2.x(), lanes.force_xy[2 * k], what + " force x");
-            expect_bits(x.force_on_2.y(), lanes.force_xy[2 * k + 1], what + " force y");
-            expect_bits(x.torque_1, lanes.torque_1[k], what + " torque 1");
-            expect_bits(x.torque_2, lanes.torque_2[k], what + " torque 2");
-          }
-          expect_bits(expected_history[e].shear_force_n, history[e].shear_force_n, what + " shear");
-          expect_bits(expected_history[e].rolling_moment_n_m, history[e].rolling_moment_n_m,
-                      what + " rolling");
+          expect_lane(lanes, k, active[e], expected[e], expected_history[e], history[e], what);
         }
         first += lanes.count;
       }

@@ -22,28 +22,12 @@ namespace {
 
 using engine::VectorPath;
 
-void expect_bits(double expected, double actual, const std::string& what) {
-  EXPECT_EQ(std::bit_cast<std::uint64_t>(expected), std::bit_cast<std::uint64_t>(actual))
-      << what << ": expected " << expected << ", got " << actual;
-}
-
 // Contacts of every kind with three walls (a floor, a tilted segment moving as the lifted tube
 // does, a short segment whose ends are the closest points): out of range, within the van der Waals
 // cutoff, touching and sliding or rolling at the limits, past a segment's end, a centre on the
 // wall (the wall's normal), a position or a spin that is not a number; in batches of every length.
 TEST(WallLanes, GiveTheBitsOfOneContactAtATime) {
-  engine::WorldDef def = bare_world();
-  def.contact.friction = 0.5;
-  def.contact.wall_friction = 0.3;
-  def.contact.wall_rolling_resistance = 0.2;
-  def.contact.normal_damping_ratio = 0.3;
-  def.contact.shear_damping_ratio = 0.2;
-  def.contact.rolling_damping_ratio = 0.4;
-  def.contact.hamaker_j = 6.5e-20;
-  def.contact.vdw_cutoff_m = 2e-5;
-  def.contact.effective_modulus_pa = 1e6;
-  def.thickness_m = 1.0;
-  const engine::LinearRollingVdw law(def);
+  const engine::LinearRollingVdw law(every_part_of_the_law());
   const std::vector<engine::Wall> walls = {
       {"floor", Vec(-1e-3, 0), Vec(1e-3, 0), Vec(0, 0)},
       {"tube", Vec(2e-4, 1e-4), Vec(3e-4, 9e-4), Vec(1e-3, 0.2)},
@@ -55,19 +39,7 @@ TEST(WallLanes, GiveTheBitsOfOneContactAtATime) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   engine::Particles p;
-  const auto add = [&](Vec x, double r) {
-    p.position.push_back(x);
-    p.velocity.push_back(Vec(0.05 * unit(rng), 0.05 * unit(rng)));
-    p.angle.push_back(0);
-    p.angular_velocity.push_back(50 * unit(rng));
-    p.radius.push_back(r);
-    const double m = 1000 * 3.141592653589793 * r * r;
-    p.mass.push_back(m);
-    p.inertia.push_back(0.5 * m * r * r);
-    p.inverse_mass.push_back(1 / m);
-    p.inverse_inertia.push_back(1 / (0.5 * m * r * r));
-    p.id.push_back(static_cast<std::uint32_t>(p.id.size()));
-  };
+  const auto add = [&](Vec x, double r) { add_random_disk(p, x, r, rng); };
   const double r = 1e-4;
   // Above the floor at chosen gaps (metres, negative: overlap).
   for (double gap : {1e-3, 3e-5, 1.5e-5, 1e-9, 0.0, -1e-7, -2e-6, -5e-6, -1e-5}) {
@@ -148,17 +120,7 @@ TEST(WallLanes, GiveTheBitsOfOneContactAtATime) {
         const std::size_t e = first + k;
         const std::string what =
             std::string(engine::to_string(path)) + " wall entry " + std::to_string(e);
-        EXPECT_EQ(active[e], ((lanes.in_range >> k) & 1) != 0) << what << " in range";
-        if (active[e]) {
-          const engine::ContactForce& x = expected[e];
-          expect_bits(x.force_on_2.x(), lanes.force_xy[2 * k], what + " force x");
-          expect_bits(x.force_on_2.y(), lanes.force_xy[2 * k + 1], what + " force y");
-          expect_bits(x.torque_1, lanes.torque_1[k], what + " torque 1");
-          expect_bits(x.torque_2, lanes.torque_2[k], what + " torque 2");
-        }
-        expect_bits(expected_history[e].shear_force_n, history[e].shear_force_n, what + " shear");
-        expect_bits(expected_history[e].rolling_moment_n_m, history[e].rolling_moment_n_m,
-                    what + " rolling");
+        expect_lane(lanes, k, active[e], expected[e], expected_history[e], history[e], what);
       }
       first += lanes.count;
     }

@@ -147,70 +147,73 @@ static_assert(sizeof(Vec) == 2 * sizeof(double));
 static_assert(sizeof(LinearRollingVdwHistory) == 2 * sizeof(double) &&
               std::is_standard_layout_v<LinearRollingVdwHistory>);
 
-void LinearRollingVdw::particle_contacts(const LinearPairTable& pairs, std::uint32_t first,
-                                         const Particles& p, double dt_s, History* history,
-                                         VectorPath path, ContactLanes& out) const {
-  if (out.count > ContactLanes::kSize) throw std::logic_error("particle_contacts: batch too long");
-  lanes::LinearPairBatch b;
-  b.pair = pairs.fields();
+namespace {
+
+// What a batch of particle pairs and one of particle-wall contacts share: entries first ..
+// first + out.count of the table, the particles' motion, the histories, the time step, van der
+// Waals' constants and the outputs.
+template <class Batch>
+void fill_batch(Batch& b, const LinearPairTable& table, std::uint32_t first, const Particles& p,
+                LinearRollingVdwHistory* history, double dt_s, const ContactModelDef& def,
+                ContactLanes& out) {
+  if (out.count > ContactLanes::kSize) throw std::logic_error("contact batch too long");
+  b.pair = table.fields();
   b.first = first;
   b.count = out.count;
-  b.body_1 = out.body_1;
-  b.partner = out.partner;
-  b.partner_limit = out.partner_limit;
   b.position = p.position.data()->data();
   b.velocity = p.velocity.data()->data();
   b.angular_velocity = p.angular_velocity.data();
-  b.radius = p.radius.data();
   b.history = reinterpret_cast<double*>(history);  // shear, rolling of entry 0, then of 1, ...
   b.dt_s = dt_s;
-  b.prefetch = out.prefetch;
-  b.vdw_cutoff_m = def_.vdw_cutoff_m;
-  b.min_separation_m = def_.min_separation_m;
+  b.vdw_cutoff_m = def.vdw_cutoff_m;
+  b.min_separation_m = def.min_separation_m;
   b.force_xy = out.force_xy;
   b.torque_1 = out.torque_1;
   b.torque_2 = out.torque_2;
   b.in_range = &out.in_range;
+}
+
+// The loop of the path, which the CPU must have.
 #if REPOSE_X86_LANES
+void run_batch(VectorPath path, const lanes::LinearPairBatch& b) {
   call_for_path<const lanes::LinearPairBatch&>(
       path, lanes::linear_pairs_sse2, lanes::linear_pairs_avx2, lanes::linear_pairs_avx512, b);
+}
+void run_batch(VectorPath path, const lanes::LinearWallBatch& b) {
+  call_for_path<const lanes::LinearWallBatch&>(
+      path, lanes::linear_walls_sse2, lanes::linear_walls_avx2, lanes::linear_walls_avx512, b);
+}
 #else
-  (void)path;
-  (void)b;
+template <class Batch>
+void run_batch(VectorPath, const Batch&) {
   throw DefinitionError("REPOSE_VECTOR_PATH", "this build has no vector path");
+}
 #endif
+
+}  // namespace
+
+void LinearRollingVdw::particle_contacts(const LinearPairTable& pairs, std::uint32_t first,
+                                         const Particles& p, double dt_s, History* history,
+                                         VectorPath path, ContactLanes& out) const {
+  lanes::LinearPairBatch b;
+  fill_batch(b, pairs, first, p, history, dt_s, def_, out);
+  b.body_1 = out.body_1;
+  b.partner = out.partner;
+  b.partner_limit = out.partner_limit;
+  b.radius = p.radius.data();
+  b.prefetch = out.prefetch;
+  run_batch(path, b);
 }
 
 void LinearRollingVdw::wall_contacts(const LinearPairTable& walls, std::uint32_t first,
                                      const Particles& p, const double* wall_geometry, double dt_s,
                                      History* history, VectorPath path, ContactLanes& out) const {
-  if (out.count > ContactLanes::kSize) throw std::logic_error("wall_contacts: batch too long");
   lanes::LinearWallBatch b;
-  b.pair = walls.fields();
-  b.first = first;
-  b.count = out.count;
+  fill_batch(b, walls, first, p, history, dt_s, def_, out);
   b.particle = out.body_1;
   b.wall = out.partner;
   b.wall_geometry = wall_geometry;
-  b.position = p.position.data()->data();
-  b.velocity = p.velocity.data()->data();
-  b.angular_velocity = p.angular_velocity.data();
-  b.history = reinterpret_cast<double*>(history);  // shear, rolling of entry 0, then of 1, ...
-  b.dt_s = dt_s;
-  b.vdw_cutoff_m = def_.vdw_cutoff_m;
-  b.min_separation_m = def_.min_separation_m;
-  b.force_xy = out.force_xy;
-  b.torque_1 = out.torque_1;
-  b.torque_2 = out.torque_2;
-  b.in_range = &out.in_range;
-#if REPOSE_X86_LANES
-  call_for_path<const lanes::LinearWallBatch&>(
-      path, lanes::linear_walls_sse2, lanes::linear_walls_avx2, lanes::linear_walls_avx512, b);
-#else
-  (void)path;
-  (void)b;
-  throw DefinitionError("REPOSE_VECTOR_PATH", "this build has no vector path");
-#endif
+  run_batch(path, b);
 }
 
 void LinearRollingVdw::write_wall_geometry(const std::vector<Wall>& walls,
