@@ -153,9 +153,6 @@ class BasicWorld {
   const Law& contact_law() const { return law_; }
 
  private:
-  // Per listed pair: the law's coefficients, refreshed at each rebuild so that the time step
-  // computes none of them.
-  using PairConstants = typename Law::Pair;
   // The result of one pair over a step, kept for the threads' ordered sums.
   struct PairOutput {
     ContactForce force;
@@ -194,6 +191,8 @@ class BasicWorld {
   BasicNeighborSearch<Space, Wall> search_;
   List pairs_;
   List wall_pairs_;
+  // The law's coefficients per listed pair, refreshed at each rebuild so that the time step
+  // computes none of them.
   typename PairTableOf<Law>::type pair_k_;  // aligned with the particle pairs' entries
   typename PairTableOf<Law>::type wall_k_;  // aligned with the wall pairs' entries
   std::vector<std::uint32_t> pair_rows_;    // each particle pair's row (batched laws only)

@@ -40,6 +40,20 @@ inline void expect_lane(const engine::ContactLanes& lanes, std::uint32_t k, bool
   expect_bits(want.rolling_moment_n_m, got.rolling_moment_n_m, what + " rolling");
 }
 
+// The whole vectors of 8 (and so of 4 and 2) lanes, in a batch of count entries from first, with
+// no contact active (in range): the batch kernels pass over them after the range test, releasing
+// their springs.
+inline std::size_t whole_vectors_out_of_range(const std::vector<bool>& active, std::uint32_t first,
+                                              std::uint32_t count) {
+  std::size_t out = 0;
+  for (std::uint32_t k = 0; k + 8 <= count; k += 8) {
+    bool none = true;
+    for (std::uint32_t l = k; l < k + 8; ++l) none = none && !active[first + l];
+    out += none ? 1 : 0;
+  }
+  return out;
+}
+
 // Appends a disk of radius r at x to p: 1000 kg/m^3 (1 m thick), each velocity component drawn in
 // (-0.05, 0.05) m/s and the spin in (-50, 50) rad/s from rng.
 inline void add_random_disk(engine::Particles& p, Vec x, double r, std::mt19937_64& rng) {

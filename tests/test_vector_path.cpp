@@ -113,19 +113,6 @@ class Batch : public ::testing::Test {
     ASSERT_GT(std::count(active.begin(), active.end(), false), 5);
   }
 
-  // The whole vectors of 8 (and so of 4 and 2) lanes in a batch of count entries from first with
-  // no pair in range, which the kernel passes over after the range test (their springs
-  // released).
-  std::size_t whole_vectors_out_of_range(std::uint32_t first, std::uint32_t count) const {
-    std::size_t out = 0;
-    for (std::uint32_t k = 0; k + 8 <= count; k += 8) {
-      bool none = true;
-      for (std::uint32_t l = k; l < k + 8; ++l) none = none && !active[first + l];
-      out += none ? 1 : 0;
-    }
-    return out;
-  }
-
   std::unique_ptr<engine::LinearRollingVdw> law;
   engine::Particles p;
   std::vector<std::uint32_t> row, partner;  // the list: entry e is the pair row[e], partner[e]
@@ -159,7 +146,7 @@ TEST_F(Batch, GivesTheBitsOfOnePairAtATime) {
         // No bit at or past the batch's end (the sums would read entries beyond it).
         EXPECT_TRUE(lanes.count == 64 || (lanes.in_range >> lanes.count) == 0)
             << engine::to_string(path) << " batch at " << first;
-        passed_over += whole_vectors_out_of_range(first, lanes.count);
+        passed_over += whole_vectors_out_of_range(active, first, lanes.count);
         for (std::uint32_t k = 0; k < lanes.count; ++k) {
           const std::size_t e = first + k;
           const std::string what = std::string(engine::to_string(path)) +
