@@ -31,8 +31,9 @@ inline Lanes load(const double* p) {
 inline void store(double* p, Lanes v) {
   __builtin_memcpy(p, &v, sizeof v);
 }
-// p[index[k]] in lane k.
-inline Lanes gather(const double* p, const std::size_t* index) {
+// p[index[k]] in lane k (Index: std::size_t, or std::uint32_t read straight from a list).
+template <class Index>
+inline Lanes gather(const double* p, const Index* index) {
   Lanes r;
   for (int k = 0; k < kWidth; ++k) r[k] = p[index[k]];
   return r;
@@ -45,9 +46,10 @@ inline Pair load_pair(const double* p) {
   __builtin_memcpy(&r, p, sizeof r);
   return r;
 }
-inline void gather_pairs(const double* p, const std::size_t* index, Lanes& first, Lanes& second) {
+template <class Index>
+inline void gather_pairs(const double* p, const Index* index, Lanes& first, Lanes& second) {
   Pair q[kWidth];
-  for (int k = 0; k < kWidth; ++k) q[k] = load_pair(p + 2 * index[k]);
+  for (int k = 0; k < kWidth; ++k) q[k] = load_pair(p + 2 * static_cast<std::size_t>(index[k]));
 #if REPOSE_LANES_WIDTH == 2
   first = __builtin_shufflevector(q[0], q[1], 0, 2);
   second = __builtin_shufflevector(q[0], q[1], 1, 3);

@@ -33,7 +33,8 @@ struct LinearPairFields {
   const double* rolling_dashpot;     // N m s/rad
   const double* friction;            // mu
   const double* rolling_resistance;  // mu_r
-  const double* radius_sum_m;
+  const double* radius_1_m;  // R1, body 1's (0 for a wall); R1 + R2 is the pair's radius sum
+  const double* radius_2_m;  // R2, body 2's
   const double* range_sq_m2;
   const double* effective_radius_m;
   const double* vdw_n_m2;
@@ -50,11 +51,11 @@ struct LinearPairBatch {
   // A lane whose partner is at or beyond it is skipped (evaluated elsewhere): body 2 is read as
   // the row's particle, and its history is left as it is.
   std::uint32_t partner_limit = 0xffffffffu;
-  // The particles: positions and velocities as x, y pairs (m, m/s), spins (rad/s), radii (m).
+  // The particles: positions and velocities as x, y pairs (m, m/s), spins (rad/s). (Their radii
+  // are the pairs': LinearPairFields.)
   const double* position = nullptr;
   const double* velocity = nullptr;
   const double* angular_velocity = nullptr;
-  const double* radius = nullptr;
   // The list's contact histories, two doubles per entry (shear force N, rolling moment N m),
   // read and written.
   double* history = nullptr;

@@ -53,7 +53,8 @@ __attribute__((always_inline)) inline void prefetch_ahead(const LinearPairBatch&
   prefetch_at(f.rolling_dashpot, ahead);
   prefetch_at(f.friction, ahead);
   prefetch_at(f.rolling_resistance, ahead);
-  prefetch_at(f.radius_sum_m, ahead);
+  prefetch_at(f.radius_1_m, ahead);
+  prefetch_at(f.radius_2_m, ahead);
   prefetch_at(f.range_sq_m2, ahead);
   prefetch_at(f.effective_radius_m, ahead);
   prefetch_at(f.vdw_n_m2, ahead);
@@ -78,18 +79,153 @@ inline void store_history(const LinearPairBatch& b, const std::size_t* e, std::u
   }
 }
 
+// The constants of the loop, each in every lane.
+struct Splats {
+  Lanes zero, half, cutoff, z0;
+};
+
+// One vector of a batch: lanes lane .. lane + kWidth, list entries e[k], bodies i[k] and j[k]
+// (whole: no lane past the batch's end; plain: whole with no lane skipped). kPlain: a plain
+// vector whose bodies are read straight from the batch's lists, and of whose entries only e[0]
+// is read. Returns the bits of the lanes in range (none past the batch's end).
+template <bool kPlain, class Index>
+__attribute__((always_inline)) inline std::uint64_t one_vector(const LinearPairBatch& b,
+                                                               std::uint32_t lane,
+                                                               const std::size_t* e,
+                                                               const Index* i, const Index* j,
+                                                               bool whole, bool plain,
+                                                               const Splats& c) {
+  whole = kPlain || whole;
+  plain = kPlain || plain;
+  const double dt = b.dt_s;
+  const Lanes zero = c.zero;
+  const Lanes half = c.half;
+  const Lanes cutoff = c.cutoff;
+  const Lanes z0 = c.z0;
+  const LinearPairFields& f = b.pair;
+  const auto field = [&](const double* p) { return whole ? load(p + e[0]) : gather(p, e); };
+
+  // Geometry: branch x_j - x_i, its length, the unit normal n (x if the centres coincide).
+  Lanes xi, yi, xj, yj;
+  gather_pairs(b.position, i, xi, yi);
+  gather_pairs(b.position, j, xj, yj);
+  const Lanes bx = xj - xi;
+  const Lanes by = yj - yi;
+  const Lanes dist_sq = bx * bx + by * by;
+  const Mask in_range = dist_sq < field(f.range_sq_m2);
+  // Lanes past the batch's end repeat its last entry: not counted.
+  const std::uint64_t live =
+      lane_bits(in_range) &
+      (whole ? ~std::uint64_t{0} : (std::uint64_t{1} << (b.count - lane)) - 1);
+  if (live == 0) {  // no pair of this vector interacts: its springs are released, nothing more
+    store_history(b, e, lane, plain, zero, zero);
+    return 0;
+  }
+  const Lanes dist = sqrt_lanes(dist_sq);
+  const Mask has_normal = dist > zero;
+  const Lanes nx = has_normal ? bx / dist : splat(1.0);
+  const Lanes ny = has_normal ? by / dist : zero;
+  const Lanes radius_1 = field(f.radius_1_m);
+  const Lanes radius_2 = field(f.radius_2_m);
+  const Lanes overlap = (radius_1 + radius_2) - dist;
+  const Mask touching = overlap > zero;
+
+  // Touching: the contact point midway through the overlap; t = perpendicular(n).
+  const Lanes lever_1 = radius_1 - half * overlap;
+  const Lanes lever_2 = radius_2 - half * overlap;
+  const Lanes tx = -ny;
+  const Lanes ty = nx;
+  Lanes vxi, vyi, vxj, vyj;
+  gather_pairs(b.velocity, i, vxi, vyi);
+  gather_pairs(b.velocity, j, vxj, vyj);
+  const Lanes rvx = vxj - vxi;
+  const Lanes rvy = vyj - vyi;
+  const Lanes w1 = gather(b.angular_velocity, i);
+  const Lanes w2 = gather(b.angular_velocity, j);
+  const Lanes normal_velocity = rvx * nx + rvy * ny;
+  const Lanes slip_velocity = (rvx * tx + rvy * ty) - (w1 * lever_1 + w2 * lever_2);
+
+  // 1. Normal spring and dashpot.
+  const Lanes normal_spring = field(f.kn) * overlap;
+  const Lanes normal_dashpot = -field(f.normal_dashpot) * normal_velocity;
+
+  // 2. Shear spring, dashpot and Coulomb limit.
+  Lanes old_shear, old_rolling;
+  if (whole) {
+    load_pairs(b.history + 2 * e[0], old_shear, old_rolling);
+  } else {
+    gather_pairs(b.history, e, old_shear, old_rolling);
+  }
+  Lanes shear_spring = old_shear - field(f.ks) * slip_velocity * dt;
+  Mask sliding;
+  const Lanes shear_total = cap(shear_spring - field(f.shear_dashpot) * slip_velocity,
+                                field(f.friction) * normal_spring, sliding);
+  shear_spring = sliding ? shear_total : shear_spring;
+
+  // 3. Rolling spring, dashpot and limit mu_r Rbar F_n (eqs. 9-14).
+  const Lanes relative_omega = w1 - w2;
+  Lanes rolling_spring = old_rolling - field(f.kr) * relative_omega * dt;
+  Mask rolling;
+  const Lanes rolling_total =
+      cap(rolling_spring - field(f.rolling_dashpot) * relative_omega,
+          field(f.rolling_resistance) * field(f.effective_radius_m) * normal_spring, rolling);
+  rolling_spring = rolling ? rolling_total : rolling_spring;
+
+  const Lanes normal_total = normal_spring + normal_dashpot;
+  const Lanes touch_fx = normal_total * nx + shear_total * tx;
+  const Lanes touch_fy = normal_total * ny + shear_total * ty;
+  const Lanes touch_t1 = -lever_1 * shear_total + rolling_total;
+  const Lanes touch_t2 = -lever_2 * shear_total - rolling_total;
+
+  // van der Waals: touching, eq. 6 at Z = Z0 (from the rebuild); apart, at the gap, zero at or
+  // beyond the cutoff (van_der_waals_force_at).
+  // Where no lane attracts (a law without van der Waals), each select below picks its second
+  // value, so the division is not made.
+  const Lanes vdw = field(f.vdw_n_m2);
+  const Mask attracts = vdw > zero;
+  Lanes apart_fx = zero, apart_fy = zero, fx = touch_fx, fy = touch_fy;
+  if (any(attracts)) {
+    const Lanes vdw_touching = field(f.vdw_touching_n);
+    const Lanes gap = -overlap;
+    const Lanes z = gap < z0 ? z0 : gap;
+    const Lanes vdw_gap = gap >= cutoff ? zero : vdw / (z * z);
+    apart_fx = attracts ? zero - vdw_gap * nx : zero;
+    apart_fy = attracts ? zero - vdw_gap * ny : zero;
+    fx = attracts ? touch_fx - vdw_touching * nx : touch_fx;
+    fy = attracts ? touch_fy - vdw_touching * ny : touch_fy;
+  }
+
+  // The outputs, read by the caller only where the pair is in range (batch_in_range); the batch's
+  // outputs have room for whole vectors (ContactLanes::kSize is a multiple of 8).
+  store_pairs(b.force_xy + 2 * lane, touching ? fx : apart_fx, touching ? fy : apart_fy);
+  store(b.torque_1 + lane, touching ? touch_t1 : zero);
+  store(b.torque_2 + lane, touching ? touch_t2 : zero);
+  // The springs: kept while touching, released otherwise; a skipped lane's left as it is.
+  const Mask kept = in_range & touching;
+  store_history(b, e, lane, plain, kept ? shear_spring : zero, kept ? rolling_spring : zero);
+  return live;
+}
+
 // The loop, compiled with and without the prefetches (a test of the flag in every vector cost
 // the lift about 1 %).
 template <bool kPrefetch>
 void pairs(const LinearPairBatch& b) {
-  const double dt = b.dt_s;
-  const Lanes zero = splat(0.0);
-  const Lanes half = splat(0.5);
-  const Lanes cutoff = splat(b.vdw_cutoff_m);
-  const Lanes z0 = splat(b.min_separation_m);
-  const LinearPairFields& f = b.pair;
+  const Splats c{splat(0.0), splat(0.5), splat(b.vdw_cutoff_m), splat(b.min_separation_m)};
+  // Whether a lane of the batch is skipped (never with one thread): else its whole vectors read
+  // their bodies straight from the lists, without building the index arrays.
+  bool skips = false;
+  for (std::uint32_t l = 0; l < b.count; ++l) skips = skips || b.partner[l] >= b.partner_limit;
   std::uint64_t batch_in_range = 0;
   for (std::uint32_t lane = 0; lane < b.count; lane += kWidth) {
+    if (!skips && lane + kWidth <= b.count) {
+      const std::size_t e0 = b.first + lane;
+      // Once per 8 entries (a cache line of each field).
+      if (kPrefetch && e0 % 8 < kWidth) prefetch_ahead(b, e0);
+      batch_in_range |= one_vector<true>(b, lane, &e0, b.body_1 + lane, b.partner + lane, true,
+                                         true, c)
+                        << lane;
+      continue;
+    }
     // The lanes of this vector: entries e[k], bodies i[k] and j[k]. Past the batch's end the last
     // entry is repeated (and nothing of it is written back).
     // A skipped lane reads the row's particle as body 2.
@@ -107,108 +243,9 @@ void pairs(const LinearPairBatch& b) {
       j[k] = skipped ? i[k] : partner;
     }
     const bool whole = lane + kWidth <= b.count;
-    const auto field = [&](const double* p) { return whole ? load(p + e[0]) : gather(p, e); };
-    // Once per 8 entries (a cache line of each field).
     if (kPrefetch && e[0] % 8 < kWidth) prefetch_ahead(b, e[0]);
-
-    // Geometry: branch x_j - x_i, its length, the unit normal n (x if the centres coincide).
-    Lanes xi, yi, xj, yj;
-    gather_pairs(b.position, i, xi, yi);
-    gather_pairs(b.position, j, xj, yj);
-    const Lanes bx = xj - xi;
-    const Lanes by = yj - yi;
-    const Lanes dist_sq = bx * bx + by * by;
-    const Mask in_range = dist_sq < field(f.range_sq_m2);
-    // Lanes past the batch's end repeat its last entry: not counted.
-    const std::uint64_t live =
-        lane_bits(in_range) &
-        (whole ? ~std::uint64_t{0} : (std::uint64_t{1} << (b.count - lane)) - 1);
-    if (live == 0) {  // no pair of this vector interacts: its springs are released, nothing more
-      store_history(b, e, lane, whole && !any_skipped, zero, zero);
-      continue;
-    }
-    batch_in_range |= live << lane;
-    const Lanes dist = sqrt_lanes(dist_sq);
-    const Mask has_normal = dist > zero;
-    const Lanes nx = has_normal ? bx / dist : splat(1.0);
-    const Lanes ny = has_normal ? by / dist : zero;
-    const Lanes overlap = field(f.radius_sum_m) - dist;
-    const Mask touching = overlap > zero;
-
-    // Touching: the contact point midway through the overlap; t = perpendicular(n).
-    const Lanes lever_1 = gather(b.radius, i) - half * overlap;
-    const Lanes lever_2 = gather(b.radius, j) - half * overlap;
-    const Lanes tx = -ny;
-    const Lanes ty = nx;
-    Lanes vxi, vyi, vxj, vyj;
-    gather_pairs(b.velocity, i, vxi, vyi);
-    gather_pairs(b.velocity, j, vxj, vyj);
-    const Lanes rvx = vxj - vxi;
-    const Lanes rvy = vyj - vyi;
-    const Lanes w1 = gather(b.angular_velocity, i);
-    const Lanes w2 = gather(b.angular_velocity, j);
-    const Lanes normal_velocity = rvx * nx + rvy * ny;
-    const Lanes slip_velocity = (rvx * tx + rvy * ty) - (w1 * lever_1 + w2 * lever_2);
-
-    // 1. Normal spring and dashpot.
-    const Lanes normal_spring = field(f.kn) * overlap;
-    const Lanes normal_dashpot = -field(f.normal_dashpot) * normal_velocity;
-
-    // 2. Shear spring, dashpot and Coulomb limit.
-    Lanes old_shear, old_rolling;
-    if (whole) {
-      load_pairs(b.history + 2 * e[0], old_shear, old_rolling);
-    } else {
-      gather_pairs(b.history, e, old_shear, old_rolling);
-    }
-    Lanes shear_spring = old_shear - field(f.ks) * slip_velocity * dt;
-    Mask sliding;
-    const Lanes shear_total = cap(shear_spring - field(f.shear_dashpot) * slip_velocity,
-                                  field(f.friction) * normal_spring, sliding);
-    shear_spring = sliding ? shear_total : shear_spring;
-
-    // 3. Rolling spring, dashpot and limit mu_r Rbar F_n (eqs. 9-14).
-    const Lanes relative_omega = w1 - w2;
-    Lanes rolling_spring = old_rolling - field(f.kr) * relative_omega * dt;
-    Mask rolling;
-    const Lanes rolling_total =
-        cap(rolling_spring - field(f.rolling_dashpot) * relative_omega,
-            field(f.rolling_resistance) * field(f.effective_radius_m) * normal_spring, rolling);
-    rolling_spring = rolling ? rolling_total : rolling_spring;
-
-    const Lanes normal_total = normal_spring + normal_dashpot;
-    const Lanes touch_fx = normal_total * nx + shear_total * tx;
-    const Lanes touch_fy = normal_total * ny + shear_total * ty;
-    const Lanes touch_t1 = -lever_1 * shear_total + rolling_total;
-    const Lanes touch_t2 = -lever_2 * shear_total - rolling_total;
-
-    // van der Waals: touching, eq. 6 at Z = Z0 (from the rebuild); apart, at the gap, zero at or
-    // beyond the cutoff (van_der_waals_force_at).
-    // Where no lane attracts (a law without van der Waals), each select below picks its second
-    // value, so the division is not made.
-    const Lanes vdw = field(f.vdw_n_m2);
-    const Mask attracts = vdw > zero;
-    Lanes apart_fx = zero, apart_fy = zero, fx = touch_fx, fy = touch_fy;
-    if (any(attracts)) {
-      const Lanes vdw_touching = field(f.vdw_touching_n);
-      const Lanes gap = -overlap;
-      const Lanes z = gap < z0 ? z0 : gap;
-      const Lanes vdw_gap = gap >= cutoff ? zero : vdw / (z * z);
-      apart_fx = attracts ? zero - vdw_gap * nx : zero;
-      apart_fy = attracts ? zero - vdw_gap * ny : zero;
-      fx = attracts ? touch_fx - vdw_touching * nx : touch_fx;
-      fy = attracts ? touch_fy - vdw_touching * ny : touch_fy;
-    }
-
-    // The outputs, read by the caller only where the pair is in range (batch_in_range); the batch's
-    // outputs have room for whole vectors (ContactLanes::kSize is a multiple of 8).
-    store_pairs(b.force_xy + 2 * lane, touching ? fx : apart_fx, touching ? fy : apart_fy);
-    store(b.torque_1 + lane, touching ? touch_t1 : zero);
-    store(b.torque_2 + lane, touching ? touch_t2 : zero);
-    // The springs: kept while touching, released otherwise; a skipped lane's left as it is.
-    const Mask kept = in_range & touching;
-    store_history(b, e, lane, whole && !any_skipped, kept ? shear_spring : zero,
-                  kept ? rolling_spring : zero);
+    batch_in_range |=
+        one_vector<false>(b, lane, e, i, j, whole, whole && !any_skipped, c) << lane;
   }
   *b.in_range = batch_in_range;
 }

@@ -3,6 +3,7 @@
 #include "engine/laws/linear_rolling_vdw.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -41,6 +42,8 @@ LinearRollingVdw::Pair LinearRollingVdw::particle_pair(const P& p, std::size_t i
   const double ri = p.radius[i];
   const double rj = p.radius[j];
   Pair pc;
+  pc.radius_1_m = ri;
+  pc.radius_2_m = rj;
   pc.radius_sum_m = ri + rj;
   pc.range_sq_m2 = (pc.radius_sum_m + reach_m_) * (pc.radius_sum_m + reach_m_);
   pc.effective_radius_m = ri * rj / (ri + rj);  // eq. 11
@@ -64,6 +67,7 @@ LinearRollingVdw::Pair LinearRollingVdw::wall_pair(const P& p, std::size_t i) co
   const ContactModelDef& c = def_;
   const double ri = p.radius[i];
   Pair pc;
+  pc.radius_2_m = ri;  // body 1 is the wall
   pc.radius_sum_m = ri;
   pc.range_sq_m2 = (ri + reach_m_) * (ri + reach_m_);
   pc.effective_radius_m = ri;  // Rbar = R for a wall
@@ -86,7 +90,7 @@ template LinearRollingVdw::Pair LinearRollingVdw::wall_pair(const Particles3&, s
 void LinearPairTable::resize(std::size_t n) {
   for (std::vector<double>* field :
        {&kn_, &ks_, &kr_, &normal_dashpot_, &shear_dashpot_, &rolling_dashpot_, &friction_,
-        &rolling_resistance_, &radius_sum_, &range_sq_, &effective_radius_, &vdw_,
+        &rolling_resistance_, &radius_1_, &radius_2_, &range_sq_, &effective_radius_, &vdw_,
         &vdw_touching_}) {
     field->resize(n);
   }
@@ -101,7 +105,9 @@ void LinearPairTable::set(std::size_t e, const LinearRollingVdwPair& pair) {
   rolling_dashpot_[e] = pair.k.rolling_dashpot;
   friction_[e] = pair.k.friction;
   rolling_resistance_[e] = pair.k.rolling_resistance;
-  radius_sum_[e] = pair.radius_sum_m;
+  assert(pair.radius_sum_m == pair.radius_1_m + pair.radius_2_m);
+  radius_1_[e] = pair.radius_1_m;
+  radius_2_[e] = pair.radius_2_m;
   range_sq_[e] = pair.range_sq_m2;
   effective_radius_[e] = pair.effective_radius_m;
   vdw_[e] = pair.vdw_n_m2;
@@ -118,7 +124,9 @@ LinearRollingVdwPair LinearPairTable::operator[](std::size_t e) const {
   pair.k.rolling_dashpot = rolling_dashpot_[e];
   pair.k.friction = friction_[e];
   pair.k.rolling_resistance = rolling_resistance_[e];
-  pair.radius_sum_m = radius_sum_[e];
+  pair.radius_1_m = radius_1_[e];
+  pair.radius_2_m = radius_2_[e];
+  pair.radius_sum_m = pair.radius_1_m + pair.radius_2_m;
   pair.range_sq_m2 = range_sq_[e];
   pair.effective_radius_m = effective_radius_[e];
   pair.vdw_n_m2 = vdw_[e];
@@ -135,7 +143,8 @@ lanes::LinearPairFields LinearPairTable::fields() const {
           rolling_dashpot_.data(),
           friction_.data(),
           rolling_resistance_.data(),
-          radius_sum_.data(),
+          radius_1_.data(),
+          radius_2_.data(),
           range_sq_.data(),
           effective_radius_.data(),
           vdw_.data(),
@@ -200,7 +209,6 @@ void LinearRollingVdw::particle_contacts(const LinearPairTable& pairs, std::uint
   b.body_1 = out.body_1;
   b.partner = out.partner;
   b.partner_limit = out.partner_limit;
-  b.radius = p.radius.data();
   b.prefetch = out.prefetch;
   run_batch(path, b);
 }

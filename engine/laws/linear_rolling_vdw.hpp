@@ -159,7 +159,9 @@ inline double contact_elastic_energy(double overlap_m, const ContactCoefficients
 // refreshed at each rebuild so that the time step computes none of them.
 struct LinearRollingVdwPair {
   ContactCoefficients k;          // valid when touching
-  double radius_sum_m = 0;        // R1 + R2 (R for a wall)
+  double radius_1_m = 0;          // R1, body 1's (0 for a wall)
+  double radius_2_m = 0;          // R2, body 2's
+  double radius_sum_m = 0;        // R1 + R2 (R for a wall): always radius_1_m + radius_2_m
   double range_sq_m2 = 0;         // (R1 + R2 + reach)^2: the pair interacts when closer
   double effective_radius_m = 0;  // Rbar, eq. 11 (R for a wall)
   double vdw_n_m2 = 0;            // Q d1 d2 / (12 (d1 + d2)) (eq. 6), Q d / 12 for a wall (eq. 7)
@@ -168,7 +170,9 @@ struct LinearRollingVdwPair {
 
 // The pairs of a whole particle-particle list, field by field (structure of arrays, indexed by
 // list entry), so that the batched force pass (linear_lanes.hpp) loads consecutive entries with
-// plain vector loads; the same numbers as an array of LinearRollingVdwPair.
+// plain vector loads; the same numbers as an array of LinearRollingVdwPair. The radius sum is
+// not stored: the loops compute it, as operator[] does, from the two radii (one addition, the one
+// particle_pair makes), which they also read, instead of gathering them from the particles.
 class LinearPairTable {
  public:
   std::size_t size() const { return kn_.size(); }
@@ -179,7 +183,7 @@ class LinearPairTable {
 
  private:
   std::vector<double> kn_, ks_, kr_, normal_dashpot_, shear_dashpot_, rolling_dashpot_, friction_,
-      rolling_resistance_, radius_sum_, range_sq_, effective_radius_, vdw_, vdw_touching_;
+      rolling_resistance_, radius_1_, radius_2_, range_sq_, effective_radius_, vdw_, vdw_touching_;
 };
 
 // The law itself, as the world calls it (the members are described in contact_law.hpp).

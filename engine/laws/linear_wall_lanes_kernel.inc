@@ -72,7 +72,7 @@ void REPOSE_WALLS_FUNCTION(const LinearWallBatch& b) {
     const Mask has_normal = dist > zero;
     const Lanes nx = has_normal ? bx / dist : wall_field(7);
     const Lanes ny = has_normal ? by / dist : wall_field(8);
-    const Lanes overlap = field(f.radius_sum_m) - dist;
+    const Lanes overlap = (field(f.radius_1_m) + field(f.radius_2_m)) - dist;
     const Mask touching = overlap > zero;
 
     // Touching: body 1 the wall (its velocity, no spin, lever 0), body 2 the particle (lever
