@@ -597,7 +597,6 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
     const double* const position = p_.position.data()->data();
     const double* const velocity = p_.velocity.data()->data();
     const double* const spin = p_.angular_velocity.data();
-    const double* const radius = p_.radius.data();
     std::size_t next = begin;  // the first particle not yet finished
     const std::uint32_t last = offsets[end];
     // This range's pairs evaluated by cross_pairs, the first at or after its first entry.
@@ -619,7 +618,6 @@ void BasicWorld<L>::force_range_in_lanes(std::size_t begin, std::size_t end, dou
           __builtin_prefetch(position + 2 * j);
           __builtin_prefetch(velocity + 2 * j);
           __builtin_prefetch(spin + j);
-          __builtin_prefetch(radius + j);
         }
       }
       law_.particle_contacts(pair_k_, first, p_, dt_s, pairs_.history.data(), path_, lanes);
