@@ -212,9 +212,12 @@ template <bool kPrefetch>
 void pairs(const LinearPairBatch& b) {
   const Splats c{splat(0.0), splat(0.5), splat(b.vdw_cutoff_m), splat(b.min_separation_m)};
   // Whether a lane of the batch is skipped (never with one thread): else its whole vectors read
-  // their bodies straight from the lists, without building the index arrays.
-  bool skips = false;
-  for (std::uint32_t l = 0; l < b.count; ++l) skips = skips || b.partner[l] >= b.partner_limit;
+  // their bodies straight from the lists, without building the index arrays. (The largest
+  // partner, a loop that the compiler makes in vector lanes; a test per lane that stops at the
+  // first skipped one was a loop of branches, 8 % of the kernel.)
+  std::uint32_t top = 0;
+  for (std::uint32_t l = 0; l < b.count; ++l) top = top < b.partner[l] ? b.partner[l] : top;
+  const bool skips = top >= b.partner_limit;
   std::uint64_t batch_in_range = 0;
   for (std::uint32_t lane = 0; lane < b.count; lane += kWidth) {
     if (!skips && lane + kWidth <= b.count) {
