@@ -12,6 +12,7 @@
 #include <memory>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -158,6 +159,46 @@ TEST_F(Batch, GivesTheBitsOfOnePairAtATime) {
       EXPECT_GT(passed_over, 3u) << "whole vectors out of range";
     }
   }
+}
+
+// Every field of a pair, as bits (so that -0.0 and 0.0 differ).
+std::vector<std::uint64_t> pair_bits(const engine::LinearRollingVdwPair& pc) {
+  std::vector<std::uint64_t> out;
+  for (double v :
+       {pc.k.kn, pc.k.ks, pc.k.kr, pc.k.normal_dashpot, pc.k.shear_dashpot, pc.k.rolling_dashpot,
+        pc.k.friction, pc.k.rolling_resistance, pc.radius_1_m, pc.radius_2_m, pc.radius_sum_m,
+        pc.reach_m, pc.range_sq_m2, pc.effective_radius_m, pc.vdw_n_m2, pc.vdw_touching_n}) {
+    out.push_back(std::bit_cast<std::uint64_t>(v));
+  }
+  return out;
+}
+
+// The table stores some fields and computes the others (the radius sum, range, Rbar, k_r): it
+// gives back, bit for bit, the pairs that particle_pair and wall_pair made, of radii from 0.5 to
+// 1.5 times the fixture's.
+TEST_F(Batch, TheTableGivesBackEveryFieldOfItsPairs) {
+  ASSERT_GT(law->reach_m(), 0);  // the range's reach is not a zero
+  for (std::size_t e = 0; e < entries; ++e) {
+    ASSERT_EQ(pair_bits(table[e]), pair_bits(law->particle_pair(p, row[e], partner[e])))
+        << "entry " << e;
+  }
+  engine::LinearPairTable walls;
+  walls.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) walls.set(i, law->wall_pair(p, i));
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ASSERT_EQ(pair_bits(walls[i]), pair_bits(law->wall_pair(p, i))) << "wall entry " << i;
+  }
+}
+
+// Friction, rolling resistance and reach are stored once per list: a pair of another material
+// is refused, not silently given the list's.
+TEST_F(Batch, TheTableRefusesAPairOfAnotherMaterial) {
+  engine::LinearRollingVdwPair other = law->particle_pair(p, row[1], partner[1]);
+  other.k.friction *= 2;
+  EXPECT_THROW(table.set(1, other), std::logic_error);
+  other = law->particle_pair(p, row[1], partner[1]);
+  other.reach_m = 0;
+  EXPECT_THROW(table.set(1, other), std::logic_error);
 }
 
 // A skipped lane (its partner at or beyond the limit) keeps its history and reads nothing of its

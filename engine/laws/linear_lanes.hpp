@@ -23,22 +23,24 @@
 namespace repose::engine::lanes {
 
 // The pair coefficients of a whole list, one array per field (structure of arrays), indexed by
-// list entry; the fields of LinearRollingVdw::Pair (linear_rolling_vdw.hpp).
+// list entry, and those that every pair of the list shares; with them the loops compute the rest
+// of LinearRollingVdw::Pair (linear_rolling_vdw.hpp) with particle_pair's and wall_pair's
+// operations: the radius sum R1 + R2, the range (R1 + R2 + reach)^2, Rbar = R1 R2 / (R1 + R2)
+// (eq. 11; R2 for a wall, whose R1 is 0) and k_r = ks Rbar^2 (eq. 10). Each step streams the
+// arrays once, so what is computed from them in a few operations is not stored (issue 23).
 struct LinearPairFields {
-  const double* kn;                  // N/m
-  const double* ks;                  // N/m
-  const double* kr;                  // N m/rad
-  const double* normal_dashpot;      // N s/m
-  const double* shear_dashpot;       // N s/m
-  const double* rolling_dashpot;     // N m s/rad
-  const double* friction;            // mu
-  const double* rolling_resistance;  // mu_r
-  const double* radius_1_m;  // R1, body 1's (0 for a wall); R1 + R2 is the pair's radius sum
-  const double* radius_2_m;  // R2, body 2's
-  const double* range_sq_m2;
-  const double* effective_radius_m;
+  const double* kn;               // N/m
+  const double* ks;               // N/m
+  const double* normal_dashpot;   // N s/m
+  const double* shear_dashpot;    // N s/m
+  const double* rolling_dashpot;  // N m s/rad
+  const double* radius_1_m;       // R1, body 1's (0 for a wall)
+  const double* radius_2_m;       // R2, body 2's
   const double* vdw_n_m2;
   const double* vdw_touching_n;
+  double friction;            // mu: the list's one material pair
+  double rolling_resistance;  // mu_r
+  double reach_m;             // how far beyond touching a pair interacts (m)
 };
 
 // One batch: list entries first .. first + count, lane k = entry first + k.

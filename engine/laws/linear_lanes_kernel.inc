@@ -47,16 +47,11 @@ __attribute__((always_inline)) inline void prefetch_ahead(const LinearPairBatch&
   const std::size_t ahead = e + kAheadEntries;
   prefetch_at(f.kn, ahead);
   prefetch_at(f.ks, ahead);
-  prefetch_at(f.kr, ahead);
   prefetch_at(f.normal_dashpot, ahead);
   prefetch_at(f.shear_dashpot, ahead);
   prefetch_at(f.rolling_dashpot, ahead);
-  prefetch_at(f.friction, ahead);
-  prefetch_at(f.rolling_resistance, ahead);
   prefetch_at(f.radius_1_m, ahead);
   prefetch_at(f.radius_2_m, ahead);
-  prefetch_at(f.range_sq_m2, ahead);
-  prefetch_at(f.effective_radius_m, ahead);
   prefetch_at(f.vdw_n_m2, ahead);
   prefetch_at(f.vdw_touching_n, ahead);
   prefetch_at(b.history, 2 * ahead);  // two doubles per entry: two lines per 8 entries
@@ -81,7 +76,7 @@ inline void store_history(const LinearPairBatch& b, const std::size_t* e, std::u
 
 // The constants of the loop, each in every lane.
 struct Splats {
-  Lanes zero, half, cutoff, z0;
+  Lanes zero, half, cutoff, z0, friction, rolling_resistance, reach;
 };
 
 // One vector of a batch: lanes lane .. lane + kWidth, list entries e[k], bodies i[k] and j[k]
@@ -91,10 +86,9 @@ struct Splats {
 template <bool kPlain, class Index>
 __attribute__((always_inline)) inline std::uint64_t one_vector(const LinearPairBatch& b,
                                                                std::uint32_t lane,
-                                                               const std::size_t* e,
-                                                               const Index* i, const Index* j,
-                                                               bool whole, bool plain,
-                                                               const Splats& c) {
+                                                               const std::size_t* e, const Index* i,
+                                                               const Index* j, bool whole,
+                                                               bool plain, const Splats& c) {
   whole = kPlain || whole;
   plain = kPlain || plain;
   const double dt = b.dt_s;
@@ -102,6 +96,7 @@ __attribute__((always_inline)) inline std::uint64_t one_vector(const LinearPairB
   const Lanes half = c.half;
   const Lanes cutoff = c.cutoff;
   const Lanes z0 = c.z0;
+  const Lanes reach = c.reach;
   const LinearPairFields& f = b.pair;
   const auto field = [&](const double* p) { return whole ? load(p + e[0]) : gather(p, e); };
 
@@ -112,7 +107,10 @@ __attribute__((always_inline)) inline std::uint64_t one_vector(const LinearPairB
   const Lanes bx = xj - xi;
   const Lanes by = yj - yi;
   const Lanes dist_sq = bx * bx + by * by;
-  const Mask in_range = dist_sq < field(f.range_sq_m2);
+  const Lanes radius_1 = field(f.radius_1_m);
+  const Lanes radius_2 = field(f.radius_2_m);
+  const Lanes radius_sum = radius_1 + radius_2;
+  const Mask in_range = dist_sq < (radius_sum + reach) * (radius_sum + reach);
   // Lanes past the batch's end repeat its last entry: not counted.
   const std::uint64_t live =
       lane_bits(in_range) &
@@ -125,9 +123,7 @@ __attribute__((always_inline)) inline std::uint64_t one_vector(const LinearPairB
   const Mask has_normal = dist > zero;
   const Lanes nx = has_normal ? bx / dist : splat(1.0);
   const Lanes ny = has_normal ? by / dist : zero;
-  const Lanes radius_1 = field(f.radius_1_m);
-  const Lanes radius_2 = field(f.radius_2_m);
-  const Lanes overlap = (radius_1 + radius_2) - dist;
+  const Lanes overlap = radius_sum - dist;
   const Mask touching = overlap > zero;
 
   // Touching: the contact point midway through the overlap; t = perpendicular(n).
@@ -159,16 +155,18 @@ __attribute__((always_inline)) inline std::uint64_t one_vector(const LinearPairB
   Lanes shear_spring = old_shear - field(f.ks) * slip_velocity * dt;
   Mask sliding;
   const Lanes shear_total = cap(shear_spring - field(f.shear_dashpot) * slip_velocity,
-                                field(f.friction) * normal_spring, sliding);
+                                c.friction * normal_spring, sliding);
   shear_spring = sliding ? shear_total : shear_spring;
 
-  // 3. Rolling spring, dashpot and limit mu_r Rbar F_n (eqs. 9-14).
+  // 3. Rolling spring (k_r = ks Rbar^2, eq. 10; Rbar, eq. 11), dashpot and limit mu_r Rbar F_n
+  // (eqs. 9-14).
   const Lanes relative_omega = w1 - w2;
-  Lanes rolling_spring = old_rolling - field(f.kr) * relative_omega * dt;
+  const Lanes rbar = radius_1 * radius_2 / radius_sum;
+  const Lanes kr = field(f.ks) * rbar * rbar;
+  Lanes rolling_spring = old_rolling - kr * relative_omega * dt;
   Mask rolling;
-  const Lanes rolling_total =
-      cap(rolling_spring - field(f.rolling_dashpot) * relative_omega,
-          field(f.rolling_resistance) * field(f.effective_radius_m) * normal_spring, rolling);
+  const Lanes rolling_total = cap(rolling_spring - field(f.rolling_dashpot) * relative_omega,
+                                  c.rolling_resistance * rbar * normal_spring, rolling);
   rolling_spring = rolling ? rolling_total : rolling_spring;
 
   const Lanes normal_total = normal_spring + normal_dashpot;
@@ -210,7 +208,13 @@ __attribute__((always_inline)) inline std::uint64_t one_vector(const LinearPairB
 // the lift about 1 %).
 template <bool kPrefetch>
 void pairs(const LinearPairBatch& b) {
-  const Splats c{splat(0.0), splat(0.5), splat(b.vdw_cutoff_m), splat(b.min_separation_m)};
+  const Splats c{splat(0.0),
+                 splat(0.5),
+                 splat(b.vdw_cutoff_m),
+                 splat(b.min_separation_m),
+                 splat(b.pair.friction),
+                 splat(b.pair.rolling_resistance),
+                 splat(b.pair.reach_m)};
   // Whether a lane of the batch is skipped (never with one thread): else its whole vectors read
   // their bodies straight from the lists, without building the index arrays. (The largest
   // partner, a loop that the compiler makes in vector lanes; a test per lane that stops at the
@@ -224,9 +228,8 @@ void pairs(const LinearPairBatch& b) {
       const std::size_t e0 = b.first + lane;
       // Once per 8 entries (a cache line of each field).
       if (kPrefetch && e0 % 8 < kWidth) prefetch_ahead(b, e0);
-      batch_in_range |= one_vector<true>(b, lane, &e0, b.body_1 + lane, b.partner + lane, true,
-                                         true, c)
-                        << lane;
+      batch_in_range |=
+          one_vector<true>(b, lane, &e0, b.body_1 + lane, b.partner + lane, true, true, c) << lane;
       continue;
     }
     // The lanes of this vector: entries e[k], bodies i[k] and j[k]. Past the batch's end the last
@@ -247,8 +250,7 @@ void pairs(const LinearPairBatch& b) {
     }
     const bool whole = lane + kWidth <= b.count;
     if (kPrefetch && e[0] % 8 < kWidth) prefetch_ahead(b, e[0]);
-    batch_in_range |=
-        one_vector<false>(b, lane, e, i, j, whole, whole && !any_skipped, c) << lane;
+    batch_in_range |= one_vector<false>(b, lane, e, i, j, whole, whole && !any_skipped, c) << lane;
   }
   *b.in_range = batch_in_range;
 }

@@ -45,6 +45,7 @@ LinearRollingVdw::Pair LinearRollingVdw::particle_pair(const P& p, std::size_t i
   pc.radius_1_m = ri;
   pc.radius_2_m = rj;
   pc.radius_sum_m = ri + rj;
+  pc.reach_m = reach_m_;
   pc.range_sq_m2 = (pc.radius_sum_m + reach_m_) * (pc.radius_sum_m + reach_m_);
   pc.effective_radius_m = ri * rj / (ri + rj);  // eq. 11
   const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, rj);
@@ -69,6 +70,7 @@ LinearRollingVdw::Pair LinearRollingVdw::wall_pair(const P& p, std::size_t i) co
   Pair pc;
   pc.radius_2_m = ri;  // body 1 is the wall
   pc.radius_sum_m = ri;
+  pc.reach_m = reach_m_;
   pc.range_sq_m2 = (ri + reach_m_) * (ri + reach_m_);
   pc.effective_radius_m = ri;  // Rbar = R for a wall
   const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, kInfinity);
@@ -89,66 +91,53 @@ template LinearRollingVdw::Pair LinearRollingVdw::wall_pair(const Particles3&, s
 
 void LinearPairTable::resize(std::size_t n) {
   for (std::vector<double>* field :
-       {&kn_, &ks_, &kr_, &normal_dashpot_, &shear_dashpot_, &rolling_dashpot_, &friction_,
-        &rolling_resistance_, &radius_1_, &radius_2_, &range_sq_, &effective_radius_, &vdw_,
-        &vdw_touching_}) {
+       {&kn_, &ks_, &normal_dashpot_, &shear_dashpot_, &rolling_dashpot_, &radius_1_, &radius_2_,
+        &vdw_, &vdw_touching_}) {
     field->resize(n);
   }
+  shared_set_ = false;
 }
 
 void LinearPairTable::set(std::size_t e, const LinearRollingVdwPair& pair) {
+  if (!shared_set_) {
+    friction_ = pair.k.friction;
+    rolling_resistance_ = pair.k.rolling_resistance;
+    reach_m_ = pair.reach_m;
+    shared_set_ = true;
+  } else if (pair.k.friction != friction_ || pair.k.rolling_resistance != rolling_resistance_ ||
+             pair.reach_m != reach_m_) {
+    throw std::logic_error(
+        "LinearPairTable: pairs of one list with different friction, rolling "
+        "resistance or reach");
+  }
   kn_[e] = pair.k.kn;
   ks_[e] = pair.k.ks;
-  kr_[e] = pair.k.kr;
   normal_dashpot_[e] = pair.k.normal_dashpot;
   shear_dashpot_[e] = pair.k.shear_dashpot;
   rolling_dashpot_[e] = pair.k.rolling_dashpot;
-  friction_[e] = pair.k.friction;
-  rolling_resistance_[e] = pair.k.rolling_resistance;
-  assert(pair.radius_sum_m == pair.radius_1_m + pair.radius_2_m);
   radius_1_[e] = pair.radius_1_m;
   radius_2_[e] = pair.radius_2_m;
-  range_sq_[e] = pair.range_sq_m2;
-  effective_radius_[e] = pair.effective_radius_m;
   vdw_[e] = pair.vdw_n_m2;
   vdw_touching_[e] = pair.vdw_touching_n;
-}
-
-LinearRollingVdwPair LinearPairTable::operator[](std::size_t e) const {
-  LinearRollingVdwPair pair;
-  pair.k.kn = kn_[e];
-  pair.k.ks = ks_[e];
-  pair.k.kr = kr_[e];
-  pair.k.normal_dashpot = normal_dashpot_[e];
-  pair.k.shear_dashpot = shear_dashpot_[e];
-  pair.k.rolling_dashpot = rolling_dashpot_[e];
-  pair.k.friction = friction_[e];
-  pair.k.rolling_resistance = rolling_resistance_[e];
-  pair.radius_1_m = radius_1_[e];
-  pair.radius_2_m = radius_2_[e];
-  pair.radius_sum_m = pair.radius_1_m + pair.radius_2_m;
-  pair.range_sq_m2 = range_sq_[e];
-  pair.effective_radius_m = effective_radius_[e];
-  pair.vdw_n_m2 = vdw_[e];
-  pair.vdw_touching_n = vdw_touching_[e];
-  return pair;
+  [[maybe_unused]] const LinearPairTable::Derived d =
+      LinearPairTable::derived(pair.radius_1_m, pair.radius_2_m, pair.reach_m, pair.k.ks);
+  assert(d.radius_sum_m == pair.radius_sum_m && d.range_sq_m2 == pair.range_sq_m2 &&
+         d.effective_radius_m == pair.effective_radius_m && d.kr == pair.k.kr);
 }
 
 lanes::LinearPairFields LinearPairTable::fields() const {
   return {kn_.data(),
           ks_.data(),
-          kr_.data(),
           normal_dashpot_.data(),
           shear_dashpot_.data(),
           rolling_dashpot_.data(),
-          friction_.data(),
-          rolling_resistance_.data(),
           radius_1_.data(),
           radius_2_.data(),
-          range_sq_.data(),
-          effective_radius_.data(),
           vdw_.data(),
-          vdw_touching_.data()};
+          vdw_touching_.data(),
+          friction_,
+          rolling_resistance_,
+          reach_m_};
 }
 
 // The batch loop reads the particles' vectors and the histories as arrays of doubles.

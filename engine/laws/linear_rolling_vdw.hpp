@@ -162,28 +162,71 @@ struct LinearRollingVdwPair {
   double radius_1_m = 0;          // R1, body 1's (0 for a wall)
   double radius_2_m = 0;          // R2, body 2's
   double radius_sum_m = 0;        // R1 + R2 (R for a wall): always radius_1_m + radius_2_m
+  double reach_m = 0;             // the van der Waals cutoff where the law attracts, else 0
   double range_sq_m2 = 0;         // (R1 + R2 + reach)^2: the pair interacts when closer
   double effective_radius_m = 0;  // Rbar, eq. 11 (R for a wall)
   double vdw_n_m2 = 0;            // Q d1 d2 / (12 (d1 + d2)) (eq. 6), Q d / 12 for a wall (eq. 7)
   double vdw_touching_n = 0;      // N: the same at Z = Z0, the force of every touching contact
 };
 
-// The pairs of a whole particle-particle list, field by field (structure of arrays, indexed by
-// list entry), so that the batched force pass (linear_lanes.hpp) loads consecutive entries with
-// plain vector loads; the same numbers as an array of LinearRollingVdwPair. The radius sum is
-// not stored: the loops compute it, as operator[] does, from the two radii (one addition, the one
-// particle_pair makes), which they also read, instead of gathering them from the particles.
+// The pairs of a whole list (particle pairs, or particle-wall contacts), field by field
+// (structure of arrays, indexed by list entry), so that the batched force pass (linear_lanes.hpp)
+// loads consecutive entries with plain vector loads; the same numbers as an array of
+// LinearRollingVdwPair. Stored are only the fields that a few operations cannot give: the radius
+// sum, the range, Rbar and k_r are computed, by operator[] as by the loops, with the operations of
+// particle_pair and wall_pair (lanes::LinearPairFields); friction, rolling resistance and reach
+// are the law's, one value for the whole list (set() throws std::logic_error for a pair that
+// differs).
 class LinearPairTable {
  public:
   std::size_t size() const { return kn_.size(); }
   void resize(std::size_t n);
   void set(std::size_t e, const LinearRollingVdwPair& pair);
-  LinearRollingVdwPair operator[](std::size_t e) const;
+  // Inline: the scalar force pass asks for every entry each step, and uses Rbar and k_r only where
+  // the pair touches.
+  LinearRollingVdwPair operator[](std::size_t e) const {
+    LinearRollingVdwPair pair;
+    const Derived d = derived(radius_1_[e], radius_2_[e], reach_m_, ks_[e]);
+    pair.k.kn = kn_[e];
+    pair.k.ks = ks_[e];
+    pair.k.kr = d.kr;
+    pair.k.normal_dashpot = normal_dashpot_[e];
+    pair.k.shear_dashpot = shear_dashpot_[e];
+    pair.k.rolling_dashpot = rolling_dashpot_[e];
+    pair.k.friction = friction_;
+    pair.k.rolling_resistance = rolling_resistance_;
+    pair.radius_1_m = radius_1_[e];
+    pair.radius_2_m = radius_2_[e];
+    pair.radius_sum_m = d.radius_sum_m;
+    pair.reach_m = reach_m_;
+    pair.range_sq_m2 = d.range_sq_m2;
+    pair.effective_radius_m = d.effective_radius_m;
+    pair.vdw_n_m2 = vdw_[e];
+    pair.vdw_touching_n = vdw_touching_[e];
+    return pair;
+  }
   lanes::LinearPairFields fields() const;
 
+  // The fields that the table computes, with particle_pair's and wall_pair's operations (a wall
+  // pair's R1 is 0, and its radius sum 0 + R is R: R > 0).
+  struct Derived {
+    double radius_sum_m, range_sq_m2, effective_radius_m, kr;
+  };
+  static Derived derived(double radius_1_m, double radius_2_m, double reach_m, double ks) {
+    Derived d;
+    d.radius_sum_m = radius_1_m + radius_2_m;
+    d.range_sq_m2 = (d.radius_sum_m + reach_m) * (d.radius_sum_m + reach_m);
+    d.effective_radius_m =
+        radius_1_m == 0 ? radius_2_m : radius_1_m * radius_2_m / d.radius_sum_m;  // eq. 11
+    d.kr = ks * d.effective_radius_m * d.effective_radius_m;                      // eq. 10
+    return d;
+  }
+
  private:
-  std::vector<double> kn_, ks_, kr_, normal_dashpot_, shear_dashpot_, rolling_dashpot_, friction_,
-      rolling_resistance_, radius_1_, radius_2_, range_sq_, effective_radius_, vdw_, vdw_touching_;
+  std::vector<double> kn_, ks_, normal_dashpot_, shear_dashpot_, rolling_dashpot_, radius_1_,
+      radius_2_, vdw_, vdw_touching_;
+  bool shared_set_ = false;  // whether a pair has given the shared fields since resize()
+  double friction_ = 0, rolling_resistance_ = 0, reach_m_ = 0;
 };
 
 // The law itself, as the world calls it (the members are described in contact_law.hpp).

@@ -22,6 +22,9 @@ void REPOSE_WALLS_FUNCTION(const LinearWallBatch& b) {
   const Lanes cutoff = splat(b.vdw_cutoff_m);
   const Lanes z0 = splat(b.min_separation_m);
   const LinearPairFields& f = b.pair;
+  const Lanes friction = splat(f.friction);
+  const Lanes rolling_resistance = splat(f.rolling_resistance);
+  const Lanes reach = splat(f.reach_m);
   std::uint64_t batch_in_range = 0;
   for (std::uint32_t lane = 0; lane < b.count; lane += kWidth) {
     // Past the batch's end the last entry is repeated (and nothing of it is written back).
@@ -52,7 +55,9 @@ void REPOSE_WALLS_FUNCTION(const LinearWallBatch& b) {
     const Lanes by = py - (ay + s * aby);
     const Lanes dist_sq = bx * bx + by * by;
     // "Not at or beyond range": a centre that is not a number meets the wall.
-    const Mask in_range = ~(dist_sq >= field(f.range_sq_m2));
+    // The range (R + reach)^2, R = 0 + R2 (wall_pair's R, bit for bit: R > 0).
+    const Lanes radius = field(f.radius_1_m) + field(f.radius_2_m);
+    const Mask in_range = ~(dist_sq >= (radius + reach) * (radius + reach));
     const std::uint64_t live =
         lane_bits(in_range) &
         (whole ? ~std::uint64_t{0} : (std::uint64_t{1} << (b.count - lane)) - 1);
@@ -72,7 +77,7 @@ void REPOSE_WALLS_FUNCTION(const LinearWallBatch& b) {
     const Mask has_normal = dist > zero;
     const Lanes nx = has_normal ? bx / dist : wall_field(7);
     const Lanes ny = has_normal ? by / dist : wall_field(8);
-    const Lanes overlap = (field(f.radius_1_m) + field(f.radius_2_m)) - dist;
+    const Lanes overlap = radius - dist;
     const Mask touching = overlap > zero;
 
     // Touching: body 1 the wall (its velocity, no spin, lever 0), body 2 the particle (lever
@@ -101,16 +106,17 @@ void REPOSE_WALLS_FUNCTION(const LinearWallBatch& b) {
     Lanes shear_spring = old_shear - field(f.ks) * slip_velocity * dt;
     Mask sliding;
     const Lanes shear_total = cap(shear_spring - field(f.shear_dashpot) * slip_velocity,
-                                  field(f.friction) * normal_spring, sliding);
+                                  friction * normal_spring, sliding);
     shear_spring = sliding ? shear_total : shear_spring;
 
-    // 3. Rolling spring, dashpot and limit mu_r Rbar F_n (eqs. 9-14).
+    // 3. Rolling spring (k_r = ks Rbar^2, eq. 10, Rbar = R for a wall), dashpot and limit
+    // mu_r Rbar F_n (eqs. 9-14).
     const Lanes relative_omega = zero - spin;
-    Lanes rolling_spring = old_rolling - field(f.kr) * relative_omega * dt;
+    const Lanes kr = field(f.ks) * radius * radius;
+    Lanes rolling_spring = old_rolling - kr * relative_omega * dt;
     Mask rolling;
-    const Lanes rolling_total =
-        cap(rolling_spring - field(f.rolling_dashpot) * relative_omega,
-            field(f.rolling_resistance) * field(f.effective_radius_m) * normal_spring, rolling);
+    const Lanes rolling_total = cap(rolling_spring - field(f.rolling_dashpot) * relative_omega,
+                                    rolling_resistance * radius * normal_spring, rolling);
     rolling_spring = rolling ? rolling_total : rolling_spring;
 
     const Lanes normal_total = normal_spring + normal_dashpot;
