@@ -134,12 +134,12 @@ double bond_number(const MaterialConfig& material, double gravity_m_s2, double d
 // step, the phases, and the wall time of one thread at kEstimatedParticleStepsPerSecond.
 inline constexpr double kNominalHeapAngleDeg = 35;
 // Particle-steps per second of one thread over a whole run (settle to rest), in the estimate's
-// particle-steps: the paper's L8 runs 3, 5 and 7 with the engine of December 22 (evening) ran
-// at 6.6e7-7.2e7 of them per second, and the first 720 s of a 20-40 um run at about 6e7 (its
-// particle-steps counted, 5.3e7, are about 0.88 of the estimate's); the figure puts every one of
-// the paper's configurations within 30 % (docs/performance.md). designs/quick.toml (a dense fill,
-// a small heap) runs at about 3.8e7 of them, and its estimate is a third short.
-inline constexpr double kEstimatedParticleStepsPerSecond = 5.6e7;
+// particle-steps: the paper's L8 runs 5 and 7 with the engine of December 25 ran at 8.0e7 and
+// 7.2e7 of them per second, and the first 720 s of a 20-40 um run at about 6.3e7 (its
+// particle-steps counted, 5.6e7 per second, are about 0.88 of the estimate's); the figure puts
+// every one of the paper's configurations within 30 % (docs/performance.md). designs/quick.toml
+// (a dense fill, a small heap) runs at about 3.8e7 of them, and its estimate is 40 % short.
+inline constexpr double kEstimatedParticleStepsPerSecond = 6.4e7;
 // The same for spheres in space (test.dimensions = 3), measured on designs/quick3d.toml with one
 // thread (4.65e8 particle-steps in 56.6 s, December 18): World3 runs the scalar path, with 27
 // neighbour cells, and its contacts turn in three dimensions.
