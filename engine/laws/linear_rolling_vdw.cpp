@@ -44,10 +44,11 @@ LinearRollingVdw::Pair LinearRollingVdw::particle_pair(const P& p, std::size_t i
   Pair pc;
   pc.radius_1_m = ri;
   pc.radius_2_m = rj;
-  pc.radius_sum_m = ri + rj;
+  const PairExtent x = pair_extent(ri, rj, reach_m_);
+  pc.radius_sum_m = x.radius_sum_m;
   pc.reach_m = reach_m_;
-  pc.range_sq_m2 = (pc.radius_sum_m + reach_m_) * (pc.radius_sum_m + reach_m_);
-  pc.effective_radius_m = ri * rj / (ri + rj);  // eq. 11
+  pc.range_sq_m2 = x.range_sq_m2;
+  pc.effective_radius_m = x.effective_radius_m;  // eq. 11
   const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, rj);
   const double m_eff = 1.0 / (p.inverse_mass[i] + p.inverse_mass[j]);
   // eq. 16: I_r = 1 / (1/(I1 + m1 r1^2) + 1/(I2 + m2 r2^2)), needed by the rolling dashpot
@@ -68,11 +69,12 @@ LinearRollingVdw::Pair LinearRollingVdw::wall_pair(const P& p, std::size_t i) co
   const ContactModelDef& c = def_;
   const double ri = p.radius[i];
   Pair pc;
-  pc.radius_2_m = ri;  // body 1 is the wall
-  pc.radius_sum_m = ri;
+  pc.radius_2_m = ri;  // body 1 is the wall (R1 = 0)
+  const PairExtent x = pair_extent(0.0, ri, reach_m_);
+  pc.radius_sum_m = x.radius_sum_m;  // R
   pc.reach_m = reach_m_;
-  pc.range_sq_m2 = (ri + reach_m_) * (ri + reach_m_);
-  pc.effective_radius_m = ri;  // Rbar = R for a wall
+  pc.range_sq_m2 = x.range_sq_m2;
+  pc.effective_radius_m = x.effective_radius_m;  // Rbar = R for a wall
   const SpringStiffness s = spring_stiffness(c, mass_model_, thickness_m_, ri, kInfinity);
   // eq. 16 with a wall of infinite inertia: I_r = I + m r^2.
   pc.k = touching_coefficients(c, s.kn, s.ks, p.mass[i], ri, p.inertia[i] + p.mass[i] * ri * ri,
@@ -119,10 +121,11 @@ void LinearPairTable::set(std::size_t e, const LinearRollingVdwPair& pair) {
   radius_2_[e] = pair.radius_2_m;
   vdw_[e] = pair.vdw_n_m2;
   vdw_touching_[e] = pair.vdw_touching_n;
-  [[maybe_unused]] const LinearPairTable::Derived d =
-      LinearPairTable::derived(pair.radius_1_m, pair.radius_2_m, pair.reach_m, pair.k.ks);
-  assert(d.radius_sum_m == pair.radius_sum_m && d.range_sq_m2 == pair.range_sq_m2 &&
-         d.effective_radius_m == pair.effective_radius_m && d.kr == pair.k.kr);
+  // What the table computes, as particle_pair and wall_pair gave it.
+  [[maybe_unused]] const PairExtent x = pair_extent(pair.radius_1_m, pair.radius_2_m, pair.reach_m);
+  assert(x.radius_sum_m == pair.radius_sum_m && x.range_sq_m2 == pair.range_sq_m2 &&
+         x.effective_radius_m == pair.effective_radius_m &&
+         rolling_stiffness(pair.k.ks, x.effective_radius_m) == pair.k.kr);
 }
 
 lanes::LinearPairFields LinearPairTable::fields() const {

@@ -64,6 +64,25 @@ struct ContactCoefficients {
   double rolling_resistance = 0;  // mu_r
 };
 
+// eq. 10: k_r = ks Rbar^2 (N m/rad), from the shear stiffness (N/m) and Rbar (m).
+inline double rolling_stiffness(double ks, double rbar_m) {
+  return ks * rbar_m * rbar_m;
+}
+
+// What a pair's radii (m) give it: the radius sum R1 + R2, the range (R1 + R2 + reach)^2 within
+// which it interacts, and Rbar = R1 R2 / (R1 + R2) (eq. 11). A wall is body 1 with R1 = 0: its
+// sum is R (0 + R is R for R > 0) and its Rbar R.
+struct PairExtent {
+  double radius_sum_m, range_sq_m2, effective_radius_m;
+};
+inline PairExtent pair_extent(double radius_1_m, double radius_2_m, double reach_m) {
+  PairExtent x;
+  x.radius_sum_m = radius_1_m + radius_2_m;
+  x.range_sq_m2 = (x.radius_sum_m + reach_m) * (x.radius_sum_m + reach_m);
+  x.effective_radius_m = radius_1_m == 0 ? radius_2_m : radius_1_m * radius_2_m / x.radius_sum_m;
+  return x;
+}
+
 // Coefficients of a touching contact from its springs (N/m), effective mass m_eff (kg), effective
 // radius Rbar (m) and the rolling inertia I_r of eq. 16 (kg m^2).
 inline ContactCoefficients touching_coefficients(const ContactModelDef& def, double kn, double ks,
@@ -72,7 +91,7 @@ inline ContactCoefficients touching_coefficients(const ContactModelDef& def, dou
   ContactCoefficients k;
   k.kn = kn;
   k.ks = ks;
-  k.kr = ks * rbar * rbar;  // eq. 10: k_r = ks Rbar^2
+  k.kr = rolling_stiffness(ks, rbar);
   k.normal_dashpot = 2.0 * def.normal_damping_ratio * std::sqrt(m_eff * kn);
   k.shear_dashpot =
       def.shear_damping_ratio > 0 ? 2.0 * def.shear_damping_ratio * std::sqrt(m_eff * ks) : 0.0;
@@ -174,9 +193,9 @@ struct LinearRollingVdwPair {
 // loads consecutive entries with plain vector loads; the same numbers as an array of
 // LinearRollingVdwPair. Stored are only the fields that a few operations cannot give: the radius
 // sum, the range, Rbar and k_r are computed, by operator[] as by the loops, with the operations of
-// particle_pair and wall_pair (lanes::LinearPairFields); friction, rolling resistance and reach
-// are the law's, one value for the whole list (set() throws std::logic_error for a pair that
-// differs).
+// particle_pair and wall_pair (pair_extent, rolling_stiffness; lanes::LinearPairFields); friction,
+// rolling resistance and reach are the law's, one value for the whole list (set() throws
+// std::logic_error for a pair that differs).
 class LinearPairTable {
  public:
   std::size_t size() const { return kn_.size(); }
@@ -186,10 +205,10 @@ class LinearPairTable {
   // the pair touches.
   LinearRollingVdwPair operator[](std::size_t e) const {
     LinearRollingVdwPair pair;
-    const Derived d = derived(radius_1_[e], radius_2_[e], reach_m_, ks_[e]);
+    const PairExtent x = pair_extent(radius_1_[e], radius_2_[e], reach_m_);
     pair.k.kn = kn_[e];
     pair.k.ks = ks_[e];
-    pair.k.kr = d.kr;
+    pair.k.kr = rolling_stiffness(ks_[e], x.effective_radius_m);
     pair.k.normal_dashpot = normal_dashpot_[e];
     pair.k.shear_dashpot = shear_dashpot_[e];
     pair.k.rolling_dashpot = rolling_dashpot_[e];
@@ -197,30 +216,15 @@ class LinearPairTable {
     pair.k.rolling_resistance = rolling_resistance_;
     pair.radius_1_m = radius_1_[e];
     pair.radius_2_m = radius_2_[e];
-    pair.radius_sum_m = d.radius_sum_m;
+    pair.radius_sum_m = x.radius_sum_m;
     pair.reach_m = reach_m_;
-    pair.range_sq_m2 = d.range_sq_m2;
-    pair.effective_radius_m = d.effective_radius_m;
+    pair.range_sq_m2 = x.range_sq_m2;
+    pair.effective_radius_m = x.effective_radius_m;
     pair.vdw_n_m2 = vdw_[e];
     pair.vdw_touching_n = vdw_touching_[e];
     return pair;
   }
   lanes::LinearPairFields fields() const;
-
-  // The fields that the table computes, with particle_pair's and wall_pair's operations (a wall
-  // pair's R1 is 0, and its radius sum 0 + R is R: R > 0).
-  struct Derived {
-    double radius_sum_m, range_sq_m2, effective_radius_m, kr;
-  };
-  static Derived derived(double radius_1_m, double radius_2_m, double reach_m, double ks) {
-    Derived d;
-    d.radius_sum_m = radius_1_m + radius_2_m;
-    d.range_sq_m2 = (d.radius_sum_m + reach_m) * (d.radius_sum_m + reach_m);
-    d.effective_radius_m =
-        radius_1_m == 0 ? radius_2_m : radius_1_m * radius_2_m / d.radius_sum_m;  // eq. 11
-    d.kr = ks * d.effective_radius_m * d.effective_radius_m;                      // eq. 10
-    return d;
-  }
 
  private:
   std::vector<double> kn_, ks_, normal_dashpot_, shear_dashpot_, rolling_dashpot_, radius_1_,
