@@ -70,12 +70,14 @@ void BM_SettlingBox(benchmark::State& state) {
 }
 
 BENCHMARK(BM_AorLift_20_100um)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-// Argument: threads of the one run (1 and 2: the 2-thread target).
+// Argument: threads of the one run (1 and 2: the 2-thread target). A fixed number of
+// iterations, so that both thread counts time the same 8,000 steps from the same deposit (with a
+// minimum time the faster one ran further, into a lift with fewer contacts per disk).
 BENCHMARK(BM_AorLift_20_40um)
     ->Arg(1)
     ->Arg(2)
     ->Unit(benchmark::kMillisecond)
-    ->MinTime(2.0)
+    ->Iterations(40)
     ->UseRealTime();
 BENCHMARK(BM_SettlingBox)
     ->Arg(3000)
